@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.18)
+project(hydrofrac VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# --- dependencies (all from Debian 12) ---------------------------------------
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET PETSc)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_package(GTest REQUIRED)
+find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+add_library(hydrofrac_warnings INTERFACE)
+target_compile_options(hydrofrac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+
+# --- the library, one folder per module --------------------------------------
+file(GLOB HF_CORE   CONFIGURE_DEPENDS src/core/*.cpp)
+file(GLOB HF_MESH   CONFIGURE_DEPENDS src/mesh/*.cpp)
+file(GLOB HF_MECH   CONFIGURE_DEPENDS src/mech/*.cpp)
+file(GLOB HF_IO     CONFIGURE_DEPENDS src/io/*.cpp)
+file(GLOB HF_COUPLE CONFIGURE_DEPENDS src/couple/*.cpp)
+add_library(hydrofrac_lib STATIC ${HF_CORE} ${HF_MESH} ${HF_MECH} ${HF_IO} ${HF_COUPLE})
+target_include_directories(hydrofrac_lib PUBLIC include PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(hydrofrac_lib
+  PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen ${GMSH_LIBRARY}
+  PRIVATE hydrofrac_warnings)
+target_compile_definitions(hydrofrac_lib PUBLIC HYDROFRAC_VERSION="${PROJECT_VERSION}")
+
+add_executable(hydrofrac src/app/main.cpp)
+target_link_libraries(hydrofrac PRIVATE hydrofrac_lib hydrofrac_warnings)
+
+# --- tests and benchmarks ------------------------------------------------------
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)

@@ -1,0 +1,22 @@
+// The effects a scene calls for. The driver builds only these, and prints them at start.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+namespace hydrofrac {
+
+struct Effects {
+  std::string mechanics = "elastic";  // -effects_mechanics: none | elastic
+  std::string fluid = "none";         // -effects_fluid: none
+  bool gravity = false;               // on when -mech_gravity is non-zero
+  bool insitu_stress = false;         // on when -mech_insitu_stress is non-zero
+  // Each active effect and the option that switched it on, for the start-up list.
+  std::vector<std::pair<std::string, std::string>> listing() const;
+};
+
+// Reads the effects_ options and rejects unknown or not-yet-available choices.
+Effects read_effects(MPI_Comm comm);
+
+}  // namespace hydrofrac

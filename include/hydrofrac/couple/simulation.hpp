@@ -1,0 +1,59 @@
+// The driver: builds the rooms the scene asks for and runs the time loop.
+#pragma once
+#include <petscsys.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "hydrofrac/couple/effects.hpp"
+#include "hydrofrac/io/output.hpp"
+#include "hydrofrac/mech/solver.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace hydrofrac {
+
+struct RunOptions {
+  std::string scene;                 // -scene: shown in the summary
+  double time_end = 0.0;             // -time_end, s
+  PetscInt max_steps = 0;            // -time_max_steps: 0 = no limit
+  std::string output_dir;            // -output_dir
+  double fields_interval = 0.0;      // -output_fields_interval, s; 0 = first and last frame only
+  double series_interval = 0.0;      // -output_series_interval, s; 0 = every guard interval
+  double progress_interval = 2.0;    // -output_progress_interval, wall s; 0 = off
+  PetscBool error_on_unused = PETSC_FALSE;  // -error_on_unused_options
+};
+
+RunOptions read_run_options(MPI_Comm comm, const std::string& scene);
+
+class Simulation {
+ public:
+  Simulation(MPI_Comm comm, const std::string& scene);
+  ~Simulation();
+  void setup();  // reads and validates every option, meshes, builds the solver and writers
+  void run();    // the time loop; writes the summary (status complete or failed)
+  void fail(const std::string& message);  // marks the run failed in summary.json, if it exists
+
+ private:
+  void write_frame();
+  void write_series_row();
+  void write_summary(const std::string& status, const std::string& message);
+  void print_start();
+  void print_end();
+
+  MPI_Comm comm_;
+  std::string scene_;
+  Effects effects_;
+  RunOptions run_;
+  MeshOptions mesh_options_;
+  ContinuumMesh mesh_;
+  FdemTopology topology_;
+  std::unique_ptr<ExplicitSolver> solver_;
+  std::unique_ptr<FieldWriter> fields_;
+  std::unique_ptr<SeriesWriter> series_;
+  double wall_mesh_ = 0, wall_setup_ = 0, wall_mech_ = 0, wall_output_ = 0;
+  bool output_ready_ = false;
+};
+
+}  // namespace hydrofrac

@@ -1,0 +1,63 @@
+// Options of the explicit FDEM mechanics (prefix mech_). SI units throughout.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+#include "hydrofrac/mesh/mesh.hpp"
+
+namespace hydrofrac {
+
+struct Material {
+  std::string region;            // physical surface it applies to; empty = every region
+  double youngs_modulus = 0.0;   // Pa
+  double poisson_ratio = -1.0;   // -
+  double density = 0.0;          // kg/m3
+  double lame_lambda() const;    // plane strain
+  double shear_modulus() const;
+  double p_wave_speed() const;   // sqrt((lambda + 2G)/rho), m/s
+};
+
+enum class BcKind { Free, Fixed, FixedX, FixedY, Velocity, VelocityX, VelocityY, Traction, Pressure };
+enum class BcShape { Constant, Ramp, Pulse };
+
+// A condition on one named boundary: -mech_bc_<name> "<kind> [values] [ramp T | pulse T]".
+struct BoundaryCondition {
+  std::string boundary;
+  int curve_group = -1;
+  BcKind kind = BcKind::Free;
+  double value[2] = {0.0, 0.0};  // m/s, Pa
+  BcShape shape = BcShape::Constant;
+  double shape_time = 0.0;       // s
+  double factor(double t) const; // time function in [0, 1]
+  bool constrains_x() const;
+  bool constrains_y() const;
+  bool is_displacement() const { return constrains_x() || constrains_y(); }
+};
+
+BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
+                                           const ContinuumMesh& mesh);
+
+struct MechOptions {
+  std::vector<Material> materials;  // [0] is the default; others override named regions
+  double penalty_normal = 0.0;      // Pa; crack normal traction = penalty_normal * opening / edge length
+  double penalty_tangential = 0.0;  // Pa
+  double damping = 0.0;             // kg/(m s): C = damping * I
+  double damping_critical = -1.0;   // fraction of 2 h sqrt(rho E); negative = not set
+  double dt_safety = 0.9;           // fraction of the computed stable step, <= 1
+  bool dt_allow_unstable = false;   // permits dt_safety > 1 (for stability studies only)
+  double dt_max = 0.0;              // s; 0 = no cap. Can only lower the step.
+  int lanczos_iterations = 60;
+  int guard_interval = 20;          // steps between energy/NaN checks
+  double gravity[2] = {0.0, 0.0};   // m/s2
+  bool gravity_on = false;
+  double insitu_stress[3] = {0.0, 0.0, 0.0};  // sxx, syy, sxy in Pa, tension positive
+  bool insitu_on = false;
+  std::vector<BoundaryCondition> boundary_conditions;
+};
+
+// Reads every mech_ option in one PetscOptionsBegin block; validates against the mesh.
+MechOptions read_mech_options(MPI_Comm comm, const ContinuumMesh& mesh);
+
+}  // namespace hydrofrac

@@ -1,0 +1,138 @@
+// Explicit FDEM mechanics, elastic stage: co-rotational CST triangles, penalty crack elements,
+// lumped masses, viscous damping C = mu I, central differences, a computed stable step.
+#pragma once
+#include <petscsys.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "hydrofrac/core/log.hpp"
+#include "hydrofrac/mech/options.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace hydrofrac {
+
+struct EnergyTerms {
+  double time = 0.0;                 // s, the step at which they were evaluated
+  double kinetic = 0.0;              // J/m (per unit thickness)
+  double elastic = 0.0;              // triangles + crack-element penalty springs
+  double external_work = 0.0;        // boundary loads, prescribed velocities, gravity
+  double damping_dissipation = 0.0;
+  double max_velocity = 0.0;         // m/s
+  // Energy created by the integrator: (K + U + D - W) - (K0 + U0), relative to the energy input.
+  double balance_error = 0.0;
+};
+
+struct StableStep {
+  double lanczos = 0.0;        // 2/omega_max of the assembled system (the one used)
+  double triangle_cfl = 0.0;   // min altitude / c_p over the triangles (classical estimate)
+  double penalty_limit = 0.0;  // sqrt(2 m / k) of the stiffest crack spring (classical estimate)
+  double used = 0.0;           // safety * lanczos, capped by -mech_dt_max
+};
+
+// Positions, velocities and forces per FDEM node (structure of arrays).
+struct NodeState {
+  std::vector<double> x, y;          // current position, m
+  std::vector<double> ref_x, ref_y;  // reference position, m
+  std::vector<double> vx, vy;        // velocity at the half step, m/s
+  std::vector<double> fx, fy;        // force, N/m
+  std::vector<double> inv_mass;      // 1 / lumped mass, m/kg
+};
+
+class ExplicitSolver {
+ public:
+  ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options);
+
+  void step();                      // one central-difference step of size dt()
+  double time() const { return time_; }
+  long step_count() const { return step_count_; }
+  double dt() const { return dt_; }
+  const StableStep& stable_step() const { return stable_; }
+  double damping() const { return damping_; }
+  double penalty_normal() const { return penalty_normal_; }
+
+  // Energies at the last step that evaluated them: every guard interval, and after request_energy().
+  const EnergyTerms& energies() const { return last_; }
+  void request_energy() { energy_requested_ = true; }
+  bool energy_evaluated() const { return energy_evaluated_; }  // by the last step
+  // Throws InstabilityError naming the step and quantity when the state is NaN/Inf or energy blew up.
+  void check_stability();
+
+  const NodeState& nodes() const { return nodes_; }
+  NodeState& nodes_mutable() { return nodes_; }
+  // Co-rotated stress of triangle t: sxx, syy, sxy, and szz (plane strain), Pa.
+  void triangle_stress(int t, double stress[4]) const;
+  // Opening (normal) and slip (tangential) at the crack element's midpoint, m.
+  void crack_opening_slip(int c, double& opening, double& slip) const;
+  // Total reaction force on a boundary with a displacement condition, N/m.
+  void boundary_reaction(int condition, double& rx, double& ry) const;
+  std::size_t state_bytes() const;
+  const MechOptions& options() const { return options_; }
+  const FdemTopology& topology() const { return topology_; }
+
+ private:
+  struct Triangles {
+    std::vector<double> dinv00, dinv01, dinv10, dinv11, area;
+    std::vector<int> material;
+    std::vector<double> s0xx, s0yy, s0xy;  // in-situ stress, allocated only when on
+  };
+  struct Cracks {
+    std::vector<double> length;  // reference length, m
+    std::vector<double> t0n, t0t;  // in-situ traction, allocated only when on
+  };
+  struct Loads {  // boundary edges with a traction, a pressure or the in-situ traction
+    std::vector<int> node0, node1, condition;  // condition -1: in-situ traction only
+    std::vector<double> length, nx, ny;        // reference length and outward normal
+    std::vector<double> force;                 // 4 per edge: last applied nodal forces
+  };
+  struct Constraints {  // nodes with a prescribed velocity component (fixed = zero velocity)
+    std::vector<int> node, condition_x, condition_y;  // condition per component, -1 = free
+    std::vector<double> v_prev_x, v_prev_y;           // velocity before the update
+    std::vector<double> reaction_x, reaction_y;       // per condition, N/m
+  };
+  struct MaterialConstants {
+    std::vector<double> lambda, shear;
+  };
+
+  void setup_triangles();
+  void setup_cracks();
+  void setup_loads();
+  void setup_constraints();
+  void setup_damping();
+  void compute_stable_step();
+  double lanczos_highest_eigenvalue();
+
+  template <bool Energy>
+  double triangle_forces(const double* x, const double* y, double* fx, double* fy, bool initial_stress) const;
+  template <bool Energy>
+  double crack_forces(const double* x, const double* y, double* fx, double* fy, bool initial_traction) const;
+  double boundary_forces(double t);
+  template <bool Energy, bool Damped>
+  void update(double& kinetic, double& dissipation, double& vmax);
+  void apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation);
+  double gravity_work() const;
+
+  MPI_Comm comm_;
+  const ContinuumMesh& mesh_;
+  const FdemTopology& topology_;
+  MechOptions options_;
+  LogEvents events_;
+  NodeState nodes_;
+  Triangles tri_;
+  Cracks crack_;
+  Loads loads_;
+  Constraints constraints_;
+  MaterialConstants constants_;
+  std::vector<double> damping_factor_;  // mu dt / (2 m) per node, only when damped
+  double penalty_normal_ = 0.0, penalty_tangential_ = 0.0, damping_ = 0.0;
+  StableStep stable_;
+  double dt_ = 0.0, time_ = 0.0;
+  long step_count_ = 0;
+  bool energy_requested_ = false, energy_evaluated_ = false;
+  EnergyTerms last_;
+  double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
+  double external_work_ = 0.0, damping_dissipation_ = 0.0;
+};
+
+}  // namespace hydrofrac

@@ -1,0 +1,20 @@
+// Brazilian disc, 50 mm diameter, loaded through two 10-degree platen arcs.
+R = 0.025;
+alpha = 5 * Pi / 180;
+Point(1) = {0, 0, 0};
+Point(2) = { R * Sin(alpha),  R * Cos(alpha), 0};
+Point(3) = {-R * Sin(alpha),  R * Cos(alpha), 0};
+Point(4) = {-R * Sin(alpha), -R * Cos(alpha), 0};
+Point(5) = { R * Sin(alpha), -R * Cos(alpha), 0};
+Circle(1) = {2, 1, 3};
+Circle(2) = {3, 1, 4};
+Circle(3) = {4, 1, 5};
+Circle(4) = {5, 1, 2};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+Point{1} In Surface{1};
+Physical Curve("top_platen") = {1};
+Physical Curve("bottom_platen") = {3};
+Physical Curve("rim") = {2, 4};
+Physical Point("centre") = {1};
+Physical Surface("rock") = {1};

@@ -1,0 +1,163 @@
+// hydrofrac: fluid-driven fracture of rock, explicit FDEM + implicit flow. Driven by PETSc options.
+#include <petscsys.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/couple/simulation.hpp"
+
+namespace {
+
+const char kHelp[] =
+    "hydrofrac: 2D plane-strain hydraulic fracturing (explicit FDEM + implicit PETSc flow).\n"
+    "Usage: hydrofrac -scene input/<name>.yaml [-option value ...]\n"
+    "A scene is a YAML file of PETSc options (nested keys join with '_'); the command line overrides it.\n";
+
+struct CommandLine {
+  std::string scene;
+  std::vector<char*> argv;  // what PETSc sees: everything but -scene FILE
+  bool version = false, help = false;
+};
+
+CommandLine parse_command_line(int argc, char** argv) {
+  CommandLine c;
+  c.argv.push_back(argv[0]);
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-scene" || a == "--scene") {
+      if (i + 1 >= argc) throw hydrofrac::InputError("option -scene needs a file name");
+      c.scene = argv[++i];
+      continue;
+    }
+    if (a == "--version" || a == "-version") c.version = true;
+    if (a == "-help" || a == "--help" || a == "-h") c.help = true;
+    c.argv.push_back(argv[i]);
+  }
+  c.argv.push_back(nullptr);
+  return c;
+}
+
+std::string petsc_message(const hydrofrac::PetscErrorCapture& capture, const std::exception& e) {
+  std::string m = capture.first_message.empty() ? e.what() : capture.first_message;
+  for (char& ch : m)
+    if (ch == '\n') ch = ' ';
+  return m;
+}
+
+void print_help(MPI_Comm comm) {
+  using namespace hydrofrac;
+  hydrofrac::ContinuumMesh no_mesh;
+  auto quietly = [](auto&& read) {
+    try {
+      read();
+    } catch (const InputError&) {  // help lists options with their defaults; their values may be unset
+    }
+  };
+  quietly([&] { read_effects(comm); });
+  quietly([&] { read_run_options(comm, ""); });
+  quietly([&] { read_mesh_options(comm); });
+  quietly([&] { read_mech_options(comm, no_mesh); });
+  PetscPrintf(comm,
+              "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V"
+              " | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
+              "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
+}
+
+// File names inside a scene are relative to the scene's folder; on the command line, to the cwd.
+void resolve_scene_paths(const std::string& scene) {
+  const std::string folder = std::filesystem::path(scene).parent_path().string();
+  for (const char* option : {"-mesh_file"}) {
+    char value[PETSC_MAX_PATH_LEN];
+    PetscBool set = PETSC_FALSE;
+    HF_PETSC(PetscOptionsGetString(nullptr, nullptr, option, value, sizeof value, &set));
+    if (!set || value[0] == '/' || folder.empty()) continue;
+    HF_PETSC(PetscOptionsSetValue(nullptr, option, (std::filesystem::path(folder) / value).string().c_str()));
+  }
+}
+
+int run(const CommandLine& command, hydrofrac::PetscErrorCapture& capture) {
+  using namespace hydrofrac;
+  MPI_Comm comm = PETSC_COMM_WORLD;
+  if (!command.scene.empty()) {
+    HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, command.scene.c_str(), PETSC_TRUE));
+    resolve_scene_paths(command.scene);
+    // The command line overrides the scene.
+    HF_PETSC(PetscOptionsInsertArgs(nullptr, static_cast<int>(command.argv.size()) - 2,
+                                    const_cast<char**>(command.argv.data()) + 1));
+  }
+  if (command.help) {
+    print_help(comm);
+    return 0;
+  }
+  Simulation simulation(comm, command.scene);
+  try {
+    simulation.setup();
+    simulation.run();
+  } catch (const PetscFailure& e) {
+    simulation.fail(petsc_message(capture, e));
+    throw;
+  } catch (const Error& e) {
+    simulation.fail(e.what());
+    throw;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace hydrofrac;
+  CommandLine command;
+  try {
+    command = parse_command_line(argc, argv);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "hydrofrac: error: %s\n", e.what());
+    return 2;
+  }
+  if (command.version) {
+    std::printf("hydrofrac %s (PETSc %d.%d.%d)\n", HYDROFRAC_VERSION, PETSC_VERSION_MAJOR, PETSC_VERSION_MINOR,
+                PETSC_VERSION_SUBMINOR);
+    return 0;
+  }
+  if (argc == 1) {
+    std::fputs(kHelp, stderr);
+    return 2;
+  }
+  if (!command.scene.empty() && !std::ifstream(command.scene).good()) {
+    std::fprintf(stderr, "hydrofrac: error: option -scene = %s: file not found or not readable\n",
+                 command.scene.c_str());
+    return 2;
+  }
+  int petsc_argc = static_cast<int>(command.argv.size()) - 1;
+  char** petsc_argv = command.argv.data();
+  if (PetscInitialize(&petsc_argc, &petsc_argv, nullptr, kHelp) != PETSC_SUCCESS) return 4;
+  PetscErrorCapture capture;
+  capture.push();
+  int status = 0;
+  try {
+    status = run(command, capture);
+  } catch (const InputError& e) {
+    PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: error: %s\n", e.what());
+    status = 2;
+  } catch (const InstabilityError& e) {
+    PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: error: %s\n", e.what());
+    status = 3;
+  } catch (const PetscFailure& e) {
+    std::string message = petsc_message(capture, e);
+    if (!command.scene.empty() && message.find("YAML") != std::string::npos)
+      message = "scene " + command.scene + " is not valid YAML: " + message;
+    PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: error: %s\n", message.c_str());
+    status = 2;
+  } catch (const std::exception& e) {
+    PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: error: %s\n", e.what());
+    status = 4;
+  }
+  capture.pop();
+  PetscFinalize();
+  return status;
+}

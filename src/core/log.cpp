@@ -1,0 +1,46 @@
+#include "hydrofrac/core/log.hpp"
+
+#include "hydrofrac/core/error.hpp"
+
+namespace hydrofrac {
+
+namespace {
+PetscLogStage stage(const char* name) {
+  PetscLogStage id = -1;
+  HF_PETSC(PetscLogStageGetId(name, &id));
+  if (id < 0) HF_PETSC(PetscLogStageRegister(name, &id));
+  return id;
+}
+
+PetscLogEvent event(const char* name) {
+  PetscLogEvent id = -1;
+  HF_PETSC(PetscLogEventGetId(name, &id));
+  if (id >= 0) return id;
+  PetscClassId class_id;
+  HF_PETSC(PetscClassIdRegister("hydrofrac", &class_id));
+  HF_PETSC(PetscLogEventRegister(name, class_id, &id));
+  return id;
+}
+}  // namespace
+
+LogStages log_stages() { return {stage("Mesh"), stage("Setup"), stage("Mechanics"), stage("Output")}; }
+
+LogEvents log_events() {
+  LogEvents e{};
+  e.mesh_generate = event("MeshGenerate");
+  e.mesh_extract = event("MeshExtract");
+  e.mesh_topology = event("MeshTopology");
+  e.mech_setup = event("MechSetup");
+  e.mech_stable_step = event("MechStableStep");
+  e.mech_triangle_forces = event("MechTriForces");
+  e.mech_crack_forces = event("MechCrackForces");
+  e.mech_boundary_forces = event("MechBndForces");
+  e.mech_update = event("MechUpdate");
+  e.mech_energy = event("MechEnergy");
+  e.io_fields = event("IoFields");
+  e.io_series = event("IoSeries");
+  e.io_summary = event("IoSummary");
+  return e;
+}
+
+}  // namespace hydrofrac

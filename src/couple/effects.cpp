@@ -1,0 +1,52 @@
+#include "hydrofrac/couple/effects.hpp"
+
+#include "hydrofrac/core/error.hpp"
+
+namespace hydrofrac {
+
+namespace {
+PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, size_t length) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "effects_", "Effects: simulate only what the scene calls for", "couple");
+  PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (explicit FDEM, intact crack elements)",
+                               "", mechanics, mechanics, length, nullptr));
+  PetscCall(PetscOptionsString("-fluid", "Fluid: none", "", fluid, fluid, length, nullptr));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void check_choice(const char* option, const std::string& value, const std::vector<std::string>& available,
+                  const std::vector<std::string>& planned) {
+  for (const auto& a : available)
+    if (value == a) return;
+  std::string list;
+  for (const auto& a : available) list += (list.empty() ? "" : ", ") + a;
+  for (const auto& p : planned)
+    if (value == p)
+      throw InputError("option -" + std::string(option) + " = " + value +
+                       ": this effect is not implemented in this version; available: " + list);
+  throw InputError("option -" + std::string(option) + " = " + value + ": unknown effect; available: " + list);
+}
+}  // namespace
+
+Effects read_effects(MPI_Comm comm) {
+  char mechanics[64] = "elastic", fluid[64] = "none";
+  HF_PETSC(read_block(comm, mechanics, fluid, sizeof mechanics));
+  Effects e;
+  e.mechanics = mechanics;
+  e.fluid = fluid;
+  check_choice("effects_mechanics", e.mechanics, {"none", "elastic"}, {"fdem"});
+  check_choice("effects_fluid", e.fluid, {"none"}, {"cavity", "lubrication"});
+  return e;
+}
+
+std::vector<std::pair<std::string, std::string>> Effects::listing() const {
+  std::vector<std::pair<std::string, std::string>> list;
+  list.emplace_back("mechanics: " + mechanics, "-effects_mechanics");
+  list.emplace_back("fluid: " + fluid, "-effects_fluid");
+  if (gravity) list.emplace_back("gravity: on", "-mech_gravity");
+  if (insitu_stress) list.emplace_back("in-situ stress: on", "-mech_insitu_stress");
+  return list;
+}
+
+}  // namespace hydrofrac

@@ -1,0 +1,241 @@
+#include "hydrofrac/couple/simulation.hpp"
+
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/log.hpp"
+#include "hydrofrac/core/options.hpp"
+#include "hydrofrac/core/progress.hpp"
+
+namespace hydrofrac {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, char* dir, size_t length) {
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, nullptr, "Run control and output", "couple/io");
+  PetscCall(PetscOptionsReal("-time_end", "Simulated time to reach (s)", "", o.time_end, &o.time_end, nullptr));
+  PetscCall(PetscOptionsInt("-time_max_steps", "Stop after this many steps; 0 = no limit (-)", "", o.max_steps,
+                            &o.max_steps, nullptr));
+  PetscCall(PetscOptionsString("-output_dir", "Folder for fields.h5/xmf, series.csv, summary.json", "", dir, dir,
+                               length, nullptr));
+  PetscCall(PetscOptionsReal("-output_fields_interval", "Simulated time between field frames (s); 0 = first/last",
+                             "", o.fields_interval, &o.fields_interval, nullptr));
+  PetscCall(PetscOptionsReal("-output_series_interval", "Simulated time between series.csv rows (s)", "",
+                             o.series_interval, &o.series_interval, nullptr));
+  PetscCall(PetscOptionsReal("-output_progress_interval", "Wall time between progress lines (s); 0 = off", "",
+                             o.progress_interval, &o.progress_interval, nullptr));
+  PetscCall(PetscOptionsBool("-error_on_unused_options", "Stop when an option is given that no module uses", "",
+                             o.error_on_unused, &o.error_on_unused, nullptr));
+  PetscOptionsEnd();
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+double seconds(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+}  // namespace
+
+RunOptions read_run_options(MPI_Comm comm, const std::string& scene) {
+  RunOptions o;
+  o.scene = scene;
+  char dir[PETSC_MAX_PATH_LEN] = "output";
+  HF_PETSC(read_run_block(comm, o, dir, sizeof dir));
+  o.output_dir = dir;
+  require_positive("time_end", o.time_end, "s");
+  if (o.max_steps < 0) throw InputError("option -time_max_steps = " + std::to_string(o.max_steps) + " must be >= 0");
+  require_nonnegative("output_fields_interval", o.fields_interval, "s");
+  require_nonnegative("output_series_interval", o.series_interval, "s");
+  require_nonnegative("output_progress_interval", o.progress_interval, "s");
+  if (o.output_dir.empty()) throw InputError("option -output_dir is empty: give a folder");
+  return o;
+}
+
+Simulation::Simulation(MPI_Comm comm, const std::string& scene) : comm_(comm), scene_(scene) {}
+Simulation::~Simulation() = default;
+
+void Simulation::setup() {
+  LogStages stages = log_stages();
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
+  if (size > 1) throw InputError("the explicit mechanics runs on one MPI rank in this version; run without mpiexec");
+  auto start = Clock::now();
+  {
+    LogStageScope stage(stages.mesh);
+    effects_ = read_effects(comm_);
+    run_ = read_run_options(comm_, scene_);
+    mesh_options_ = read_mesh_options(comm_);
+    if (effects_.mechanics == "none") throw InputError("option -effects_mechanics = none: nothing to simulate");
+    prepare_output_dir(run_.output_dir, "output_dir");
+    mesh_ = load_mesh(mesh_options_);
+    topology_ = build_fdem_topology(mesh_);
+  }
+  wall_mesh_ = seconds(start);
+  start = Clock::now();
+  {
+    LogStageScope stage(stages.setup);
+    MechOptions mech = read_mech_options(comm_, mesh_);
+    effects_.gravity = mech.gravity_on;
+    effects_.insitu_stress = mech.insitu_on;
+    std::vector<std::string> unused = report_unused_options(comm_);
+    if (run_.error_on_unused && !unused.empty())
+      throw InputError("option -" + unused.front() + " was given but no module uses it (-error_on_unused_options)");
+    solver_ = std::make_unique<ExplicitSolver>(comm_, mesh_, topology_, std::move(mech));
+  }
+  wall_setup_ = seconds(start);
+  start = Clock::now();
+  {
+    LogStageScope stage(stages.output);
+    OutputMesh out;
+    const NodeState& nodes = solver_->nodes();
+    for (int i = 0; i < topology_.node_count(); ++i) out.node_xy.insert(out.node_xy.end(), {nodes.ref_x[i], nodes.ref_y[i]});
+    out.triangle_nodes.resize(topology_.node_count());
+    for (int i = 0; i < topology_.node_count(); ++i) out.triangle_nodes[i] = i;
+    for (int c = 0; c < topology_.crack_count(); ++c)
+      out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
+    out.triangle_region = mesh_.triangle_region;
+    out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
+    fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
+    series_ = std::make_unique<SeriesWriter>(
+        run_.output_dir + "/series.csv",
+        std::vector<std::string>{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
+                                 "damping_dissipation", "energy_balance_error", "max_velocity"});
+    output_ready_ = true;
+    write_summary("running", "");
+  }
+  wall_output_ += seconds(start);
+  print_start();
+}
+
+void Simulation::print_start() {
+  PetscPrintf(comm_, "hydrofrac %s: scene %s\n", HYDROFRAC_VERSION, scene_.empty() ? "(options only)" : scene_.c_str());
+  PetscPrintf(comm_, "effects:\n");
+  for (const auto& [effect, option] : effects_.listing()) PetscPrintf(comm_, "  %-24s (%s)\n", effect.c_str(), option.c_str());
+  PetscPrintf(comm_, "mesh %s: %d vertices, %d triangles, %d FDEM nodes, %d crack elements, h in [%.3g, %.3g] m\n",
+              mesh_.source.c_str(), mesh_.vertex_count(), mesh_.triangle_count(), topology_.node_count(),
+              topology_.crack_count(), mesh_.min_edge_length(), mesh_.mean_edge_length());
+  const StableStep& s = solver_->stable_step();
+  PetscPrintf(comm_,
+              "stable step: %.4e s (Lanczos 2/omega_max); classical estimates: CST h/c_p %.4e s, penalty spring %.4e s; "
+              "using %.4e s (safety %.3g)\n",
+              s.lanczos, s.triangle_cfl, s.penalty_limit, s.used, solver_->options().dt_safety);
+  PetscPrintf(comm_, "penalty pn = %.4g Pa, damping mu = %.4g kg/(m s), %.0f steps to t_end = %.4g s\n",
+              solver_->penalty_normal(), solver_->damping(), std::ceil(run_.time_end / s.used), run_.time_end);
+}
+
+void Simulation::write_frame() {
+  auto start = Clock::now();
+  LogStageScope stage(log_stages().output);
+  const NodeState& nodes = solver_->nodes();
+  FieldFrame frame;
+  frame.time = solver_->time();
+  const int n = topology_.node_count();
+  Field displacement{"displacement", 3, std::vector<double>(3 * n, 0.0)};
+  Field velocity{"velocity", 3, std::vector<double>(3 * n, 0.0)};
+  for (int i = 0; i < n; ++i) {
+    displacement.values[3 * i] = nodes.x[i] - nodes.ref_x[i];
+    displacement.values[3 * i + 1] = nodes.y[i] - nodes.ref_y[i];
+    velocity.values[3 * i] = nodes.vx[i];
+    velocity.values[3 * i + 1] = nodes.vy[i];
+  }
+  Field stress{"stress", 6, std::vector<double>(6 * topology_.triangle_count, 0.0)};
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    double s[4];
+    solver_->triangle_stress(t, s);
+    double* out = &stress.values[6 * t];
+    out[0] = s[0], out[1] = s[1], out[2] = s[3], out[3] = s[2];  // xx yy zz xy yz xz
+  }
+  const int nc = topology_.crack_count();
+  Field state{"crack_state", 1, std::vector<double>(nc, 0.0)};  // 0 intact, 1 yielded, 2 broken
+  Field damage{"crack_damage", 1, std::vector<double>(nc, 0.0)};
+  Field opening{"crack_opening", 1, std::vector<double>(nc)}, slip{"crack_slip", 1, std::vector<double>(nc)};
+  for (int c = 0; c < nc; ++c) solver_->crack_opening_slip(c, opening.values[c], slip.values[c]);
+  frame.node_fields = {std::move(displacement), std::move(velocity)};
+  frame.triangle_fields = {std::move(stress)};
+  frame.crack_fields = {std::move(state), std::move(damage), std::move(opening), std::move(slip)};
+  fields_->write(frame);
+  wall_output_ += seconds(start);
+}
+
+void Simulation::write_series_row() {
+  const EnergyTerms& e = solver_->energies();
+  series_->row({e.time, static_cast<double>(solver_->step_count() - 1), e.kinetic, e.elastic, e.external_work,
+                e.damping_dissipation, e.balance_error, e.max_velocity});
+}
+
+void Simulation::run() {
+  LogStages stages = log_stages();
+  write_frame();
+  Progress progress(comm_, run_.time_end, run_.progress_interval);
+  double next_frame = run_.fields_interval, next_row = 0.0;
+  auto start = Clock::now();
+  auto finished = [&] {
+    return solver_->time() >= run_.time_end * (1 - 1e-12) ||
+           (run_.max_steps > 0 && solver_->step_count() >= run_.max_steps);
+  };
+  while (!finished()) {
+    {
+      LogStageScope stage(stages.mechanics);
+      if (solver_->time() + solver_->dt() >= run_.time_end * (1 - 1e-12)) solver_->request_energy();
+      solver_->step();
+    }
+    if (solver_->energy_evaluated() && solver_->energies().time >= next_row - 1e-15) {
+      write_series_row();
+      next_row = solver_->energies().time + run_.series_interval;
+    }
+    if (run_.fields_interval > 0 && solver_->time() >= next_frame && !finished()) {
+      write_frame();
+      next_frame += run_.fields_interval * std::floor((solver_->time() - next_frame) / run_.fields_interval + 1);
+    }
+    progress.update(solver_->time(), solver_->step_count());
+  }
+  wall_mech_ = seconds(start) - wall_output_;
+  write_frame();
+  progress.finish(solver_->time(), solver_->step_count());
+  write_summary("complete", "");
+  print_end();
+}
+
+void Simulation::fail(const std::string& message) {
+  if (output_ready_) write_summary("failed", message);
+}
+
+void Simulation::write_summary(const std::string& status, const std::string& message) {
+  LogEventScope scope(log_events().io_summary);
+  char* all = nullptr;
+  PetscOptionsGetAll(nullptr, &all);
+  std::string options = all ? all : "";
+  PetscFree(all);
+  JsonObject mesh, wall, step, effects;
+  mesh.add("source", mesh_.source).add("vertices", static_cast<long>(mesh_.vertex_count()))
+      .add("triangles", static_cast<long>(mesh_.triangle_count()))
+      .add("fdem_nodes", static_cast<long>(topology_.node_count()))
+      .add("crack_elements", static_cast<long>(topology_.crack_count()))
+      .add("boundary_edges", static_cast<long>(topology_.boundary_edge_count()))
+      .add("min_edge_length_m", mesh_.min_edge_length()).add("mean_edge_length_m", mesh_.mean_edge_length());
+  wall.add("mesh_s", wall_mesh_).add("setup_s", wall_setup_).add("mechanics_s", wall_mech_).add("output_s", wall_output_);
+  const StableStep& s = solver_->stable_step();
+  step.add("dt_s", s.used).add("lanczos_s", s.lanczos).add("triangle_cfl_s", s.triangle_cfl)
+      .add("penalty_limit_s", s.penalty_limit).add("safety", solver_->options().dt_safety);
+  for (const auto& [effect, option] : effects_.listing()) effects.add(effect.substr(0, effect.find(':')), effect.substr(effect.find(':') + 2));
+  JsonObject summary;
+  summary.add("status", status);
+  if (!message.empty()) summary.add("message", message);
+  summary.add("hydrofrac_version", std::string(HYDROFRAC_VERSION)).add("scene", scene_).add("options", options)
+      .add_raw("effects", effects.str(2)).add_raw("mesh", mesh.str(2)).add_raw("time_step", step.str(2))
+      .add("steps", solver_->step_count()).add("simulated_time_s", solver_->time())
+      .add("state_bytes_per_triangle", static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()))
+      .add_raw("wall_time", wall.str(2));
+  write_file_atomically(run_.output_dir + "/summary.json", summary.str() + "\n");
+}
+
+void Simulation::print_end() {
+  const EnergyTerms& e = solver_->energies();
+  PetscPrintf(comm_, "done: %ld steps to t = %.4e s; wall time: mesh %.2f s, setup %.2f s, mechanics %.2f s, output %.2f s\n",
+              solver_->step_count(), solver_->time(), wall_mesh_, wall_setup_, wall_mech_, wall_output_);
+  PetscPrintf(comm_, "final energies (J/m): kinetic %.4e, elastic %.4e, external work %.4e, damping %.4e; balance error %.2e\n",
+              e.kinetic, e.elastic, e.external_work, e.damping_dissipation, e.balance_error);
+  PetscPrintf(comm_, "results in %s: fields.xmf (open in ParaView), fields.h5, series.csv, summary.json\n",
+              run_.output_dir.c_str());
+}
+
+}  // namespace hydrofrac

@@ -1,0 +1,228 @@
+#include "hydrofrac/io/output.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/log.hpp"
+#include "hydrofrac/core/options.hpp"
+
+namespace hydrofrac {
+
+namespace fs = std::filesystem;
+
+void prepare_output_dir(const std::string& dir, const char* option) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  const std::string probe = dir + "/.hydrofrac_write_test";
+  std::ofstream test(probe);
+  if (error || !test.good())
+    throw InputError("option -" + std::string(option) + " = " + dir + ": cannot create or write this folder" +
+                     (error ? " (" + error.message() + ")" : ""));
+  test.close();
+  fs::remove(probe, error);
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << content;
+    if (!out.good()) throw Error("cannot write " + temporary);
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error) throw Error("cannot rename " + temporary + " to " + path + ": " + error.message());
+}
+
+namespace {
+void check_h5(herr_t status, const std::string& what) {
+  if (status < 0) throw Error("HDF5 failed to " + what);
+}
+
+template <class T>
+void write_dataset(hid_t parent, const std::string& name, const std::vector<T>& data, hsize_t rows, hsize_t cols) {
+  hsize_t dims[2] = {rows, cols};
+  hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+  hid_t type = std::is_same<T, double>::value ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT;
+  hid_t set = H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw Error("HDF5 failed to create dataset " + name);
+  herr_t status = (rows > 0 && cols > 0) ? H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) : 0;
+  H5Dclose(set);
+  H5Sclose(space);
+  check_h5(status, "write dataset " + name);
+}
+
+std::string frame_group(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%06d", index);
+  return name;
+}
+
+const char* attribute_type(int components) {
+  return components == 1 ? "Scalar" : components == 3 ? "Vector" : components == 6 ? "Tensor6" : "Matrix";
+}
+}  // namespace
+
+FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh)
+    : dir_(dir),
+      node_count_(static_cast<int>(mesh.node_xy.size() / 2)),
+      triangle_count_(static_cast<int>(mesh.triangle_nodes.size() / 3)),
+      crack_count_(static_cast<int>(mesh.crack_nodes.size() / 2)) {
+  file_ = H5Fcreate((dir + "/fields.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw Error("cannot create " + dir + "/fields.h5");
+  hid_t group = H5Gcreate2(file_, "/mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  write_dataset(group, "xy", mesh.node_xy, node_count_, 2);
+  write_dataset(group, "triangles", mesh.triangle_nodes, triangle_count_, 3);
+  write_dataset(group, "cracks", mesh.crack_nodes, crack_count_, 2);
+  write_dataset(group, "region", mesh.triangle_region, triangle_count_, 1);
+  write_dataset(group, "crack_preexisting", mesh.crack_preexisting, crack_count_, 1);
+  H5Gclose(group);
+  check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
+}
+
+FieldWriter::~FieldWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void FieldWriter::write(const FieldFrame& frame) {
+  LogEventScope scope(log_events().io_fields);
+  const int index = frame_count();
+  hid_t group = H5Gcreate2(file_, frame_group(index).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) throw Error("HDF5 failed to create " + frame_group(index));
+  auto write_all = [&](const std::vector<Field>& fields, int rows) {
+    for (const Field& f : fields) {
+      if (f.values.size() != static_cast<size_t>(rows) * f.components)
+        throw Error("output field " + f.name + " has " + std::to_string(f.values.size()) + " values, expected " +
+                    std::to_string(rows * f.components));
+      for (double v : f.values)
+        if (!std::isfinite(v)) throw InstabilityError("output field " + f.name + " holds NaN/Inf; not written");
+      write_dataset(group, f.name, f.values, rows, f.components);
+    }
+  };
+  try {
+    write_all(frame.node_fields, node_count_);
+    write_all(frame.triangle_fields, triangle_count_);
+    write_all(frame.crack_fields, crack_count_);
+  } catch (...) {
+    H5Gclose(group);
+    H5Ldelete(file_, frame_group(index).c_str(), H5P_DEFAULT);
+    H5Fflush(file_, H5F_SCOPE_GLOBAL);
+    throw;
+  }
+  hsize_t one = 1;
+  hid_t space = H5Screate_simple(1, &one, nullptr);
+  hid_t attribute = H5Acreate2(group, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attribute, H5T_NATIVE_DOUBLE, &frame.time);
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Gclose(group);
+  check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
+  times_.push_back(frame.time);
+  FieldFrame layout = frame;
+  for (auto* list : {&layout.node_fields, &layout.triangle_fields, &layout.crack_fields})
+    for (Field& f : *list) f.values.clear();
+  layouts_.push_back(std::move(layout));
+  write_xdmf();
+}
+
+void FieldWriter::write_xdmf() const {
+  std::ostringstream x;
+  x.precision(17);
+  auto item = [&](const std::string& path, long rows, int cols, bool integer) {
+    x << "<DataItem Dimensions=\"" << rows << (cols > 1 ? " " + std::to_string(cols) : "") << "\" NumberType=\""
+      << (integer ? "Int" : "Float") << "\" Precision=\"" << (integer ? 4 : 8) << "\" Format=\"HDF\">fields.h5:"
+      << path << "</DataItem>";
+  };
+  auto attributes = [&](const std::vector<Field>& fields, int index, const char* center, long rows) {
+    for (const Field& f : fields) {
+      x << "      <Attribute Name=\"" << f.name << "\" AttributeType=\"" << attribute_type(f.components)
+        << "\" Center=\"" << center << "\">";
+      item(frame_group(index) + "/" + f.name, rows, f.components, false);
+      x << "</Attribute>\n";
+    }
+  };
+  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n";
+  for (int grid = 0; grid < 2; ++grid) {
+    const char* name = grid == 0 ? "rock" : "cracks";
+    x << "  <Grid Name=\"" << name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (size_t i = 0; i < times_.size(); ++i) {
+      x << "    <Grid Name=\"" << name << "\" GridType=\"Uniform\">\n      <Time Value=\"" << times_[i] << "\"/>\n";
+      if (grid == 0) {
+        x << "      <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << triangle_count_ << "\">";
+        item("/mesh/triangles", triangle_count_, 3, true);
+      } else {
+        x << "      <Topology TopologyType=\"Polyline\" NodesPerElement=\"2\" NumberOfElements=\"" << crack_count_
+          << "\">";
+        item("/mesh/cracks", crack_count_, 2, true);
+      }
+      x << "</Topology>\n      <Geometry GeometryType=\"XY\">";
+      item("/mesh/xy", node_count_, 2, false);
+      x << "</Geometry>\n";
+      const FieldFrame& layout = layouts_[i];
+      attributes(layout.node_fields, static_cast<int>(i), "Node", node_count_);
+      if (grid == 0) {
+        x << "      <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">";
+        item("/mesh/region", triangle_count_, 1, true);
+        x << "</Attribute>\n";
+        attributes(layout.triangle_fields, static_cast<int>(i), "Cell", triangle_count_);
+      } else {
+        x << "      <Attribute Name=\"preexisting\" AttributeType=\"Scalar\" Center=\"Cell\">";
+        item("/mesh/crack_preexisting", crack_count_, 1, true);
+        x << "</Attribute>\n";
+        attributes(layout.crack_fields, static_cast<int>(i), "Cell", crack_count_);
+      }
+      x << "    </Grid>\n";
+    }
+    x << "  </Grid>\n";
+  }
+  x << " </Domain>\n</Xdmf>\n";
+  write_file_atomically(dir_ + "/fields.xmf", x.str());
+}
+
+SeriesWriter::SeriesWriter(const std::string& path, std::vector<std::string> columns)
+    : out_(path, std::ios::trunc), columns_(columns.size()) {
+  if (!out_.good()) throw Error("cannot create " + path);
+  for (size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
+  out_ << '\n' << std::flush;
+  out_.precision(12);
+}
+
+void SeriesWriter::row(const std::vector<double>& values) {
+  LogEventScope scope(log_events().io_series);
+  if (values.size() != columns_) throw Error("series row has the wrong number of columns");
+  for (size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << values[i];
+  out_ << '\n' << std::flush;
+}
+
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (c == '\n') out += "\\n";
+    else if (static_cast<unsigned char>(c) < 0x20) out += ' ';
+    else out += c;
+  }
+  return out + "\"";
+}
+
+JsonObject& JsonObject::add(const std::string& key, const std::string& text) { return add_raw(key, json_string(text)); }
+JsonObject& JsonObject::add(const std::string& key, double number) {
+  return add_raw(key, std::isfinite(number) ? format_number(number) : "null");
+}
+JsonObject& JsonObject::add(const std::string& key, long number) { return add_raw(key, std::to_string(number)); }
+JsonObject& JsonObject::add_raw(const std::string& key, const std::string& json) {
+  items_.emplace_back(key, json);
+  return *this;
+}
+
+std::string JsonObject::str(int indent) const {
+  std::string pad(indent + 2, ' '), out = "{\n";
+  for (size_t i = 0; i < items_.size(); ++i)
+    out += pad + json_string(items_[i].first) + ": " + items_[i].second + (i + 1 < items_.size() ? ",\n" : "\n");
+  return out + std::string(indent, ' ') + "}";
+}
+
+}  // namespace hydrofrac

@@ -1,0 +1,202 @@
+#include "hydrofrac/mech/options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+
+namespace hydrofrac {
+
+double Material::lame_lambda() const {
+  return youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
+}
+double Material::shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+double Material::p_wave_speed() const { return std::sqrt((lame_lambda() + 2.0 * shear_modulus()) / density); }
+
+double BoundaryCondition::factor(double t) const {
+  switch (shape) {
+    case BcShape::Constant: return 1.0;
+    case BcShape::Ramp: return t >= shape_time ? 1.0 : t / shape_time;
+    case BcShape::Pulse: return t >= shape_time ? 0.0 : std::sin(M_PI * t / shape_time);
+  }
+  return 1.0;
+}
+
+bool BoundaryCondition::constrains_x() const {
+  return kind == BcKind::Fixed || kind == BcKind::FixedX || kind == BcKind::Velocity || kind == BcKind::VelocityX;
+}
+bool BoundaryCondition::constrains_y() const {
+  return kind == BcKind::Fixed || kind == BcKind::FixedY || kind == BcKind::Velocity || kind == BcKind::VelocityY;
+}
+
+namespace {
+const char* kBcGrammar =
+    "allowed: free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V | velocity_y V | traction TX TY | "
+    "pressure P, optionally followed by 'ramp T' or 'pulse T' (m/s, Pa, s)";
+
+struct BcKindInfo {
+  const char* word;
+  BcKind kind;
+  int values;
+};
+const BcKindInfo kBcKinds[] = {{"free", BcKind::Free, 0},          {"fixed", BcKind::Fixed, 0},
+                               {"fixed_x", BcKind::FixedX, 0},     {"fixed_y", BcKind::FixedY, 0},
+                               {"velocity", BcKind::Velocity, 2},  {"velocity_x", BcKind::VelocityX, 1},
+                               {"velocity_y", BcKind::VelocityY, 1}, {"traction", BcKind::Traction, 2},
+                               {"pressure", BcKind::Pressure, 1}};
+}  // namespace
+
+BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
+                                           const ContinuumMesh& mesh) {
+  const std::string option = "mech_bc_" + boundary;
+  auto fail = [&](const std::string& why) -> BoundaryCondition {
+    throw InputError("option -" + option + " = '" + text + "': " + why + "; " + kBcGrammar);
+  };
+  BoundaryCondition bc;
+  bc.boundary = boundary;
+  bc.curve_group = mesh.curve_group_index(boundary, option.c_str());
+  if (mesh.curve_groups[bc.curve_group].boundary_edge_count == 0)
+    throw InputError("option -" + option + ": curve '" + boundary +
+                     "' lies inside the mesh (an embedded fracture), not on its boundary");
+  std::istringstream words(text);
+  std::string word;
+  if (!(words >> word)) return fail("empty condition");
+  const BcKindInfo* info = nullptr;
+  for (const auto& k : kBcKinds)
+    if (word == k.word) info = &k;
+  if (!info) return fail("unknown kind '" + word + "'");
+  bc.kind = info->kind;
+  for (int i = 0; i < info->values; ++i) {
+    std::string number;
+    if (!(words >> number)) return fail("'" + word + "' needs " + std::to_string(info->values) + " value(s)");
+    char* end = nullptr;
+    bc.value[i] = std::strtod(number.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(bc.value[i])) return fail("'" + number + "' is not a number");
+  }
+  if (bc.kind == BcKind::VelocityY) std::swap(bc.value[0], bc.value[1]);
+  if (words >> word) {
+    if (word == "ramp") bc.shape = BcShape::Ramp;
+    else if (word == "pulse") bc.shape = BcShape::Pulse;
+    else return fail("unexpected '" + word + "'");
+    std::string number;
+    if (!(words >> number)) return fail("'" + word + "' needs a duration in s");
+    char* end = nullptr;
+    bc.shape_time = std::strtod(number.c_str(), &end);
+    if (*end != '\0' || !(bc.shape_time > 0)) return fail("duration '" + number + "' must be a number > 0 s");
+    if (words >> word) return fail("unexpected '" + word + "'");
+  }
+  return bc;
+}
+
+namespace {
+PetscErrorCode read_material(PetscOptionItems* PetscOptionsObject, const std::string& prefix, Material& m,
+                             bool& any_set) {
+  PetscBool set = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  any_set = false;
+  PetscCall(PetscOptionsReal(("-" + prefix + "youngs_modulus").c_str(), "Young's modulus (Pa)", "",
+                             m.youngs_modulus, &m.youngs_modulus, &set));
+  any_set |= set;
+  PetscCall(PetscOptionsReal(("-" + prefix + "poisson_ratio").c_str(), "Poisson's ratio (-), in (-1, 0.5)", "",
+                             m.poisson_ratio, &m.poisson_ratio, &set));
+  any_set |= set;
+  PetscCall(PetscOptionsReal(("-" + prefix + "density").c_str(), "Density (kg/m3)", "", m.density, &m.density,
+                             &set));
+  any_set |= set;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode read_options_block(MPI_Comm comm, const ContinuumMesh& mesh, MechOptions& o,
+                                  std::vector<std::pair<std::string, std::string>>& bc_texts) {
+  PetscInt gravity_count = 2, stress_count = 3;
+  PetscBool gravity_set = PETSC_FALSE, stress_set = PETSC_FALSE, unstable = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "mech_", "Explicit FDEM mechanics options", "mech");
+  Material rock;
+  bool unused;
+  PetscCall(read_material(PetscOptionsObject, "", rock, unused));
+  o.materials = {rock};
+  for (const std::string& region : mesh.region_names) {
+    Material m = rock;
+    bool set = false;
+    PetscCall(read_material(PetscOptionsObject, "region_" + region + "_", m, set));
+    m.region = region;
+    if (set) o.materials.push_back(m);
+  }
+  PetscCall(PetscOptionsReal("-penalty_normal", "Crack-element normal penalty (Pa); 0 = -mech_penalty_factor x E", "",
+                             o.penalty_normal, &o.penalty_normal, nullptr));
+  PetscCall(PetscOptionsReal("-penalty_tangential", "Crack-element tangential penalty (Pa); 0 = the normal one", "",
+                             o.penalty_tangential, &o.penalty_tangential, nullptr));
+  PetscCall(PetscOptionsReal("-damping", "Viscous damping coefficient mu of C = mu I (kg/(m s))", "", o.damping,
+                             &o.damping, nullptr));
+  PetscCall(PetscOptionsReal("-damping_critical", "Damping as a fraction of 2 h sqrt(rho E), the critical value (-)",
+                             "", o.damping_critical, &o.damping_critical, nullptr));
+  PetscCall(PetscOptionsReal("-dt_safety", "Fraction of the computed stable time step (-), at most 1", "",
+                             o.dt_safety, &o.dt_safety, nullptr));
+  PetscCall(PetscOptionsBool("-dt_allow_unstable", "Allow -mech_dt_safety > 1 (stability studies only)", "",
+                             unstable, &unstable, nullptr));
+  PetscCall(PetscOptionsReal("-dt_max", "Upper bound on the time step (s); 0 = none", "", o.dt_max, &o.dt_max,
+                             nullptr));
+  PetscCall(PetscOptionsInt("-lanczos_iterations", "Lanczos iterations for the highest frequency (-)", "",
+                            o.lanczos_iterations, &o.lanczos_iterations, nullptr));
+  PetscCall(PetscOptionsInt("-guard_interval", "Steps between NaN/energy checks (-)", "", o.guard_interval,
+                            &o.guard_interval, nullptr));
+  PetscCall(PetscOptionsRealArray("-gravity", "Gravity vector gx,gy (m/s2)", "", o.gravity, &gravity_count,
+                                  &gravity_set));
+  PetscCall(PetscOptionsRealArray("-insitu_stress", "Initial stress sxx,syy,sxy (Pa, tension positive)", "",
+                                  o.insitu_stress, &stress_count, &stress_set));
+  for (const std::string& name : all_option_names()) {
+    if (name.rfind("mech_bc_", 0) != 0) continue;
+    char text[512] = "";
+    std::string boundary = name.substr(8);
+    PetscCall(PetscOptionsString(("-bc_" + boundary).c_str(), "Boundary condition on a named curve", "", text, text,
+                                 sizeof text, nullptr));
+    bc_texts.emplace_back(boundary, text);
+  }
+  PetscOptionsEnd();
+  o.dt_allow_unstable = unstable;
+  PetscCheck(!gravity_set || gravity_count == 2, comm, PETSC_ERR_USER_INPUT, "-mech_gravity needs gx,gy (m/s2)");
+  PetscCheck(!stress_set || stress_count == 3, comm, PETSC_ERR_USER_INPUT,
+             "-mech_insitu_stress needs sxx,syy,sxy (Pa)");
+  o.gravity_on = gravity_set && (o.gravity[0] != 0.0 || o.gravity[1] != 0.0);
+  o.insitu_on = stress_set && (o.insitu_stress[0] != 0.0 || o.insitu_stress[1] != 0.0 || o.insitu_stress[2] != 0.0);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void validate_material(const Material& m) {
+  std::string p = m.region.empty() ? "mech_" : "mech_region_" + m.region + "_";
+  require_positive((p + "youngs_modulus").c_str(), m.youngs_modulus, "Pa");
+  require_range((p + "poisson_ratio").c_str(), m.poisson_ratio, -1.0, 0.5, false, false, "");
+  require_positive((p + "density").c_str(), m.density, "kg/m3");
+}
+}  // namespace
+
+MechOptions read_mech_options(MPI_Comm comm, const ContinuumMesh& mesh) {
+  MechOptions o;
+  std::vector<std::pair<std::string, std::string>> bc_texts;
+  HF_PETSC(read_options_block(comm, mesh, o, bc_texts));
+  for (const Material& m : o.materials) validate_material(m);
+  require_nonnegative("mech_penalty_normal", o.penalty_normal, "Pa");
+  require_nonnegative("mech_penalty_tangential", o.penalty_tangential, "Pa");
+  require_nonnegative("mech_damping", o.damping, "kg/(m s)");
+  if (o.damping_critical >= 0.0 && o.damping > 0.0)
+    throw InputError("options -mech_damping and -mech_damping_critical are exclusive: give one");
+  if (o.damping_critical != -1.0) require_range("mech_damping_critical", o.damping_critical, 0.0, 10.0, true, true, "");
+  if (o.dt_allow_unstable)
+    require_range("mech_dt_safety", o.dt_safety, 0.0, 10.0, false, true, "");
+  else if (!(o.dt_safety > 0.0 && o.dt_safety <= 1.0))
+    throw InputError("option -mech_dt_safety = " + format_number(o.dt_safety) +
+                     " is out of range: it must lie in (0, 1]; above 1 the explicit step is unstable "
+                     "(add -mech_dt_allow_unstable only to study that)");
+  require_nonnegative("mech_dt_max", o.dt_max, "s");
+  if (o.lanczos_iterations < 5 || o.lanczos_iterations > 1000)
+    throw InputError("option -mech_lanczos_iterations = " + std::to_string(o.lanczos_iterations) +
+                     " is out of range: it must lie in [5, 1000]");
+  if (o.guard_interval < 1)
+    throw InputError("option -mech_guard_interval = " + std::to_string(o.guard_interval) + " must be >= 1");
+  for (auto& [boundary, text] : bc_texts) o.boundary_conditions.push_back(parse_boundary_condition(boundary, text, mesh));
+  return o;
+}
+
+}  // namespace hydrofrac

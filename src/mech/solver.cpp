@@ -1,0 +1,188 @@
+#include "hydrofrac/mech/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+
+namespace hydrofrac {
+
+namespace {
+constexpr double kDefaultPenaltyFactor = 50.0;  // pn = 50 E keeps the wave speed within 1 % (tests/verification)
+
+template <class T>
+std::size_t vector_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+}  // namespace
+
+ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
+                               MechOptions options)
+    : comm_(comm), mesh_(mesh), topology_(topology), options_(std::move(options)), events_(log_events()) {
+  LogEventScope scope(events_.mech_setup);
+  setup_triangles();
+  setup_cracks();
+  setup_loads();
+  setup_constraints();
+  compute_stable_step();
+  setup_damping();
+}
+
+void ExplicitSolver::setup_triangles() {
+  const int n_tri = topology_.triangle_count, n_node = topology_.node_count();
+  for (auto* v : {&nodes_.x, &nodes_.y, &nodes_.ref_x, &nodes_.ref_y, &nodes_.vx, &nodes_.vy, &nodes_.fx, &nodes_.fy,
+                  &nodes_.inv_mass})
+    v->assign(n_node, 0.0);
+  for (auto* v : {&tri_.dinv00, &tri_.dinv01, &tri_.dinv10, &tri_.dinv11, &tri_.area}) v->resize(n_tri);
+  tri_.material.assign(n_tri, 0);
+  for (const Material& m : options_.materials) {
+    constants_.lambda.push_back(m.lame_lambda());
+    constants_.shear.push_back(m.shear_modulus());
+  }
+  std::vector<int> region_material(mesh_.region_names.size(), 0);
+  for (size_t k = 1; k < options_.materials.size(); ++k)
+    region_material[mesh_.region_index(options_.materials[k].region, "mech_region_")] = static_cast<int>(k);
+  for (int t = 0; t < n_tri; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      int n = 3 * t + k, v = topology_.node_vertex[n];
+      nodes_.x[n] = nodes_.ref_x[n] = mesh_.vertex_x[v];
+      nodes_.y[n] = nodes_.ref_y[n] = mesh_.vertex_y[v];
+    }
+    const int i = 3 * t;
+    double e1x = nodes_.ref_x[i + 1] - nodes_.ref_x[i], e1y = nodes_.ref_y[i + 1] - nodes_.ref_y[i];
+    double e2x = nodes_.ref_x[i + 2] - nodes_.ref_x[i], e2y = nodes_.ref_y[i + 2] - nodes_.ref_y[i];
+    double det = e1x * e2y - e2x * e1y;  // twice the area, > 0 (checked by the mesh)
+    tri_.dinv00[t] = e2y / det;
+    tri_.dinv01[t] = -e2x / det;
+    tri_.dinv10[t] = -e1y / det;
+    tri_.dinv11[t] = e1x / det;
+    tri_.area[t] = 0.5 * det;
+    tri_.material[t] = region_material[mesh_.triangle_region[t]];
+    double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
+    for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / node_mass;
+  }
+  if (options_.insitu_on) {
+    tri_.s0xx.assign(n_tri, options_.insitu_stress[0]);
+    tri_.s0yy.assign(n_tri, options_.insitu_stress[1]);
+    tri_.s0xy.assign(n_tri, options_.insitu_stress[2]);
+  }
+}
+
+void ExplicitSolver::setup_cracks() {
+  double e_max = 0.0;
+  for (const Material& m : options_.materials) e_max = std::max(e_max, m.youngs_modulus);
+  penalty_normal_ = options_.penalty_normal > 0 ? options_.penalty_normal : kDefaultPenaltyFactor * e_max;
+  penalty_tangential_ = options_.penalty_tangential > 0 ? options_.penalty_tangential : penalty_normal_;
+  const int n = topology_.crack_count();
+  crack_.length.resize(n);
+  if (options_.insitu_on) {
+    crack_.t0n.resize(n);
+    crack_.t0t.resize(n);
+  }
+  const double* s = options_.insitu_stress;
+  for (int c = 0; c < n; ++c) {
+    int a0 = topology_.crack_a0[c], a1 = topology_.crack_a1[c];
+    double tx = nodes_.ref_x[a1] - nodes_.ref_x[a0], ty = nodes_.ref_y[a1] - nodes_.ref_y[a0];
+    double length = std::hypot(tx, ty);
+    crack_.length[c] = length;
+    if (!options_.insitu_on) continue;
+    tx /= length;
+    ty /= length;
+    double nx = ty, ny = -tx;  // from triangle A into triangle B
+    double trx = s[0] * nx + s[2] * ny, try_ = s[2] * nx + s[1] * ny;  // traction sigma0 . n
+    crack_.t0n[c] = trx * nx + try_ * ny;
+    crack_.t0t[c] = trx * tx + try_ * ty;
+  }
+}
+
+void ExplicitSolver::setup_loads() {
+  std::vector<int> group_condition(mesh_.curve_groups.size(), -1);
+  for (size_t k = 0; k < options_.boundary_conditions.size(); ++k) {
+    int& slot = group_condition[options_.boundary_conditions[k].curve_group];
+    if (slot >= 0)
+      throw InputError("boundary '" + options_.boundary_conditions[k].boundary + "' has two conditions");
+    slot = static_cast<int>(k);
+  }
+  for (int b = 0; b < topology_.boundary_edge_count(); ++b) {
+    int group = topology_.boundary_group[b];
+    int condition = group >= 0 ? group_condition[group] : -1;
+    BcKind kind = condition >= 0 ? options_.boundary_conditions[condition].kind : BcKind::Free;
+    bool loaded = kind == BcKind::Traction || kind == BcKind::Pressure;
+    bool insitu = options_.insitu_on && !(condition >= 0 && kind == BcKind::Free);
+    if (!loaded && !insitu) continue;
+    int n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
+    double dx = nodes_.ref_x[n1] - nodes_.ref_x[n0], dy = nodes_.ref_y[n1] - nodes_.ref_y[n0];
+    double length = std::hypot(dx, dy);
+    loads_.node0.push_back(n0);
+    loads_.node1.push_back(n1);
+    loads_.condition.push_back(loaded ? condition : -1);
+    loads_.length.push_back(length);
+    loads_.nx.push_back(dy / length);
+    loads_.ny.push_back(-dx / length);
+  }
+  loads_.force.assign(4 * loads_.node0.size(), 0.0);
+}
+
+void ExplicitSolver::setup_constraints() {
+  const auto& bcs = options_.boundary_conditions;
+  // Per node and component: the condition that prescribes it, or -1.
+  std::vector<int> owner_x(topology_.node_count(), -1), owner_y(topology_.node_count(), -1);
+  auto claim = [&](int& owner, int k) {
+    bool both_fixed = owner >= 0 && !(bcs[owner].kind >= BcKind::Velocity) && !(bcs[k].kind >= BcKind::Velocity);
+    if (owner >= 0 && owner != k && !both_fixed)
+      throw InputError("boundaries '" + bcs[owner].boundary + "' and '" + bcs[k].boundary +
+                       "' prescribe different motions of the same component at a common vertex");
+    owner = k;
+  };
+  for (int k = 0; k < static_cast<int>(bcs.size()); ++k) {
+    if (!bcs[k].is_displacement()) continue;
+    for (int e : mesh_.curve_groups[bcs[k].curve_group].edges)
+      for (int j = 0; j < 2; ++j) {
+        int v = mesh_.edge_vertices[2 * e + j];
+        for (int p = topology_.vertex_node_offset[v]; p < topology_.vertex_node_offset[v + 1]; ++p) {
+          int node = topology_.vertex_nodes[p];
+          if (bcs[k].constrains_x()) claim(owner_x[node], k);
+          if (bcs[k].constrains_y()) claim(owner_y[node], k);
+        }
+      }
+  }
+  for (int n = 0; n < topology_.node_count(); ++n)
+    if (owner_x[n] >= 0 || owner_y[n] >= 0) {
+      constraints_.node.push_back(n);
+      constraints_.condition_x.push_back(owner_x[n]);
+      constraints_.condition_y.push_back(owner_y[n]);
+    }
+  constraints_.v_prev_x.assign(constraints_.node.size(), 0.0);
+  constraints_.v_prev_y.assign(constraints_.node.size(), 0.0);
+  constraints_.reaction_x.assign(bcs.size(), 0.0);
+  constraints_.reaction_y.assign(bcs.size(), 0.0);
+}
+
+void ExplicitSolver::setup_damping() {
+  damping_ = options_.damping;
+  if (options_.damping_critical > 0) {
+    double stiffest = 0.0;
+    for (const Material& m : options_.materials) stiffest = std::max(stiffest, std::sqrt(m.density * m.youngs_modulus));
+    damping_ = options_.damping_critical * 2.0 * mesh_.mean_edge_length() * stiffest;
+  }
+  if (damping_ > 0) {
+    damping_factor_.resize(topology_.node_count());
+    for (int n = 0; n < topology_.node_count(); ++n) damping_factor_[n] = 0.5 * damping_ * dt_ * nodes_.inv_mass[n];
+  }
+}
+
+std::size_t ExplicitSolver::state_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto* v : {&nodes_.x, &nodes_.y, &nodes_.ref_x, &nodes_.ref_y, &nodes_.vx, &nodes_.vy, &nodes_.fx,
+                        &nodes_.fy, &nodes_.inv_mass, &tri_.dinv00, &tri_.dinv01, &tri_.dinv10, &tri_.dinv11,
+                        &tri_.area, &tri_.s0xx, &tri_.s0yy, &tri_.s0xy, &crack_.length, &crack_.t0n, &crack_.t0t,
+                        &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_})
+    bytes += vector_bytes(*v);
+  bytes += vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
+           vector_bytes(loads_.condition) + vector_bytes(constraints_.node) + vector_bytes(constraints_.condition_x) +
+           vector_bytes(constraints_.condition_y);
+  return bytes + topology_.bytes();
+}
+
+}  // namespace hydrofrac

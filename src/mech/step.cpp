@@ -1,0 +1,277 @@
+// The central-difference step, boundary loads, constraints, energy bookkeeping and the guard.
+#include <algorithm>
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mech/solver.hpp"
+
+namespace hydrofrac {
+
+// Tractions, pressures (follower: current normal) and in-situ tractions on boundary edges.
+// Returns sum f . v over the loaded nodes, for the external work.
+double ExplicitSolver::boundary_forces(double t) {
+  const auto& bcs = options_.boundary_conditions;
+  const double* s0 = options_.insitu_stress;
+  double power = 0.0;
+  for (size_t e = 0; e < loads_.node0.size(); ++e) {
+    const int n0 = loads_.node0[e], n1 = loads_.node1[e];
+    const double half = 0.5 * loads_.length[e], nx = loads_.nx[e], ny = loads_.ny[e];
+    double fx = 0.0, fy = 0.0, gx = 0.0, gy = 0.0;  // on n0 and n1
+    if (options_.insitu_on) {
+      fx = gx = half * (s0[0] * nx + s0[2] * ny);
+      fy = gy = half * (s0[2] * nx + s0[1] * ny);
+    }
+    if (loads_.condition[e] >= 0) {
+      const BoundaryCondition& bc = bcs[loads_.condition[e]];
+      const double k = bc.factor(t);
+      if (bc.kind == BcKind::Traction) {
+        fx += half * k * bc.value[0];
+        fy += half * k * bc.value[1];
+        gx += half * k * bc.value[0];
+        gy += half * k * bc.value[1];
+      } else {  // pressure on the current edge: -p n |edge| / 2 per node
+        const double dx = nodes_.x[n1] - nodes_.x[n0], dy = nodes_.y[n1] - nodes_.y[n0];
+        const double p = 0.5 * k * bc.value[0];
+        fx -= p * dy;
+        fy += p * dx;
+        gx -= p * dy;
+        gy += p * dx;
+      }
+    }
+    nodes_.fx[n0] += fx;
+    nodes_.fy[n0] += fy;
+    nodes_.fx[n1] += gx;
+    nodes_.fy[n1] += gy;
+    double* f = &loads_.force[4 * e];
+    f[0] = fx, f[1] = fy, f[2] = gx, f[3] = gy;
+    power += fx * nodes_.vx[n0] + fy * nodes_.vy[n0] + gx * nodes_.vx[n1] + gy * nodes_.vy[n1];
+  }
+  return power;
+}
+
+template <bool Energy, bool Damped>
+void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) {
+  const int n = topology_.node_count();
+  double* __restrict x = nodes_.x.data();
+  double* __restrict y = nodes_.y.data();
+  double* __restrict vx = nodes_.vx.data();
+  double* __restrict vy = nodes_.vy.data();
+  const double* __restrict fx = nodes_.fx.data();
+  const double* __restrict fy = nodes_.fy.data();
+  const double* __restrict inv_mass = nodes_.inv_mass.data();
+  const double* __restrict alpha = Damped ? damping_factor_.data() : nullptr;
+  const double dt = dt_;
+  double twice_kinetic = 0.0, damped_power = 0.0, v2max = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double ax = dt * fx[i] * inv_mass[i], ay = dt * fy[i] * inv_mass[i];
+    double nvx, nvy;
+    if (Damped) {
+      const double scale = 1.0 / (1.0 + alpha[i]), keep = 1.0 - alpha[i];
+      nvx = (keep * vx[i] + ax) * scale;
+      nvy = (keep * vy[i] + ay) * scale;
+    } else {
+      nvx = vx[i] + ax;
+      nvy = vy[i] + ay;
+    }
+    if (Energy) {
+      twice_kinetic += (vx[i] * nvx + vy[i] * nvy) / inv_mass[i];
+      v2max = std::max(v2max, nvx * nvx + nvy * nvy);
+    }
+    if (Damped) {
+      const double mx = 0.5 * (vx[i] + nvx), my = 0.5 * (vy[i] + nvy);
+      damped_power += mx * mx + my * my;
+    }
+    vx[i] = nvx;
+    vy[i] = nvy;
+    x[i] += dt * nvx;
+    y[i] += dt * nvy;
+  }
+  kinetic = 0.5 * twice_kinetic;
+  dissipation = Damped ? damping_ * dt * damped_power : 0.0;
+  vmax = std::sqrt(v2max);
+}
+
+// Prescribed velocity components (zero where fixed), evaluated at mid-step. The reaction is the
+// force that turned the free update into the prescribed one; its work enters the external work.
+// The kinetic energy and the damping dissipation of the update used the free velocity at these
+// nodes; they are corrected to the prescribed one.
+void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation) {
+  const auto& bcs = options_.boundary_conditions;
+  std::fill(constraints_.reaction_x.begin(), constraints_.reaction_x.end(), 0.0);
+  std::fill(constraints_.reaction_y.begin(), constraints_.reaction_y.end(), 0.0);
+  reaction_work = 0.0;
+  for (size_t k = 0; k < constraints_.node.size(); ++k) {
+    const int i = constraints_.node[k];
+    const double mass = 1.0 / nodes_.inv_mass[i];
+    const double grow = damping_factor_.empty() ? 1.0 : 1.0 + damping_factor_[i];
+    for (int axis = 0; axis < 2; ++axis) {
+      const int c = axis == 0 ? constraints_.condition_x[k] : constraints_.condition_y[k];
+      if (c < 0) continue;
+      double& v = axis == 0 ? nodes_.vx[i] : nodes_.vy[i];
+      double& pos = axis == 0 ? nodes_.x[i] : nodes_.y[i];
+      const double v_prev = axis == 0 ? constraints_.v_prev_x[k] : constraints_.v_prev_y[k];
+      const double v_set = bcs[c].factor(t_mid) * bcs[c].value[axis] *
+                           (bcs[c].kind >= BcKind::Velocity ? 1.0 : 0.0);
+      const double reaction = grow * mass * (v_set - v) / dt_;
+      const double mean_free = 0.5 * (v_prev + v), mean_set = 0.5 * (v_prev + v_set);
+      kinetic += 0.5 * mass * v_prev * (v_set - v);
+      if (!damping_factor_.empty()) dissipation += damping_ * dt_ * (mean_set * mean_set - mean_free * mean_free);
+      pos += dt_ * (v_set - v);
+      v = v_set;
+      (axis == 0 ? constraints_.reaction_x : constraints_.reaction_y)[c] += reaction;
+      reaction_work += dt_ * reaction * 0.5 * (v_prev + v_set);
+    }
+  }
+}
+
+double ExplicitSolver::gravity_work() const {
+  if (!options_.gravity_on) return 0.0;
+  double work = 0.0;
+  for (int i = 0; i < topology_.node_count(); ++i)
+    work += (options_.gravity[0] * (nodes_.x[i] - nodes_.ref_x[i]) +
+             options_.gravity[1] * (nodes_.y[i] - nodes_.ref_y[i])) / nodes_.inv_mass[i];
+  return work;
+}
+
+void ExplicitSolver::step() {
+  const bool energy_step = energy_requested_ || step_count_ % options_.guard_interval == 0;
+  energy_requested_ = false;
+  energy_evaluated_ = energy_step;
+  double elastic = 0.0;
+  {
+    LogEventScope scope(events_.mech_triangle_forces);
+    if (options_.gravity_on) {
+      for (int i = 0; i < topology_.node_count(); ++i) {
+        nodes_.fx[i] = options_.gravity[0] / nodes_.inv_mass[i];
+        nodes_.fy[i] = options_.gravity[1] / nodes_.inv_mass[i];
+      }
+    } else {
+      std::fill(nodes_.fx.begin(), nodes_.fx.end(), 0.0);
+      std::fill(nodes_.fy.begin(), nodes_.fy.end(), 0.0);
+    }
+    const double *x = nodes_.x.data(), *y = nodes_.y.data();
+    double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
+    elastic += energy_step ? triangle_forces<true>(x, y, fx, fy, true) : triangle_forces<false>(x, y, fx, fy, true);
+  }
+  {
+    LogEventScope scope(events_.mech_crack_forces);
+    const double *x = nodes_.x.data(), *y = nodes_.y.data();
+    double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
+    elastic += energy_step ? crack_forces<true>(x, y, fx, fy, true) : crack_forces<false>(x, y, fx, fy, true);
+  }
+  double power_before;
+  {
+    LogEventScope scope(events_.mech_boundary_forces);
+    power_before = boundary_forces(time_);
+    for (size_t k = 0; k < constraints_.node.size(); ++k) {
+      constraints_.v_prev_x[k] = nodes_.vx[constraints_.node[k]];
+      constraints_.v_prev_y[k] = nodes_.vy[constraints_.node[k]];
+    }
+  }
+  double kinetic = 0.0, dissipation = 0.0, vmax = 0.0, reaction_work = 0.0;
+  {
+    LogEventScope scope(events_.mech_update);
+    const bool damped = !damping_factor_.empty();
+    if (energy_step)
+      damped ? update<true, true>(kinetic, dissipation, vmax) : update<true, false>(kinetic, dissipation, vmax);
+    else
+      damped ? update<false, true>(kinetic, dissipation, vmax) : update<false, false>(kinetic, dissipation, vmax);
+    apply_constraints(time_ + 0.5 * dt_, reaction_work, kinetic, dissipation);
+  }
+  double power_after = 0.0;
+  for (size_t e = 0; e < loads_.node0.size(); ++e) {
+    const double* f = &loads_.force[4 * e];
+    const int n0 = loads_.node0[e], n1 = loads_.node1[e];
+    power_after += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
+  }
+  external_work_ += 0.5 * dt_ * (power_before + power_after) + reaction_work;
+  damping_dissipation_ += dissipation;
+  if (energy_step) {
+    LogEventScope scope(events_.mech_energy);
+    // Evaluated at t_n: the kinetic energy 1/2 v(n-1/2) M v(n+1/2) is the one central differences conserve.
+    last_.time = time_;
+    last_.kinetic = kinetic;
+    last_.elastic = elastic;
+    last_.max_velocity = vmax;
+    last_.external_work = external_work_ + gravity_work();
+    last_.damping_dissipation = damping_dissipation_;
+    if (step_count_ == 0) {
+      initial_energy_ = kinetic + elastic;
+      double scale = 0.0;
+      for (int t = 0; t < topology_.triangle_count; ++t)
+        scale += tri_.area[t] * options_.materials[tri_.material[t]].youngs_modulus;
+      energy_floor_ = 1e-24 * scale + 1e-12 * std::abs(initial_energy_);
+    }
+    max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
+    const double created = kinetic + elastic + last_.damping_dissipation - last_.external_work - initial_energy_;
+    last_.balance_error = created / std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
+    check_stability();
+  }
+  time_ += dt_;
+  ++step_count_;
+}
+
+void ExplicitSolver::check_stability() {
+  const double t = time_;
+  auto fail = [&](const std::string& what) {
+    std::string hint = options_.dt_allow_unstable && options_.dt_safety > 1.0
+                           ? "-mech_dt_safety " + format_number(options_.dt_safety) +
+                                 " is above the stable limit: lower it to 1 or less"
+                           : "lower -mech_dt_safety, refine or repair sliver triangles, or lower the penalty";
+    throw InstabilityError("mechanics became unstable at step " + std::to_string(step_count_) + " (t = " +
+                           format_number(t) + " s): " + what + "; dt = " + format_number(dt_) + " s; try: " + hint);
+  };
+  if (!std::isfinite(last_.kinetic) || !std::isfinite(last_.elastic))
+    fail("the kinetic or elastic energy is NaN/Inf");
+  const double input = std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
+  const double created = last_.balance_error * input;
+  if (created > 0.5 * input && last_.kinetic > 0.5 * input)
+    fail("energy grew to " + format_number(last_.kinetic + last_.elastic) + " J/m with " + format_number(input) +
+         " J/m put in (energy blow-up)");
+}
+
+void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
+  const int i = 3 * t;
+  const double *x = nodes_.x.data(), *y = nodes_.y.data();
+  const double e1x = x[i + 1] - x[i], e1y = y[i + 1] - y[i], e2x = x[i + 2] - x[i], e2y = y[i + 2] - y[i];
+  const double F00 = e1x * tri_.dinv00[t] + e2x * tri_.dinv10[t], F01 = e1x * tri_.dinv01[t] + e2x * tri_.dinv11[t];
+  const double F10 = e1y * tri_.dinv00[t] + e2y * tri_.dinv10[t], F11 = e1y * tri_.dinv01[t] + e2y * tri_.dinv11[t];
+  const double a = F00 + F11, b = F10 - F01, r = std::sqrt(a * a + b * b), c = a / r, s = b / r;
+  const double exx = c * F00 + s * F10 - 1.0, eyy = -s * F01 + c * F11 - 1.0;
+  const double exy = 0.5 * ((c * F01 + s * F11) + (-s * F00 + c * F10));
+  const double lam = constants_.lambda[tri_.material[t]], mu2 = 2.0 * constants_.shear[tri_.material[t]];
+  double txx = lam * (exx + eyy) + mu2 * exx, tyy = lam * (exx + eyy) + mu2 * eyy, txy = mu2 * exy;
+  double tzz = lam * (exx + eyy);
+  if (options_.insitu_on) {
+    txx += tri_.s0xx[t];
+    tyy += tri_.s0yy[t];
+    txy += tri_.s0xy[t];
+    tzz += options_.materials[tri_.material[t]].poisson_ratio * (tri_.s0xx[t] + tri_.s0yy[t]);
+  }
+  // sigma = R T R^T
+  stress[0] = c * c * txx - 2 * c * s * txy + s * s * tyy;
+  stress[1] = s * s * txx + 2 * c * s * txy + c * c * tyy;
+  stress[2] = c * s * (txx - tyy) + (c * c - s * s) * txy;
+  stress[3] = tzz;
+}
+
+void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
+  const int a0 = topology_.crack_a0[c], a1 = topology_.crack_a1[c], b0 = topology_.crack_b0[c],
+            b1 = topology_.crack_b1[c];
+  const double *x = nodes_.x.data(), *y = nodes_.y.data();
+  double tx = 0.5 * ((x[a1] + x[b1]) - (x[a0] + x[b0])), ty = 0.5 * ((y[a1] + y[b1]) - (y[a0] + y[b0]));
+  const double len = std::hypot(tx, ty);
+  tx /= len;
+  ty /= len;
+  const double gx = 0.5 * ((x[b0] - x[a0]) + (x[b1] - x[a1])), gy = 0.5 * ((y[b0] - y[a0]) + (y[b1] - y[a1]));
+  opening = gx * ty - gy * tx;
+  slip = gx * tx + gy * ty;
+}
+
+void ExplicitSolver::boundary_reaction(int condition, double& rx, double& ry) const {
+  rx = constraints_.reaction_x.at(condition);
+  ry = constraints_.reaction_y.at(condition);
+}
+
+}  // namespace hydrofrac
