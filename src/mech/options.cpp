@@ -124,7 +124,7 @@ PetscErrorCode read_options_block(MPI_Comm comm, const ContinuumMesh& mesh, Mech
     m.region = region;
     if (set) o.materials.push_back(m);
   }
-  PetscCall(PetscOptionsReal("-penalty_normal", "Crack-element normal penalty (Pa); 0 = -mech_penalty_factor x E", "",
+  PetscCall(PetscOptionsReal("-penalty_normal", "Crack-element normal penalty pn (Pa): sigma = pn opening / edge length; 0 = 100 E", "",
                              o.penalty_normal, &o.penalty_normal, nullptr));
   PetscCall(PetscOptionsReal("-penalty_tangential", "Crack-element tangential penalty (Pa); 0 = the normal one", "",
                              o.penalty_tangential, &o.penalty_tangential, nullptr));

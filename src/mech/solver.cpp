@@ -9,7 +9,8 @@
 namespace hydrofrac {
 
 namespace {
-constexpr double kDefaultPenaltyFactor = 50.0;  // pn = 50 E keeps the wave speed within 1 % (tests/verification)
+// pn = 100 E: the intact crack elements slow the P wave by 1.7 % (10 E: 10.8 %), tests/verification.
+constexpr double kDefaultPenaltyFactor = 100.0;
 
 template <class T>
 std::size_t vector_bytes(const std::vector<T>& v) {

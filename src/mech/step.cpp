@@ -50,8 +50,11 @@ double ExplicitSolver::boundary_forces(double t) {
   return power;
 }
 
+// Damping bookkeeping that matches the conserved energy E_n = 1/2 v(n-1/2) M v(n+1/2) + U(x_n):
+// E(n+1) - E(n) = -mu dt/4 v(n+1/2).(v(n+3/2) + 2 v(n+1/2) + v(n-1/2)). Each step adds
+// mu dt v(n+1/2).vbar; the energy at step n adds mu dt/4 v(n-1/2).v(n+1/2) (returned in `cross`).
 template <bool Energy, bool Damped>
-void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) {
+void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross, double& vmax) {
   const int n = topology_.node_count();
   double* __restrict x = nodes_.x.data();
   double* __restrict y = nodes_.y.data();
@@ -62,7 +65,7 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) 
   const double* __restrict inv_mass = nodes_.inv_mass.data();
   const double* __restrict alpha = Damped ? damping_factor_.data() : nullptr;
   const double dt = dt_;
-  double twice_kinetic = 0.0, damped_power = 0.0, v2max = 0.0;
+  double twice_kinetic = 0.0, damped_power = 0.0, damped_cross = 0.0, v2max = 0.0;
   for (int i = 0; i < n; ++i) {
     double ax = dt * fx[i] * inv_mass[i], ay = dt * fy[i] * inv_mass[i];
     double nvx, nvy;
@@ -79,8 +82,8 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) 
       v2max = std::max(v2max, nvx * nvx + nvy * nvy);
     }
     if (Damped) {
-      const double mx = 0.5 * (vx[i] + nvx), my = 0.5 * (vy[i] + nvy);
-      damped_power += mx * mx + my * my;
+      damped_power += nvx * 0.5 * (vx[i] + nvx) + nvy * 0.5 * (vy[i] + nvy);
+      if (Energy) damped_cross += vx[i] * nvx + vy[i] * nvy;
     }
     vx[i] = nvx;
     vy[i] = nvy;
@@ -89,6 +92,7 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) 
   }
   kinetic = 0.5 * twice_kinetic;
   dissipation = Damped ? damping_ * dt * damped_power : 0.0;
+  cross = Damped ? 0.25 * damping_ * dt * damped_cross : 0.0;
   vmax = std::sqrt(v2max);
 }
 
@@ -96,7 +100,8 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& vmax) 
 // force that turned the free update into the prescribed one; its work enters the external work.
 // The kinetic energy and the damping dissipation of the update used the free velocity at these
 // nodes; they are corrected to the prescribed one.
-void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation) {
+void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation,
+                                       double& cross) {
   const auto& bcs = options_.boundary_conditions;
   std::fill(constraints_.reaction_x.begin(), constraints_.reaction_x.end(), 0.0);
   std::fill(constraints_.reaction_y.begin(), constraints_.reaction_y.end(), 0.0);
@@ -114,9 +119,11 @@ void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, doub
       const double v_set = bcs[c].factor(t_mid) * bcs[c].value[axis] *
                            (bcs[c].kind >= BcKind::Velocity ? 1.0 : 0.0);
       const double reaction = grow * mass * (v_set - v) / dt_;
-      const double mean_free = 0.5 * (v_prev + v), mean_set = 0.5 * (v_prev + v_set);
       kinetic += 0.5 * mass * v_prev * (v_set - v);
-      if (!damping_factor_.empty()) dissipation += damping_ * dt_ * (mean_set * mean_set - mean_free * mean_free);
+      if (!damping_factor_.empty()) {
+        dissipation += damping_ * dt_ * (v_set * 0.5 * (v_prev + v_set) - v * 0.5 * (v_prev + v));
+        cross += 0.25 * damping_ * dt_ * v_prev * (v_set - v);
+      }
       pos += dt_ * (v_set - v);
       v = v_set;
       (axis == 0 ? constraints_.reaction_x : constraints_.reaction_y)[c] += reaction;
@@ -169,15 +176,17 @@ void ExplicitSolver::step() {
       constraints_.v_prev_y[k] = nodes_.vy[constraints_.node[k]];
     }
   }
-  double kinetic = 0.0, dissipation = 0.0, vmax = 0.0, reaction_work = 0.0;
+  double kinetic = 0.0, dissipation = 0.0, cross = 0.0, vmax = 0.0, reaction_work = 0.0;
   {
     LogEventScope scope(events_.mech_update);
     const bool damped = !damping_factor_.empty();
     if (energy_step)
-      damped ? update<true, true>(kinetic, dissipation, vmax) : update<true, false>(kinetic, dissipation, vmax);
+      damped ? update<true, true>(kinetic, dissipation, cross, vmax)
+             : update<true, false>(kinetic, dissipation, cross, vmax);
     else
-      damped ? update<false, true>(kinetic, dissipation, vmax) : update<false, false>(kinetic, dissipation, vmax);
-    apply_constraints(time_ + 0.5 * dt_, reaction_work, kinetic, dissipation);
+      damped ? update<false, true>(kinetic, dissipation, cross, vmax)
+             : update<false, false>(kinetic, dissipation, cross, vmax);
+    apply_constraints(time_ + 0.5 * dt_, reaction_work, kinetic, dissipation, cross);
   }
   double power_after = 0.0;
   for (size_t e = 0; e < loads_.node0.size(); ++e) {
@@ -186,6 +195,7 @@ void ExplicitSolver::step() {
     power_after += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }
   external_work_ += 0.5 * dt_ * (power_before + power_after) + reaction_work;
+  const double dissipated_before = damping_dissipation_;
   damping_dissipation_ += dissipation;
   if (energy_step) {
     LogEventScope scope(events_.mech_energy);
@@ -195,7 +205,8 @@ void ExplicitSolver::step() {
     last_.elastic = elastic;
     last_.max_velocity = vmax;
     last_.external_work = external_work_ + gravity_work();
-    last_.damping_dissipation = damping_dissipation_;
+    if (step_count_ == 0) initial_cross_ = cross;
+    last_.damping_dissipation = dissipated_before + cross - initial_cross_;
     if (step_count_ == 0) {
       initial_energy_ = kinetic + elastic;
       double scale = 0.0;
@@ -267,6 +278,14 @@ void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) co
   const double gx = 0.5 * ((x[b0] - x[a0]) + (x[b1] - x[a1])), gy = 0.5 * ((y[b0] - y[a0]) + (y[b1] - y[a1]));
   opening = gx * ty - gy * tx;
   slip = gx * tx + gy * ty;
+}
+
+void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,
+                                     std::vector<double>& fy) const {
+  fx.assign(topology_.node_count(), 0.0);
+  fy.assign(topology_.node_count(), 0.0);
+  if (triangles) triangle_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
+  if (cracks) crack_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
 }
 
 void ExplicitSolver::boundary_reaction(int condition, double& rx, double& ry) const {

@@ -59,6 +59,8 @@ class ExplicitSolver {
   // Throws InstabilityError naming the step and quantity when the state is NaN/Inf or energy blew up.
   void check_stability();
 
+  // Internal forces at the current positions (triangles and/or crack elements, with prestress), N/m.
+  void internal_forces(bool triangles, bool cracks, std::vector<double>& fx, std::vector<double>& fy) const;
   const NodeState& nodes() const { return nodes_; }
   NodeState& nodes_mutable() { return nodes_; }
   // Co-rotated stress of triangle t: sxx, syy, sxy, and szz (plane strain), Pa.
@@ -109,8 +111,8 @@ class ExplicitSolver {
   double crack_forces(const double* x, const double* y, double* fx, double* fy, bool initial_traction) const;
   double boundary_forces(double t);
   template <bool Energy, bool Damped>
-  void update(double& kinetic, double& dissipation, double& vmax);
-  void apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation);
+  void update(double& kinetic, double& dissipation, double& cross, double& vmax);
+  void apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation, double& cross);
   double gravity_work() const;
 
   MPI_Comm comm_;
@@ -132,7 +134,7 @@ class ExplicitSolver {
   bool energy_requested_ = false, energy_evaluated_ = false;
   EnergyTerms last_;
   double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
-  double external_work_ = 0.0, damping_dissipation_ = 0.0;
+  double external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0;
 };
 
 }  // namespace hydrofrac

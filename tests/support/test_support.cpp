@@ -1,0 +1,51 @@
+#include "test_support.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace hydrofrac::test {
+
+ContinuumMesh mesh_from_geo(const std::string& geo, double size, const std::string& name) {
+  const std::string dir = std::filesystem::temp_directory_path() / ("hydrofrac_test_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name + ".geo";
+  std::ofstream(path) << geo;
+  MeshOptions options;
+  options.file = path;
+  options.size = size;
+  options.verbosity = 0;
+  ContinuumMesh mesh = load_mesh(options);
+  std::filesystem::remove_all(dir);
+  return mesh;
+}
+
+ContinuumMesh rectangle(double width, double height, double size) {
+  std::string geo = "Point(1) = {0, 0, 0};\nPoint(2) = {" + std::to_string(width) + ", 0, 0};\nPoint(3) = {" +
+                    std::to_string(width) + ", " + std::to_string(height) + ", 0};\nPoint(4) = {0, " +
+                    std::to_string(height) +
+                    ", 0};\n"
+                    "Line(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\nLine(4) = {4, 1};\n"
+                    "Curve Loop(1) = {1, 2, 3, 4};\nPlane Surface(1) = {1};\n"
+                    "Physical Curve(\"bottom\") = {1};\nPhysical Curve(\"right\") = {2};\n"
+                    "Physical Curve(\"top\") = {3};\nPhysical Curve(\"left\") = {4};\n"
+                    "Physical Surface(\"rock\") = {1};\n";
+  return mesh_from_geo(geo, size, "rectangle");
+}
+
+MechOptions elastic_options(double youngs_modulus, double poisson_ratio, double density) {
+  MechOptions o;
+  Material m;
+  m.youngs_modulus = youngs_modulus;
+  m.poisson_ratio = poisson_ratio;
+  m.density = density;
+  o.materials = {m};
+  return o;
+}
+
+void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text) {
+  options.boundary_conditions.push_back(parse_boundary_condition(boundary, text, mesh));
+}
+
+}  // namespace hydrofrac::test

@@ -1,0 +1,25 @@
+// Shared helpers for the tests: meshes through gmsh, solver options without a scene file.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+
+#include "hydrofrac/mech/options.hpp"
+#include "hydrofrac/mech/solver.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace hydrofrac::test {
+
+// Writes `geo` to a temporary .geo file and meshes it with gmsh at element size `size`.
+ContinuumMesh mesh_from_geo(const std::string& geo, double size, const std::string& name = "test");
+
+// A width x height rectangle with physical curves left, right, bottom, top and surface "rock".
+ContinuumMesh rectangle(double width, double height, double size);
+
+MechOptions elastic_options(double youngs_modulus, double poisson_ratio, double density);
+
+// Adds -mech_bc_<boundary> "<text>".
+void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text);
+
+}  // namespace hydrofrac::test
