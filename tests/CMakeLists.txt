@@ -17,3 +17,18 @@ foreach(label unit verification stability)
     hydrofrac_gtest(${source} ${label})
   endforeach()
 endforeach()
+
+# Runs of the hydrofrac command (Debian's python3 sees h5py; the PATH one may not).
+set(HF_SCENE ${PROJECT_SOURCE_DIR}/input/brazilian_disc.yaml)
+add_test(NAME input.bad_input COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/input/bad_input.py
+         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+add_test(NAME verification.output_files COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/output_files.py
+         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE}
+         -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
+set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)
+set_tests_properties(verification.output_files verification.default_scene PROPERTIES LABELS verification TIMEOUT 600)
+set_tests_properties(verification.default_scene PROPERTIES PASS_REGULAR_EXPRESSION "results in .*summary.json")
+add_test(NAME stability.unstable_run COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/unstable_run.py
+         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 600)

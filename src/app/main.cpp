@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,11 +43,29 @@ CommandLine parse_command_line(int argc, char** argv) {
   return c;
 }
 
+// PETSc says "Input string abc has no numeric value" without naming the option: find it.
+std::string name_the_option(const std::string& message) {
+  const std::string head = "Input string ", tail = " has no numeric value";
+  if (message.rfind(head, 0) != 0 || message.find(tail) == std::string::npos) return message;
+  const std::string value = message.substr(head.size(), message.find(tail) - head.size());
+  char* all = nullptr;
+  if (PetscOptionsGetAll(nullptr, &all) != PETSC_SUCCESS || !all) return message;
+  std::istringstream words(all);
+  PetscFree(all);
+  std::string previous, word;
+  while (words >> word) {
+    if (word == value && previous.size() > 1 && previous[0] == '-')
+      return "option " + previous + " = " + value + ": not a number";
+    previous = word;
+  }
+  return message;
+}
+
 std::string petsc_message(const hydrofrac::PetscErrorCapture& capture, const std::exception& e) {
   std::string m = capture.first_message.empty() ? e.what() : capture.first_message;
   for (char& ch : m)
     if (ch == '\n') ch = ' ';
-  return m;
+  return name_the_option(m);
 }
 
 void print_help(MPI_Comm comm) {

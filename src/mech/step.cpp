@@ -65,7 +65,7 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross,
   const double* __restrict inv_mass = nodes_.inv_mass.data();
   const double* __restrict alpha = Damped ? damping_factor_.data() : nullptr;
   const double dt = dt_;
-  double twice_kinetic = 0.0, damped_power = 0.0, damped_cross = 0.0, v2max = 0.0;
+  double twice_kinetic = 0.0, twice_kinetic_plus = 0.0, damped_power = 0.0, damped_cross = 0.0, v2max = 0.0;
   for (int i = 0; i < n; ++i) {
     double ax = dt * fx[i] * inv_mass[i], ay = dt * fy[i] * inv_mass[i];
     double nvx, nvy;
@@ -78,8 +78,10 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross,
       nvy = vy[i] + ay;
     }
     if (Energy) {
+      const double v2 = nvx * nvx + nvy * nvy;
       twice_kinetic += (vx[i] * nvx + vy[i] * nvy) / inv_mass[i];
-      v2max = std::max(v2max, nvx * nvx + nvy * nvy);
+      twice_kinetic_plus += v2 / inv_mass[i];
+      v2max = std::max(v2max, v2);
     }
     if (Damped) {
       damped_power += nvx * 0.5 * (vx[i] + nvx) + nvy * 0.5 * (vy[i] + nvy);
@@ -91,6 +93,7 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross,
     y[i] += dt * nvy;
   }
   kinetic = 0.5 * twice_kinetic;
+  if (Energy) kinetic_plus_ = 0.5 * twice_kinetic_plus;
   dissipation = Damped ? damping_ * dt * damped_power : 0.0;
   cross = Damped ? 0.25 * damping_ * dt * damped_cross : 0.0;
   vmax = std::sqrt(v2max);
@@ -100,12 +103,13 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross,
 // force that turned the free update into the prescribed one; its work enters the external work.
 // The kinetic energy and the damping dissipation of the update used the free velocity at these
 // nodes; they are corrected to the prescribed one.
-void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation,
+void ExplicitSolver::apply_constraints(double t_mid, double& reaction_power_before, double& reaction_power_after,
+                                       double& kinetic, double& dissipation,
                                        double& cross) {
   const auto& bcs = options_.boundary_conditions;
   std::fill(constraints_.reaction_x.begin(), constraints_.reaction_x.end(), 0.0);
   std::fill(constraints_.reaction_y.begin(), constraints_.reaction_y.end(), 0.0);
-  reaction_work = 0.0;
+  reaction_power_before = reaction_power_after = 0.0;
   for (size_t k = 0; k < constraints_.node.size(); ++k) {
     const int i = constraints_.node[k];
     const double mass = 1.0 / nodes_.inv_mass[i];
@@ -127,7 +131,8 @@ void ExplicitSolver::apply_constraints(double t_mid, double& reaction_work, doub
       pos += dt_ * (v_set - v);
       v = v_set;
       (axis == 0 ? constraints_.reaction_x : constraints_.reaction_y)[c] += reaction;
-      reaction_work += dt_ * reaction * 0.5 * (v_prev + v_set);
+      reaction_power_before += reaction * v_prev;
+      reaction_power_after += reaction * v_set;
     }
   }
 }
@@ -176,7 +181,7 @@ void ExplicitSolver::step() {
       constraints_.v_prev_y[k] = nodes_.vy[constraints_.node[k]];
     }
   }
-  double kinetic = 0.0, dissipation = 0.0, cross = 0.0, vmax = 0.0, reaction_work = 0.0;
+  double kinetic = 0.0, dissipation = 0.0, cross = 0.0, vmax = 0.0, reaction_before = 0.0, reaction_after = 0.0;
   {
     LogEventScope scope(events_.mech_update);
     const bool damped = !damping_factor_.empty();
@@ -186,7 +191,7 @@ void ExplicitSolver::step() {
     else
       damped ? update<false, true>(kinetic, dissipation, cross, vmax)
              : update<false, false>(kinetic, dissipation, cross, vmax);
-    apply_constraints(time_ + 0.5 * dt_, reaction_work, kinetic, dissipation, cross);
+    apply_constraints(time_ + 0.5 * dt_, reaction_before, reaction_after, kinetic, dissipation, cross);
   }
   double power_after = 0.0;
   for (size_t e = 0; e < loads_.node0.size(); ++e) {
@@ -194,7 +199,9 @@ void ExplicitSolver::step() {
     const int n0 = loads_.node0[e], n1 = loads_.node1[e];
     power_after += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }
-  external_work_ += 0.5 * dt_ * (power_before + power_after) + reaction_work;
+  // Work consistent with E_n: through step n-1, plus the half of step n that precedes x_n.
+  const double work_at_n = external_work_ + 0.5 * dt_ * (power_before + reaction_before);
+  external_work_ += 0.5 * dt_ * (power_before + power_after + reaction_before + reaction_after);
   const double dissipated_before = damping_dissipation_;
   damping_dissipation_ += dissipation;
   if (energy_step) {
@@ -204,8 +211,8 @@ void ExplicitSolver::step() {
     last_.kinetic = kinetic;
     last_.elastic = elastic;
     last_.max_velocity = vmax;
-    last_.external_work = external_work_ + gravity_work();
-    if (step_count_ == 0) initial_cross_ = cross;
+    last_.external_work = work_at_n - initial_half_work_ + gravity_work();
+    if (step_count_ == 0) initial_cross_ = cross, initial_half_work_ = work_at_n;
     last_.damping_dissipation = dissipated_before + cross - initial_cross_;
     if (step_count_ == 0) {
       initial_energy_ = kinetic + elastic;
@@ -213,6 +220,12 @@ void ExplicitSolver::step() {
       for (int t = 0; t < topology_.triangle_count; ++t)
         scale += tri_.area[t] * options_.materials[tri_.material[t]].youngs_modulus;
       energy_floor_ = 1e-24 * scale + 1e-12 * std::abs(initial_energy_);
+      if (options_.insitu_on) {  // the in-situ stress stores energy that an excavation may release
+        const double* s0 = options_.insitu_stress;
+        for (int t = 0; t < topology_.triangle_count; ++t)
+          energy_floor_ += tri_.area[t] * (s0[0] * s0[0] + s0[1] * s0[1] + 2 * s0[2] * s0[2]) /
+                           options_.materials[tri_.material[t]].youngs_modulus;
+      }
     }
     max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
     const double created = kinetic + elastic + last_.damping_dissipation - last_.external_work - initial_energy_;
@@ -235,10 +248,13 @@ void ExplicitSolver::check_stability() {
   };
   if (!std::isfinite(last_.kinetic) || !std::isfinite(last_.elastic))
     fail("the kinetic or elastic energy is NaN/Inf");
+  // The conserved energy 1/2 v- M v+ + U stays balanced even for an unstable mode (v+ = -2.4 v-),
+  // so the guard watches the positive 1/2 v+ M v+ and U instead. Stable runs keep them within a
+  // few times the energy put in (1/(1 - (omega dt/2)^2) ~ 5 at safety 0.9).
   const double input = std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
-  const double created = last_.balance_error * input;
-  if (created > 0.5 * input && last_.kinetic > 0.5 * input)
-    fail("energy grew to " + format_number(last_.kinetic + last_.elastic) + " J/m with " + format_number(input) +
+  const double grown = std::max(kinetic_plus_, last_.elastic);
+  if (!std::isfinite(kinetic_plus_) || grown > 100.0 * input)
+    fail("energy grew to " + format_number(grown) + " J/m with " + format_number(input) +
          " J/m put in (energy blow-up)");
 }
 

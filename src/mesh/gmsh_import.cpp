@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <unordered_map>
 
 #include "hydrofrac/core/error.hpp"
@@ -110,7 +111,7 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   int distance = gmsh::model::mesh::field::add("Distance");
   if (!curves.empty()) gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
   if (!points.empty()) gmsh::model::mesh::field::setNumbers(distance, "PointsList", points);
-  gmsh::model::mesh::field::setNumber(distance, "Sampling", 200);
+  gmsh::model::mesh::field::setNumber(distance, "NumPointsPerCurve", 200);  // gmsh 4.8 name
   int threshold = gmsh::model::mesh::field::add("Threshold");
   gmsh::model::mesh::field::setNumber(threshold, "InField", distance);
   gmsh::model::mesh::field::setNumber(threshold, "SizeMin", o.refine_size);
@@ -227,6 +228,8 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
   LogEvents events = log_events();
   ContinuumMesh mesh;
   mesh.source = options.file;
+  if (!std::ifstream(options.file).good())
+    throw InputError("mesh " + options.file + ": file not found or not readable");
   try {
     GmshSession session(options.verbosity);
     {
@@ -249,6 +252,8 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
     std::string message = e.what();
     std::replace(message.begin(), message.end(), '\n', ' ');
     throw InputError("mesh " + options.file + ": gmsh failed: " + message);
+  } catch (...) {  // gmsh may throw non-standard types; its log holds the reason
+    throw InputError("mesh " + options.file + ": gmsh failed (run with -mesh_verbosity 2 to see why)");
   }
   finish_mesh(mesh);
   return mesh;

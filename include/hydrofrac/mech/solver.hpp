@@ -112,7 +112,8 @@ class ExplicitSolver {
   double boundary_forces(double t);
   template <bool Energy, bool Damped>
   void update(double& kinetic, double& dissipation, double& cross, double& vmax);
-  void apply_constraints(double t_mid, double& reaction_work, double& kinetic, double& dissipation, double& cross);
+  void apply_constraints(double t_mid, double& reaction_power_before, double& reaction_power_after, double& kinetic,
+                         double& dissipation, double& cross);
   double gravity_work() const;
 
   MPI_Comm comm_;
@@ -134,7 +135,7 @@ class ExplicitSolver {
   bool energy_requested_ = false, energy_evaluated_ = false;
   EnergyTerms last_;
   double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
-  double external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0;
+  double kinetic_plus_ = 0.0, external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0, initial_half_work_ = 0.0;
 };
 
 }  // namespace hydrofrac

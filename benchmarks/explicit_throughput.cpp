@@ -1,0 +1,242 @@
+// Throughput of the explicit FDEM step on one thread: a unit square meshed at several triangle
+// counts, elastic, fixed on the left, moving freely. Reports triangle-steps and crack-element-steps
+// per second and the bytes of FDEM state per triangle; writes a table and a CSV.
+#include <petscsys.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/mech/options.hpp"
+#include "hydrofrac/mech/solver.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace {
+
+const char kHelp[] =
+    "bench_explicit_throughput: explicit FDEM step throughput on one thread.\n"
+    "  -sizes 1e4,1e5,1e6   target triangle counts\n"
+    "  -steps N             timed steps per size (default: enough for about -seconds)\n"
+    "  -seconds S           target timed seconds per size when -steps is not given (default 5)\n"
+    "  -warmup N            untimed steps before timing (default 20)\n"
+    "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n";
+
+constexpr double kYoungsModulus = 30e9, kPoissonRatio = 0.25, kDensity = 2500.0;  // Pa, -, kg/m3
+constexpr double kInitialSpeed = 0.01;  // m/s: small enough to stay linear, large enough to be non-zero
+constexpr int kMaxSizes = 16;
+
+struct BenchOptions {
+  std::vector<double> target_triangles{1e4, 1e5, 1e6};
+  long steps = 0;  // 0: choose per size from target_seconds
+  double target_seconds = 5.0;
+  long warmup_steps = 20;
+  std::string output = "benchmarks/results/explicit_throughput.csv";
+};
+
+struct Result {
+  int triangles = 0, cracks = 0, nodes = 0;
+  long steps = 0;
+  double seconds = 0.0, mesh_seconds = 0.0, setup_seconds = 0.0;
+  std::size_t state_bytes = 0;
+  double final_kinetic = 0.0;  // J/m: proof that something moved
+  double triangle_steps_per_second() const { return triangles * static_cast<double>(steps) / seconds; }
+  double crack_steps_per_second() const { return cracks * static_cast<double>(steps) / seconds; }
+  double ns_per_triangle_step() const { return 1e9 / triangle_steps_per_second(); }
+  double bytes_per_triangle() const { return static_cast<double>(state_bytes) / triangles; }
+};
+
+PetscErrorCode read_options(BenchOptions& o) {
+  PetscReal sizes[kMaxSizes];
+  PetscInt size_count = kMaxSizes, steps = 0, warmup = o.warmup_steps;
+  PetscBool have_sizes = PETSC_FALSE, have_steps = PETSC_FALSE;
+  char output[PETSC_MAX_PATH_LEN] = "";
+  PetscBool have_output = PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscCall(PetscOptionsGetRealArray(nullptr, nullptr, "-sizes", sizes, &size_count, &have_sizes));
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-steps", &steps, &have_steps));
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-warmup", &warmup, nullptr));
+  PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-seconds", &o.target_seconds, nullptr));
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output", output, sizeof output, &have_output));
+  if (have_sizes) o.target_triangles.assign(sizes, sizes + size_count);
+  if (have_steps) o.steps = steps;
+  if (have_output) o.output = output;
+  o.warmup_steps = warmup;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void validate(const BenchOptions& o) {
+  if (o.target_triangles.empty()) throw hydrofrac::InputError("option -sizes: give at least one triangle count");
+  for (double n : o.target_triangles)
+    if (!(n >= 10)) throw hydrofrac::InputError("option -sizes: every triangle count must be at least 10");
+  if (o.steps < 0 || o.warmup_steps < 0) throw hydrofrac::InputError("options -steps and -warmup must be >= 0");
+  if (!(o.target_seconds > 0)) throw hydrofrac::InputError("option -seconds must be positive");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Frontal-Delaunay on a unit square gives about kTrianglesTimesSizeSquared / size^2 triangles
+// (calibrated with gmsh 4.8: 2.31 at 1e4 triangles, 2.31 at 1e6 triangles).
+constexpr double kTrianglesTimesSizeSquared = 2.31;
+
+double element_size_for(double target_triangles) { return std::sqrt(kTrianglesTimesSizeSquared / target_triangles); }
+
+const char kUnitSquareGeo[] =
+    "Point(1) = {0, 0, 0};\nPoint(2) = {1, 0, 0};\nPoint(3) = {1, 1, 0};\nPoint(4) = {0, 1, 0};\n"
+    "Line(1) = {1, 2};\nLine(2) = {2, 3};\nLine(3) = {3, 4};\nLine(4) = {4, 1};\n"
+    "Curve Loop(1) = {1, 2, 3, 4};\nPlane Surface(1) = {1};\n"
+    "Physical Curve(\"bottom\") = {1};\nPhysical Curve(\"right\") = {2};\n"
+    "Physical Curve(\"top\") = {3};\nPhysical Curve(\"left\") = {4};\n"
+    "Physical Surface(\"rock\") = {1};\n";
+
+// The library meshes from a file, so the .geo goes into a private temporary folder.
+hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
+  namespace fs = std::filesystem;
+  const fs::path folder = fs::temp_directory_path() / ("hydrofrac_bench_" + std::to_string(getpid()));
+  fs::create_directories(folder);
+  const fs::path geo = folder / "unit_square.geo";
+  std::ofstream(geo) << kUnitSquareGeo;
+  hydrofrac::MeshOptions options;
+  options.file = geo.string();
+  options.size = element_size;
+  options.verbosity = 0;
+  hydrofrac::ContinuumMesh mesh;
+  try {
+    mesh = hydrofrac::load_mesh(options);
+  } catch (...) {
+    fs::remove_all(folder);
+    throw;
+  }
+  fs::remove_all(folder);
+  return mesh;
+}
+
+hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh) {
+  hydrofrac::MechOptions o;
+  hydrofrac::Material rock;
+  rock.youngs_modulus = kYoungsModulus;
+  rock.poisson_ratio = kPoissonRatio;
+  rock.density = kDensity;
+  o.materials = {rock};
+  o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition("left", "fixed", mesh));
+  return o;
+}
+
+// A smooth bending-plus-stretching field that vanishes on the fixed edge x = 0. It depends only on
+// the reference position, so the FDEM copies of a vertex start together and the cracks closed.
+void set_initial_velocity(hydrofrac::NodeState& nodes) {
+  for (std::size_t i = 0; i < nodes.vx.size(); ++i) {
+    const double x = nodes.ref_x[i], y = nodes.ref_y[i];
+    nodes.vx[i] = 0.5 * kInitialSpeed * x * (y - 0.5);
+    nodes.vy[i] = kInitialSpeed * x * x;
+  }
+}
+
+// Enough steps for about target_seconds, from the measured cost of the warm-up steps.
+long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
+  if (o.steps > 0) return o.steps;
+  const int probe_steps = 10;
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < probe_steps; ++k) solver.step();
+  const double per_step = seconds_since(start) / probe_steps;
+  return std::max(20L, static_cast<long>(std::ceil(o.target_seconds / per_step)));
+}
+
+Result run_size(const BenchOptions& o, double target_triangles) {
+  Result r;
+  auto start = std::chrono::steady_clock::now();
+  const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
+  r.mesh_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
+  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh));
+  set_initial_velocity(solver.nodes_mutable());
+  r.setup_seconds = seconds_since(start);
+
+  for (long k = 0; k < o.warmup_steps; ++k) solver.step();  // page in the arrays, settle the caches
+  r.steps = steps_for(o, solver);
+  start = std::chrono::steady_clock::now();
+  for (long k = 0; k < r.steps; ++k) solver.step();
+  r.seconds = seconds_since(start);
+
+  solver.request_energy();
+  solver.step();
+  r.final_kinetic = solver.energies().kinetic;
+  r.triangles = topology.triangle_count;
+  r.cracks = topology.crack_count();
+  r.nodes = topology.node_count();
+  r.state_bytes = solver.state_bytes();
+  return r;
+}
+
+void print_table(const std::vector<Result>& results) {
+  std::printf("\n%10s %10s %10s %8s %9s %12s %12s %8s %9s %8s %8s %11s\n", "triangles", "cracks", "nodes", "steps",
+              "wall_s", "Mtri-st/s", "Mcrack-st/s", "ns/tri", "bytes/tri", "mesh_s", "setup_s", "kinetic");
+  for (const Result& r : results)
+    std::printf("%10d %10d %10d %8ld %9.3f %12.3f %12.3f %8.2f %9.1f %8.2f %8.2f %11.3e\n", r.triangles, r.cracks,
+                r.nodes, r.steps, r.seconds, r.triangle_steps_per_second() / 1e6, r.crack_steps_per_second() / 1e6,
+                r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.final_kinetic);
+}
+
+void write_csv(const std::string& path, const std::vector<Result>& results) {
+  const std::filesystem::path file(path);
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file);
+  if (!out) throw hydrofrac::InputError("option -output = " + path + ": cannot write the file");
+  out << "triangles,crack_elements,fdem_nodes,steps,wall_seconds,triangle_steps_per_second,"
+         "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds\n";
+  char row[512];
+  for (const Result& r : results) {
+    std::snprintf(row, sizeof row, "%d,%d,%d,%ld,%.6f,%.6e,%.6e,%.4f,%.2f,%.4f,%.4f\n", r.triangles, r.cracks, r.nodes,
+                  r.steps, r.seconds, r.triangle_steps_per_second(), r.crack_steps_per_second(),
+                  r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds);
+    out << row;
+  }
+}
+
+void run_benchmark() {
+  BenchOptions options;
+  HF_PETSC(read_options(options));
+  validate(options);
+  std::vector<Result> results;
+  for (double target : options.target_triangles) {
+    std::printf("target %.3g triangles (element size %.5f m) ...\n", target, element_size_for(target));
+    std::fflush(stdout);
+    results.push_back(run_size(options, target));
+  }
+  print_table(results);
+  write_csv(options.output, results);
+  std::printf("\nwrote %s\n", options.output.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (PetscInitialize(&argc, &argv, nullptr, kHelp) != PETSC_SUCCESS) return 4;
+  int status = 0;
+  hydrofrac::PetscErrorCapture capture;
+  capture.push();
+  try {
+    run_benchmark();
+  } catch (const hydrofrac::PetscFailure& e) {
+    const std::string message = capture.first_message.empty() ? e.what() : capture.first_message;
+    std::fprintf(stderr, "bench_explicit_throughput: error: %s\n", message.c_str());
+    status = 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_explicit_throughput: error: %s\n", e.what());
+    status = 2;
+  }
+  capture.pop();
+  PetscFinalize();
+  return status;
+}

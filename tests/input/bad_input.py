@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Bad input: every case exits non-zero with one clear line on stderr, never crashes, and never
+leaves an output folder whose summary.json claims a complete run."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+hydrofrac, scene = sys.argv[1], sys.argv[2]
+work = tempfile.mkdtemp(prefix="hydrofrac_bad_input_")
+bad_yaml = os.path.join(work, "bad.yaml")
+with open(bad_yaml, "w") as f:
+    f.write("mesh:\n  file: [unclosed\n  size: 0.1\n")
+not_a_folder = os.path.join(work, "a_file")
+open(not_a_folder, "w").close()
+
+# (name, extra arguments, words the message must contain)
+cases = [
+    ("missing scene", ["-scene", os.path.join(work, "none.yaml")], ["-scene", "none.yaml", "not found"]),
+    ("missing .geo", ["-mesh_file", os.path.join(work, "none.geo")], ["-mesh_file", "none.geo"]),
+    ("malformed YAML", ["-scene", bad_yaml], ["bad.yaml", "YAML"]),
+    ("negative E", ["-mech_youngs_modulus", "-3e9"], ["-mech_youngs_modulus", "-3000000000", "> 0"]),
+    ("nu = 0.5", ["-mech_poisson_ratio", "0.5"], ["-mech_poisson_ratio", "0.5", "(-1, 0.5)"]),
+    ("zero density", ["-mech_density", "0"], ["-mech_density", "> 0"]),
+    ("unknown boundary name", ["-mech_bc_lft", "fixed"], ["-mech_bc_lft", "'lft'", "rim"]),
+    ("zero mesh size", ["-mesh_size", "0"], ["-mesh_size", "> 0"]),
+    ("unwritable output folder", ["-output_dir", os.path.join(not_a_folder, "out")], ["-output_dir", "cannot"]),
+    ("not a number", ["-mech_density", "heavy"], ["-mech_density", "heavy", "not a number"]),
+    ("unknown effect", ["-effects_fluid", "magma"], ["-effects_fluid", "magma", "unknown"]),
+    ("bad boundary kind", ["-mech_bc_rim", "glued"], ["-mech_bc_rim", "glued", "allowed"]),
+    ("unstable safety factor", ["-mech_dt_safety", "1.5"], ["-mech_dt_safety", "-mech_dt_allow_unstable"]),
+    ("negative end time", ["-time_end", "-1"], ["-time_end", "> 0"]),
+]
+
+failures = 0
+for name, extra, words in cases:
+    out = os.path.join(work, name.replace(" ", "_"))
+    args = [hydrofrac, "-scene", scene, "-output_dir", out, "-output_progress_interval", "0"] + extra
+    run = subprocess.run(args, capture_output=True, text=True, timeout=120)
+    lines = [l for l in run.stderr.splitlines() if l.strip()]
+    problems = []
+    if run.returncode == 0:
+        problems.append("exit code 0")
+    if run.returncode < 0 or run.returncode > 100:
+        problems.append(f"crashed (exit {run.returncode})")
+    if len(lines) != 1 or not lines[0].startswith("hydrofrac: error: "):
+        problems.append(f"stderr is not one 'hydrofrac: error:' line: {lines!r}")
+    for w in words:
+        if lines and w not in lines[0]:
+            problems.append(f"message lacks {w!r}")
+    summary = os.path.join(out, "summary.json")
+    if os.path.exists(summary) and json.load(open(summary)).get("status") == "complete":
+        problems.append("summary.json claims a complete run")
+    print(f"{name:26s} exit {run.returncode}: {lines[0] if lines else '(no message)'}")
+    for p in problems:
+        print(f"    FAIL: {p}")
+    failures += bool(problems)
+
+print(f"{len(cases) - failures} of {len(cases)} bad-input cases handled (required: all)")
+sys.exit(1 if failures else 0)

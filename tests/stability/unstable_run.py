@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""A run forced above the stable step (-mech_dt_safety 1.1 with the override) must stop with a
+message naming the step and the quantity, exit non-zero, mark summary.json failed, and leave
+fields.h5/xmf readable with only finite values (the last good frames)."""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+import h5py
+import numpy as np
+
+hydrofrac, scene = sys.argv[1], sys.argv[2]
+out = tempfile.mkdtemp(prefix="hydrofrac_unstable_")
+run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-mesh_size", "0.002", "-time_end", "2e-4",
+                      "-mech_damping_critical", "0", "-mech_dt_safety", "1.1", "-mech_dt_allow_unstable",
+                      "-output_fields_interval", "1e-6", "-output_progress_interval", "0"],
+                     capture_output=True, text=True, timeout=300)
+lines = [l for l in run.stderr.splitlines() if l.strip()]
+print(f"exit {run.returncode}: {lines}")
+failures = []
+
+
+def check(condition, text):
+    print(("ok   " if condition else "FAIL ") + text)
+    if not condition:
+        failures.append(text)
+
+
+check(run.returncode == 3, f"exit code 3 (instability), got {run.returncode}")
+check(len(lines) == 1 and re.search(r"unstable at step \d+", lines[0]) is not None, "one line naming the step")
+check(len(lines) == 1 and "energy" in lines[0] and "-mech_dt_safety" in lines[0], "names the quantity and a hint")
+summary = json.load(open(os.path.join(out, "summary.json")))
+check(summary["status"] == "failed" and "unstable" in summary.get("message", ""), f"summary status {summary['status']}")
+frames = ET.parse(os.path.join(out, "fields.xmf")).getroot().find("Domain").find("Grid").findall("Grid")
+with h5py.File(os.path.join(out, "fields.h5"), "r") as h5:
+    finite = True
+    for frame in frames:
+        for attribute in frame.findall("Attribute"):
+            path = attribute.find("DataItem").text.split(":", 1)[1]
+            finite &= bool(np.all(np.isfinite(h5[path][:])))
+check(len(frames) >= 1 and finite, f"{len(frames)} frames kept, all finite")
+sys.exit(1 if failures else 0)
