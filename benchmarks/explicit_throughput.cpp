@@ -25,7 +25,8 @@ const char kHelp[] =
     "bench_explicit_throughput: explicit FDEM step throughput on one thread.\n"
     "  -sizes 1e4,1e5,1e6   target triangle counts\n"
     "  -steps N             timed steps per size (default: enough for about -seconds)\n"
-    "  -seconds S           target timed seconds per size when -steps is not given (default 5)\n"
+    "  -seconds S           target seconds per timed repeat when -steps is not given (default 3)\n"
+    "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
     "  -warmup N            untimed steps before timing (default 20)\n"
     "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n";
 
@@ -36,14 +37,15 @@ constexpr int kMaxSizes = 16;
 struct BenchOptions {
   std::vector<double> target_triangles{1e4, 1e5, 1e6};
   long steps = 0;  // 0: choose per size from target_seconds
-  double target_seconds = 5.0;
+  double target_seconds = 3.0;
+  long repeats = 3;  // best of several: other processes on a small machine only ever slow a run down
   long warmup_steps = 20;
   std::string output = "benchmarks/results/explicit_throughput.csv";
 };
 
 struct Result {
   int triangles = 0, cracks = 0, nodes = 0;
-  long steps = 0;
+  long steps = 0, repeats = 0;
   double seconds = 0.0, mesh_seconds = 0.0, setup_seconds = 0.0;
   std::size_t state_bytes = 0;
   double final_kinetic = 0.0;  // J/m: proof that something moved
@@ -55,7 +57,7 @@ struct Result {
 
 PetscErrorCode read_options(BenchOptions& o) {
   PetscReal sizes[kMaxSizes];
-  PetscInt size_count = kMaxSizes, steps = 0, warmup = o.warmup_steps;
+  PetscInt size_count = kMaxSizes, steps = 0, warmup = o.warmup_steps, repeats = o.repeats;
   PetscBool have_sizes = PETSC_FALSE, have_steps = PETSC_FALSE;
   char output[PETSC_MAX_PATH_LEN] = "";
   PetscBool have_output = PETSC_FALSE;
@@ -63,12 +65,14 @@ PetscErrorCode read_options(BenchOptions& o) {
   PetscCall(PetscOptionsGetRealArray(nullptr, nullptr, "-sizes", sizes, &size_count, &have_sizes));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-steps", &steps, &have_steps));
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-warmup", &warmup, nullptr));
+  PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-repeats", &repeats, nullptr));
   PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-seconds", &o.target_seconds, nullptr));
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output", output, sizeof output, &have_output));
   if (have_sizes) o.target_triangles.assign(sizes, sizes + size_count);
   if (have_steps) o.steps = steps;
   if (have_output) o.output = output;
   o.warmup_steps = warmup;
+  o.repeats = repeats;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -77,6 +81,7 @@ void validate(const BenchOptions& o) {
   for (double n : o.target_triangles)
     if (!(n >= 10)) throw hydrofrac::InputError("option -sizes: every triangle count must be at least 10");
   if (o.steps < 0 || o.warmup_steps < 0) throw hydrofrac::InputError("options -steps and -warmup must be >= 0");
+  if (o.repeats < 1) throw hydrofrac::InputError("option -repeats must be at least 1");
   if (!(o.target_seconds > 0)) throw hydrofrac::InputError("option -seconds must be positive");
 }
 
@@ -141,41 +146,66 @@ void set_initial_velocity(hydrofrac::NodeState& nodes) {
   }
 }
 
-// Enough steps for about target_seconds, from the measured cost of the warm-up steps.
+// Enough steps for about target_seconds per repeat, from the cost of probe steps. The probe runs
+// for a tenth of the target (at least 3 steps) so that one slow step does not skew the count.
 long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
   if (o.steps > 0) return o.steps;
-  const int probe_steps = 10;
   const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < probe_steps; ++k) solver.step();
+  long probe_steps = 0;
+  do {
+    solver.step();
+    ++probe_steps;
+  } while (probe_steps < 3 || seconds_since(start) < 0.1 * o.target_seconds);
   const double per_step = seconds_since(start) / probe_steps;
-  return std::max(20L, static_cast<long>(std::ceil(o.target_seconds / per_step)));
+  return std::max(10L, static_cast<long>(std::ceil(o.target_seconds / per_step)));
 }
 
+// The fastest of `repeats` runs of `steps` steps, in seconds.
+double best_time(hydrofrac::ExplicitSolver& solver, long steps, long repeats) {
+  double best = INFINITY;
+  for (long r = 0; r < repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < steps; ++k) solver.step();
+    best = std::min(best, seconds_since(start));
+  }
+  return best;
+}
+
+// Mesh, topology and solver of one size; the solver keeps references to the other two.
+struct Problem {
+  hydrofrac::ContinuumMesh mesh;
+  hydrofrac::FdemTopology topology;
+  hydrofrac::ExplicitSolver solver;
+  double mesh_seconds, setup_seconds;
+
+  Problem(double element_size, std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now())
+      : mesh(mesh_unit_square(element_size)),
+        topology((mesh_seconds = seconds_since(start), start = std::chrono::steady_clock::now(),
+                  hydrofrac::build_fdem_topology(mesh))),
+        solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh)),
+        setup_seconds(seconds_since(start)) {
+    set_initial_velocity(solver.nodes_mutable());
+  }
+};
+
 Result run_size(const BenchOptions& o, double target_triangles) {
-  Result r;
-  auto start = std::chrono::steady_clock::now();
-  const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
-  r.mesh_seconds = seconds_since(start);
-
-  start = std::chrono::steady_clock::now();
-  const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh));
-  set_initial_velocity(solver.nodes_mutable());
-  r.setup_seconds = seconds_since(start);
-
+  Problem problem(element_size_for(target_triangles));
+  hydrofrac::ExplicitSolver& solver = problem.solver;
   for (long k = 0; k < o.warmup_steps; ++k) solver.step();  // page in the arrays, settle the caches
-  r.steps = steps_for(o, solver);
-  start = std::chrono::steady_clock::now();
-  for (long k = 0; k < r.steps; ++k) solver.step();
-  r.seconds = seconds_since(start);
 
+  Result r;
+  r.steps = steps_for(o, solver);
+  r.repeats = o.repeats;
+  r.seconds = best_time(solver, r.steps, r.repeats);
   solver.request_energy();
   solver.step();
   r.final_kinetic = solver.energies().kinetic;
-  r.triangles = topology.triangle_count;
-  r.cracks = topology.crack_count();
-  r.nodes = topology.node_count();
+  r.triangles = problem.topology.triangle_count;
+  r.cracks = problem.topology.crack_count();
+  r.nodes = problem.topology.node_count();
   r.state_bytes = solver.state_bytes();
+  r.mesh_seconds = problem.mesh_seconds;
+  r.setup_seconds = problem.setup_seconds;
   return r;
 }
 

@@ -10,7 +10,7 @@ mech:
   youngs_modulus: 30e9          # Pa
   poisson_ratio: 0.25
   density: 2700                 # kg/m3
-  damping_critical: 1.0         # mu = 2 h sqrt(rho E)
+  damping_critical: 0.01        # x 2 h sqrt(rho E) (element-critical, seed 002): ~critical for the disc
   bc:
     top_platen: velocity 0 -0.01 ramp 1e-4      # m/s, ramped over 0.1 ms
     bottom_platen: velocity 0 0.01 ramp 1e-4

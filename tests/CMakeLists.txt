@@ -32,3 +32,15 @@ set_tests_properties(verification.default_scene PROPERTIES PASS_REGULAR_EXPRESSI
 add_test(NAME stability.unstable_run COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/unstable_run.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 600)
+add_test(NAME input.version COMMAND $<TARGET_FILE:hydrofrac> --version)
+set_tests_properties(input.version PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME input.help COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)
+set_tests_properties(input.help PROPERTIES LABELS input
+  PASS_REGULAR_EXPRESSION "Explicit FDEM mechanics options:.*-mech_youngs_modulus <3e\\+10 : 0\\.>: Young's modulus \\(Pa\\)")
+add_test(NAME input.unused_option_is_reported COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
+         -mech_yongs_modulus 3e9 -output_dir ${CMAKE_BINARY_DIR}/test_output/unused -output_progress_interval 0)
+set_tests_properties(input.unused_option_is_reported PROPERTIES LABELS input
+  PASS_REGULAR_EXPRESSION "warning: option -mech_yongs_modulus 3e9 was given but not used")
+add_test(NAME input.unused_option_can_be_fatal COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
+         -mech_yongs_modulus 3e9 -error_on_unused_options -output_dir ${CMAKE_BINARY_DIR}/test_output/unused_fatal)
+set_tests_properties(input.unused_option_can_be_fatal PROPERTIES LABELS input WILL_FAIL TRUE)
