@@ -24,7 +24,7 @@ namespace {
 const char kHelp[] =
     "bench_explicit_throughput: explicit FDEM step throughput on one thread.\n"
     "  -sizes 1e4,1e5,1e6   target triangle counts\n"
-    "  -steps N             timed steps per size (default: enough for about -seconds)\n"
+    "  -steps N             timed steps per repeat (default: enough for about -seconds)\n"
     "  -seconds S           target seconds per timed repeat when -steps is not given (default 3)\n"
     "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
     "  -warmup N            untimed steps before timing (default 20)\n"
@@ -85,12 +85,19 @@ void validate(const BenchOptions& o) {
   if (!(o.target_seconds > 0)) throw hydrofrac::InputError("option -seconds must be positive");
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+struct Stopwatch {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+  double lap() {  // seconds since the previous lap (or construction)
+    const double seconds = elapsed();
+    start = std::chrono::steady_clock::now();
+    return seconds;
+  }
+};
 
-// Frontal-Delaunay on a unit square gives about kTrianglesTimesSizeSquared / size^2 triangles
-// (calibrated with gmsh 4.8: 2.31 at 1e4 triangles, 2.31 at 1e6 triangles).
+// Frontal-Delaunay on a unit square gives about kTrianglesTimesSizeSquared / size^2 triangles.
+// Calibrated with gmsh 4.8.4: 10066 triangles for 1e4, 100188 for 1e5, 1000432 for 1e6 (the
+// boundary adds a few per mille on small meshes).
 constexpr double kTrianglesTimesSizeSquared = 2.31;
 
 double element_size_for(double target_triangles) { return std::sqrt(kTrianglesTimesSizeSquared / target_triangles); }
@@ -150,13 +157,13 @@ void set_initial_velocity(hydrofrac::NodeState& nodes) {
 // for a tenth of the target (at least 3 steps) so that one slow step does not skew the count.
 long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
   if (o.steps > 0) return o.steps;
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch clock;
   long probe_steps = 0;
   do {
     solver.step();
     ++probe_steps;
-  } while (probe_steps < 3 || seconds_since(start) < 0.1 * o.target_seconds);
-  const double per_step = seconds_since(start) / probe_steps;
+  } while (probe_steps < 3 || clock.elapsed() < 0.1 * o.target_seconds);
+  const double per_step = clock.elapsed() / probe_steps;
   return std::max(10L, static_cast<long>(std::ceil(o.target_seconds / per_step)));
 }
 
@@ -164,48 +171,39 @@ long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
 double best_time(hydrofrac::ExplicitSolver& solver, long steps, long repeats) {
   double best = INFINITY;
   for (long r = 0; r < repeats; ++r) {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch clock;
     for (long k = 0; k < steps; ++k) solver.step();
-    best = std::min(best, seconds_since(start));
+    best = std::min(best, clock.elapsed());
   }
   return best;
 }
 
-// Mesh, topology and solver of one size; the solver keeps references to the other two.
-struct Problem {
-  hydrofrac::ContinuumMesh mesh;
-  hydrofrac::FdemTopology topology;
-  hydrofrac::ExplicitSolver solver;
-  double mesh_seconds, setup_seconds;
-
-  Problem(double element_size, std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now())
-      : mesh(mesh_unit_square(element_size)),
-        topology((mesh_seconds = seconds_since(start), start = std::chrono::steady_clock::now(),
-                  hydrofrac::build_fdem_topology(mesh))),
-        solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh)),
-        setup_seconds(seconds_since(start)) {
-    set_initial_velocity(solver.nodes_mutable());
-  }
-};
-
-Result run_size(const BenchOptions& o, double target_triangles) {
-  Problem problem(element_size_for(target_triangles));
-  hydrofrac::ExplicitSolver& solver = problem.solver;
+// Times the steps of one size: warm-up, step count, best of the repeats, a last step for the energy.
+void time_steps(const BenchOptions& o, hydrofrac::ExplicitSolver& solver, Result& r) {
   for (long k = 0; k < o.warmup_steps; ++k) solver.step();  // page in the arrays, settle the caches
-
-  Result r;
   r.steps = steps_for(o, solver);
   r.repeats = o.repeats;
   r.seconds = best_time(solver, r.steps, r.repeats);
   solver.request_energy();
   solver.step();
   r.final_kinetic = solver.energies().kinetic;
-  r.triangles = problem.topology.triangle_count;
-  r.cracks = problem.topology.crack_count();
-  r.nodes = problem.topology.node_count();
+}
+
+Result run_size(const BenchOptions& o, double target_triangles) {
+  Result r;
+  Stopwatch clock;
+  const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
+  r.mesh_seconds = clock.lap();
+  const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
+  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh));
+  set_initial_velocity(solver.nodes_mutable());
+  r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
+
+  time_steps(o, solver, r);
+  r.triangles = topology.triangle_count;
+  r.cracks = topology.crack_count();
+  r.nodes = topology.node_count();
   r.state_bytes = solver.state_bytes();
-  r.mesh_seconds = problem.mesh_seconds;
-  r.setup_seconds = problem.setup_seconds;
   return r;
 }
 
@@ -216,6 +214,8 @@ void print_table(const std::vector<Result>& results) {
     std::printf("%10d %10d %10d %8ld %9.3f %12.3f %12.3f %8.2f %9.1f %8.2f %8.2f %11.3e\n", r.triangles, r.cracks,
                 r.nodes, r.steps, r.seconds, r.triangle_steps_per_second() / 1e6, r.crack_steps_per_second() / 1e6,
                 r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.final_kinetic);
+  std::printf("wall_s: fastest of %ld repeats of `steps` steps, one thread; kinetic: J/m at the end (non-zero: "
+              "it moved)\n", results.front().repeats);
 }
 
 void write_csv(const std::string& path, const std::vector<Result>& results) {
@@ -224,12 +224,12 @@ void write_csv(const std::string& path, const std::vector<Result>& results) {
   std::ofstream out(file);
   if (!out) throw hydrofrac::InputError("option -output = " + path + ": cannot write the file");
   out << "triangles,crack_elements,fdem_nodes,steps,wall_seconds,triangle_steps_per_second,"
-         "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds\n";
+         "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds,repeats\n";
   char row[512];
   for (const Result& r : results) {
-    std::snprintf(row, sizeof row, "%d,%d,%d,%ld,%.6f,%.6e,%.6e,%.4f,%.2f,%.4f,%.4f\n", r.triangles, r.cracks, r.nodes,
-                  r.steps, r.seconds, r.triangle_steps_per_second(), r.crack_steps_per_second(),
-                  r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds);
+    std::snprintf(row, sizeof row, "%d,%d,%d,%ld,%.6f,%.6e,%.6e,%.4f,%.2f,%.4f,%.4f,%ld\n", r.triangles, r.cracks,
+                  r.nodes, r.steps, r.seconds, r.triangle_steps_per_second(), r.crack_steps_per_second(),
+                  r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.repeats);
     out << row;
   }
 }

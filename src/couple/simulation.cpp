@@ -157,6 +157,7 @@ void Simulation::write_frame() {
 }
 
 void Simulation::write_series_row() {
+  LogStageScope stage(log_stages().output);
   const EnergyTerms& e = solver_->energies();
   series_->row({e.time, static_cast<double>(solver_->step_count() - 1), e.kinetic, e.elastic, e.external_work,
                 e.damping_dissipation, e.balance_error, e.max_velocity});
@@ -200,6 +201,7 @@ void Simulation::fail(const std::string& message) {
 }
 
 void Simulation::write_summary(const std::string& status, const std::string& message) {
+  LogStageScope stage(log_stages().output);
   LogEventScope scope(log_events().io_summary);
   char* all = nullptr;
   PetscOptionsGetAll(nullptr, &all);
