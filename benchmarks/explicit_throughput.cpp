@@ -218,11 +218,17 @@ void print_table(const std::vector<Result>& results) {
               "it moved)\n", results.front().repeats);
 }
 
-void write_csv(const std::string& path, const std::vector<Result>& results) {
+// Opened before the first mesh, so that a bad path fails at once rather than after minutes of work.
+std::ofstream open_csv(const std::string& path) {
   const std::filesystem::path file(path);
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::error_code error;
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path(), error);
   std::ofstream out(file);
-  if (!out) throw hydrofrac::InputError("option -output = " + path + ": cannot write the file");
+  if (!out) throw hydrofrac::InputError("option -output = " + path + ": cannot create the file or its folder");
+  return out;
+}
+
+void write_csv(std::ofstream& out, const std::vector<Result>& results) {
   out << "triangles,crack_elements,fdem_nodes,steps,wall_seconds,triangle_steps_per_second,"
          "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds,repeats\n";
   char row[512];
@@ -238,6 +244,7 @@ void run_benchmark() {
   BenchOptions options;
   HF_PETSC(read_options(options));
   validate(options);
+  std::ofstream csv = open_csv(options.output);
   std::vector<Result> results;
   for (double target : options.target_triangles) {
     std::printf("target %.3g triangles (element size %.5f m) ...\n", target, element_size_for(target));
@@ -245,7 +252,7 @@ void run_benchmark() {
     results.push_back(run_size(options, target));
   }
   print_table(results);
-  write_csv(options.output, results);
+  write_csv(csv, results);
   std::printf("\nwrote %s\n", options.output.c_str());
 }
 

@@ -64,6 +64,7 @@ void Simulation::setup() {
     effects_ = read_effects(comm_);
     run_ = read_run_options(comm_, scene_);
     mesh_options_ = read_mesh_options(comm_);
+    mech_options_ = read_mech_options(comm_);
     if (effects_.mechanics == "none") throw InputError("option -effects_mechanics = none: nothing to simulate");
     prepare_output_dir(run_.output_dir, "output_dir");
     mesh_ = load_mesh(mesh_options_);
@@ -73,7 +74,8 @@ void Simulation::setup() {
   start = Clock::now();
   {
     LogStageScope stage(stages.setup);
-    MechOptions mech = read_mech_options(comm_, mesh_);
+    MechOptions mech = std::move(mech_options_);
+    resolve_mech_options(mech, mesh_);
     effects_.gravity = mech.gravity_on;
     effects_.insitu_stress = mech.insitu_on;
     std::vector<std::string> unused = report_unused_options(comm_);

@@ -1,5 +1,6 @@
 #include "hydrofrac/mech/options.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -47,18 +48,28 @@ const BcKindInfo kBcKinds[] = {{"free", BcKind::Free, 0},          {"fixed", BcK
                                {"pressure", BcKind::Pressure, 1}};
 }  // namespace
 
+void resolve_boundary_condition(BoundaryCondition& bc, const ContinuumMesh& mesh) {
+  const std::string option = "mech_bc_" + bc.boundary;
+  bc.curve_group = mesh.curve_group_index(bc.boundary, option.c_str());
+  if (mesh.curve_groups[bc.curve_group].boundary_edge_count == 0)
+    throw InputError("option -" + option + ": curve '" + bc.boundary +
+                     "' lies inside the mesh (an embedded fracture), not on its boundary");
+}
+
 BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
                                            const ContinuumMesh& mesh) {
+  BoundaryCondition bc = parse_boundary_condition(boundary, text);
+  resolve_boundary_condition(bc, mesh);
+  return bc;
+}
+
+BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text) {
   const std::string option = "mech_bc_" + boundary;
   auto fail = [&](const std::string& why) -> BoundaryCondition {
     throw InputError("option -" + option + " = '" + text + "': " + why + "; " + kBcGrammar);
   };
   BoundaryCondition bc;
   bc.boundary = boundary;
-  bc.curve_group = mesh.curve_group_index(boundary, option.c_str());
-  if (mesh.curve_groups[bc.curve_group].boundary_edge_count == 0)
-    throw InputError("option -" + option + ": curve '" + boundary +
-                     "' lies inside the mesh (an embedded fracture), not on its boundary");
   std::istringstream words(text);
   std::string word;
   if (!(words >> word)) return fail("empty condition");
@@ -107,7 +118,23 @@ PetscErrorCode read_material(PetscOptionItems* PetscOptionsObject, const std::st
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode read_options_block(MPI_Comm comm, const ContinuumMesh& mesh, MechOptions& o,
+// Regions named by -mech_region_<name>_<property> options (the mesh is checked later).
+std::vector<std::string> regions_in_options() {
+  std::vector<std::string> regions;
+  for (const std::string& name : all_option_names()) {
+    if (name.rfind("mech_region_", 0) != 0) continue;
+    for (const char* property : {"_youngs_modulus", "_poisson_ratio", "_density"}) {
+      const std::string tail = property;
+      if (name.size() > 12 + tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0) {
+        std::string region = name.substr(12, name.size() - 12 - tail.size());
+        if (std::find(regions.begin(), regions.end(), region) == regions.end()) regions.push_back(region);
+      }
+    }
+  }
+  return regions;
+}
+
+PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                                   std::vector<std::pair<std::string, std::string>>& bc_texts) {
   PetscInt gravity_count = 2, stress_count = 3;
   PetscBool gravity_set = PETSC_FALSE, stress_set = PETSC_FALSE, unstable = PETSC_FALSE;
@@ -117,7 +144,7 @@ PetscErrorCode read_options_block(MPI_Comm comm, const ContinuumMesh& mesh, Mech
   bool unused;
   PetscCall(read_material(PetscOptionsObject, "", rock, unused));
   o.materials = {rock};
-  for (const std::string& region : mesh.region_names) {
+  for (const std::string& region : regions_in_options()) {
     Material m = rock;
     bool set = false;
     PetscCall(read_material(PetscOptionsObject, "region_" + region + "_", m, set));
@@ -172,10 +199,10 @@ void validate_material(const Material& m) {
 }
 }  // namespace
 
-MechOptions read_mech_options(MPI_Comm comm, const ContinuumMesh& mesh) {
+MechOptions read_mech_options(MPI_Comm comm) {
   MechOptions o;
   std::vector<std::pair<std::string, std::string>> bc_texts;
-  HF_PETSC(read_options_block(comm, mesh, o, bc_texts));
+  HF_PETSC(read_options_block(comm, o, bc_texts));
   for (const Material& m : o.materials) validate_material(m);
   require_nonnegative("mech_penalty_normal", o.penalty_normal, "Pa");
   require_nonnegative("mech_penalty_tangential", o.penalty_tangential, "Pa");
@@ -195,8 +222,16 @@ MechOptions read_mech_options(MPI_Comm comm, const ContinuumMesh& mesh) {
                      " is out of range: it must lie in [5, 1000]");
   if (o.guard_interval < 1)
     throw InputError("option -mech_guard_interval = " + std::to_string(o.guard_interval) + " must be >= 1");
-  for (auto& [boundary, text] : bc_texts) o.boundary_conditions.push_back(parse_boundary_condition(boundary, text, mesh));
+  for (auto& [boundary, text] : bc_texts) o.boundary_conditions.push_back(parse_boundary_condition(boundary, text));
   return o;
+}
+
+void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh) {
+  for (size_t k = 1; k < options.materials.size(); ++k) {
+    const std::string option = "mech_region_" + options.materials[k].region + "_...";
+    mesh.region_index(options.materials[k].region, option.c_str());
+  }
+  for (BoundaryCondition& bc : options.boundary_conditions) resolve_boundary_condition(bc, mesh);
 }
 
 }  // namespace hydrofrac

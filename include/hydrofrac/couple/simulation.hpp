@@ -47,6 +47,7 @@ class Simulation {
   Effects effects_;
   RunOptions run_;
   MeshOptions mesh_options_;
+  MechOptions mech_options_;  // read before meshing, resolved against the mesh after
   ContinuumMesh mesh_;
   FdemTopology topology_;
   std::unique_ptr<ExplicitSolver> solver_;

@@ -36,6 +36,11 @@ struct BoundaryCondition {
   bool is_displacement() const { return constrains_x() || constrains_y(); }
 };
 
+// Parses the text of -mech_bc_<boundary>; the curve is looked up later by resolve_boundary_condition.
+BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text);
+// Finds the named boundary curve in the mesh; throws InputError listing the curves that exist.
+void resolve_boundary_condition(BoundaryCondition& bc, const ContinuumMesh& mesh);
+// Both steps at once (tests, benchmarks).
 BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
                                            const ContinuumMesh& mesh);
 
@@ -57,7 +62,9 @@ struct MechOptions {
   std::vector<BoundaryCondition> boundary_conditions;
 };
 
-// Reads every mech_ option in one PetscOptionsBegin block; validates against the mesh.
-MechOptions read_mech_options(MPI_Comm comm, const ContinuumMesh& mesh);
+// Reads and validates every mech_ option in one PetscOptionsBegin block, before any meshing.
+MechOptions read_mech_options(MPI_Comm comm);
+// Checks the names the options refer to (boundaries, regions) against the mesh.
+void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh);
 
 }  // namespace hydrofrac
