@@ -1,0 +1,66 @@
+// The crack-element law of Y-Geo (seed 000, Eq. 7.1-7.10): a pre-peak penalty branch, Evans-Marthe
+// softening f(D), elliptical mixed-mode damage, and a broken element that stays as a frictional joint.
+// Evaluated at one point (an end of a crack element) per call; tension and opening are positive.
+#pragma once
+#include <algorithm>
+#include <cmath>
+
+namespace hydrofrac {
+
+struct SofteningCurve {
+  double a = 0.63, b = 1.8, c = 6.0;  // Evans-Marthe parameters (Fig. 3)
+  double integral = 0.0;              // int_0^1 f(D) dD, set by prepare()
+
+  double operator()(double damage) const {
+    const double ab = a + b;
+    const double exponent = damage * (a + c * b) / (ab * (1.0 - a - b));
+    const double one_minus = 1.0 - damage;
+    return (1.0 - (ab - 1.0) / ab * std::exp(exponent)) * (a * one_minus + b * std::pow(one_minus, c));
+  }
+  void prepare() {  // Simpson's rule on 2000 intervals: f is smooth
+    const int n = 2000;
+    double sum = (*this)(0.0) + (*this)(1.0);
+    for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * (*this)(static_cast<double>(i) / n);
+    integral = sum / (3.0 * n);
+  }
+};
+
+// Strength of one crack element (SI): the law's inputs.
+struct CrackStrength {
+  double tensile = 0.0;          // ft, Pa
+  double cohesion = 0.0;         // c, Pa
+  double tan_internal = 0.0;     // tan(phi_i)
+  double tan_residual = 0.0;     // tan(phi_r), joint friction
+  double residual_cohesion = 0.0;  // Pa, joint
+  double opening_softening = 0.0;  // delta_c - delta_p, m
+  double slip_softening = 0.0;     // s_c - s_p, m (at zero normal stress)
+};
+
+// History of one point: damage never heals; plastic slip of the joint once broken.
+struct CrackPointState {
+  double damage = 0.0;
+  double plastic_slip = 0.0;
+  bool broken = false;
+};
+
+struct CohesiveResponse {
+  double sigma = 0.0, tau = 0.0;  // tractions, Pa (sigma > 0 in tension)
+  double dissipated = 0.0;        // energy per unit length released in this call, J/m2
+};
+
+// kn = pn / L, kt = pt / L: the penalty stiffness per unit length of this element (Pa/m).
+CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                                double opening, double slip, CrackPointState& state);
+
+// Recoverable energy per unit length stored at the point (for the energy balance), J/m2.
+double cohesive_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt, double opening,
+                       double slip, const CrackPointState& state);
+
+// delta_c - delta_p from G (J/m2) so that the whole area under the curve equals G.
+// Returns a negative value when G is too small for the pre-peak branch of this penalty.
+inline double softening_length(const SofteningCurve& curve, double fracture_energy, double strength,
+                               double peak_displacement) {
+  return (fracture_energy / strength - 2.0 / 3.0 * peak_displacement) / curve.integral;
+}
+
+}  // namespace hydrofrac
