@@ -23,7 +23,7 @@ namespace {
 
 const char kHelp[] =
     "bench_explicit_throughput: explicit FDEM step throughput on one thread.\n"
-    "  -sizes 1e4,1e5,1e6   target triangle counts\n"
+    "  -sizes 1e4,1e5,1e6   target triangle counts (at most 16)\n"
     "  -steps N             timed steps per repeat (default: enough for about -seconds)\n"
     "  -seconds S           target seconds per timed repeat when -steps is not given (default 3)\n"
     "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
@@ -110,26 +110,29 @@ const char kUnitSquareGeo[] =
     "Physical Curve(\"top\") = {3};\nPhysical Curve(\"left\") = {4};\n"
     "Physical Surface(\"rock\") = {1};\n";
 
-// The library meshes from a file, so the .geo goes into a private temporary folder.
+// A private temporary folder, removed however the meshing ends.
+struct TempFolder {
+  std::filesystem::path path = std::filesystem::temp_directory_path() /
+                               ("hydrofrac_bench_" + std::to_string(getpid()));
+  TempFolder() { std::filesystem::create_directories(path); }
+  ~TempFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  TempFolder(const TempFolder&) = delete;
+  TempFolder& operator=(const TempFolder&) = delete;
+};
+
+// The library meshes from a file, so the .geo goes into a temporary folder.
 hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
-  namespace fs = std::filesystem;
-  const fs::path folder = fs::temp_directory_path() / ("hydrofrac_bench_" + std::to_string(getpid()));
-  fs::create_directories(folder);
-  const fs::path geo = folder / "unit_square.geo";
+  const TempFolder folder;
+  const std::filesystem::path geo = folder.path / "unit_square.geo";
   std::ofstream(geo) << kUnitSquareGeo;
   hydrofrac::MeshOptions options;
   options.file = geo.string();
   options.size = element_size;
   options.verbosity = 0;
-  hydrofrac::ContinuumMesh mesh;
-  try {
-    mesh = hydrofrac::load_mesh(options);
-  } catch (...) {
-    fs::remove_all(folder);
-    throw;
-  }
-  fs::remove_all(folder);
-  return mesh;
+  return hydrofrac::load_mesh(options);
 }
 
 hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh) {
@@ -241,6 +244,9 @@ void write_csv(std::ofstream& out, const std::vector<Result>& results) {
 }
 
 void run_benchmark() {
+  PetscBool help = PETSC_FALSE;
+  HF_PETSC(PetscOptionsHasHelp(nullptr, &help));
+  if (help) return;  // PetscInitialize has printed the usage
   BenchOptions options;
   HF_PETSC(read_options(options));
   validate(options);

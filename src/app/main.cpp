@@ -79,7 +79,7 @@ void print_help(MPI_Comm comm) {
   quietly([&] { read_effects(comm); });
   quietly([&] { read_run_options(comm, ""); });
   quietly([&] { read_mesh_options(comm); });
-  quietly([&] { read_mech_options(comm); });
+  quietly([&] { read_mech_options(comm, true); });
   PetscPrintf(comm,
               "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V"
               " | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"

@@ -8,7 +8,7 @@ namespace {
 PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, size_t length) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "effects_", "Effects: simulate only what the scene calls for", "couple");
-  PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (explicit FDEM, intact crack elements)",
+  PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (intact crack elements) | fdem (softening, breakage, joints)",
                                "", mechanics, mechanics, length, nullptr));
   PetscCall(PetscOptionsString("-fluid", "Fluid: none", "", fluid, fluid, length, nullptr));
   PetscOptionsEnd();
@@ -35,7 +35,7 @@ Effects read_effects(MPI_Comm comm) {
   Effects e;
   e.mechanics = mechanics;
   e.fluid = fluid;
-  check_choice("effects_mechanics", e.mechanics, {"none", "elastic"}, {"fdem"});
+  check_choice("effects_mechanics", e.mechanics, {"none", "elastic", "fdem"}, {});
   check_choice("effects_fluid", e.fluid, {"none"}, {"cavity", "lubrication"});
   return e;
 }

@@ -64,7 +64,7 @@ void Simulation::setup() {
     effects_ = read_effects(comm_);
     run_ = read_run_options(comm_, scene_);
     mesh_options_ = read_mesh_options(comm_);
-    mech_options_ = read_mech_options(comm_);
+    mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem");
     if (effects_.mechanics == "none") throw InputError("option -effects_mechanics = none: nothing to simulate");
     prepare_output_dir(run_.output_dir, "output_dir");
     mesh_ = load_mesh(mesh_options_);
@@ -97,10 +97,12 @@ void Simulation::setup() {
     out.triangle_region = mesh_.triangle_region;
     out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
     fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
-    series_ = std::make_unique<SeriesWriter>(
-        run_.output_dir + "/series.csv",
-        std::vector<std::string>{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
-                                 "damping_dissipation", "energy_balance_error", "max_velocity"});
+    std::vector<std::string> columns{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
+                                     "damping_dissipation", "energy_balance_error", "max_velocity"};
+    if (solver_->fracturing())
+      columns.insert(columns.end(), {"fracture_energy", "friction_energy", "broken_count", "broken_length_tensile",
+                                     "broken_length_shear", "broken_length_mixed"});
+    series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
     output_ready_ = true;
     write_summary("running", "");
   }
@@ -120,6 +122,17 @@ void Simulation::print_start() {
               "stable step: %.4e s (Lanczos 2/omega_max); classical estimates: CST h/c_p %.4e s, penalty spring %.4e s; "
               "using %.4e s (safety %.3g)\n",
               s.lanczos, s.triangle_cfl, s.penalty_limit, s.used, solver_->options().dt_safety);
+  if (solver_->fracturing()) {
+    double short_crack, long_crack;
+    const double h = mesh_.mean_edge_length();
+    solver_->process_zone(h, short_crack, long_crack);
+    PetscPrintf(comm_, "process zone (seed 000 Eq. 7.15/7.16): %.4g m (short crack), %.4g m (long crack); "
+                "mean h = %.4g m gives %.1f elements across the smaller\n", short_crack, long_crack, h,
+                long_crack / h);
+    if (h > long_crack / 3.0)
+      PetscPrintf(comm_, "warning: the mesh is too coarse for the process zone: aim for 3-5 elements across %.4g m "
+                  "(-mesh_size <= %.3g m)\n", long_crack, long_crack / 3.0);
+  }
   PetscPrintf(comm_, "penalty pn = %.4g Pa, damping mu = %.4g kg/(m s), %.0f steps to t_end = %.4g s\n",
               solver_->penalty_normal(), solver_->damping(), std::ceil(run_.time_end / s.used), run_.time_end);
 }
@@ -150,7 +163,11 @@ void Simulation::write_frame() {
   Field state{"crack_state", 1, std::vector<double>(nc, 0.0)};  // 0 intact, 1 yielded, 2 broken
   Field damage{"crack_damage", 1, std::vector<double>(nc, 0.0)};
   Field opening{"crack_opening", 1, std::vector<double>(nc)}, slip{"crack_slip", 1, std::vector<double>(nc)};
-  for (int c = 0; c < nc; ++c) solver_->crack_opening_slip(c, opening.values[c], slip.values[c]);
+  for (int c = 0; c < nc; ++c) {
+    solver_->crack_opening_slip(c, opening.values[c], slip.values[c]);
+    state.values[c] = solver_->crack_state(c);
+    damage.values[c] = solver_->crack_damage(c);
+  }
   frame.node_fields = {std::move(displacement), std::move(velocity)};
   frame.triangle_fields = {std::move(stress)};
   frame.crack_fields = {std::move(state), std::move(damage), std::move(opening), std::move(slip)};
@@ -161,8 +178,12 @@ void Simulation::write_frame() {
 void Simulation::write_series_row() {
   LogStageScope stage(log_stages().output);
   const EnergyTerms& e = solver_->energies();
-  series_->row({e.time, static_cast<double>(solver_->step_count() - 1), e.kinetic, e.elastic, e.external_work,
-                e.damping_dissipation, e.balance_error, e.max_velocity});
+  std::vector<double> row{e.time, static_cast<double>(solver_->step_count() - 1), e.kinetic, e.elastic,
+                          e.external_work, e.damping_dissipation, e.balance_error, e.max_velocity};
+  if (solver_->fracturing())
+    row.insert(row.end(), {e.fracture_dissipation, e.friction_dissipation, static_cast<double>(solver_->broken_count()),
+                           solver_->broken_length(0), solver_->broken_length(1), solver_->broken_length(2)});
+  series_->row(row);
 }
 
 void Simulation::run() {
@@ -226,7 +247,8 @@ void Simulation::write_summary(const std::string& status, const std::string& mes
   if (!message.empty()) summary.add("message", message);
   summary.add("hydrofrac_version", std::string(HYDROFRAC_VERSION)).add("scene", scene_).add("options", options)
       .add_raw("effects", effects.str(2)).add_raw("mesh", mesh.str(2)).add_raw("time_step", step.str(2))
-      .add("steps", solver_->step_count()).add("simulated_time_s", solver_->time())
+      .add("steps", solver_->step_count())
+      .add("broken_crack_elements", solver_->broken_count()).add("simulated_time_s", solver_->time())
       .add("state_bytes_per_triangle", static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()))
       .add_raw("wall_time", wall.str(2));
   write_file_atomically(run_.output_dir + "/summary.json", summary.str() + "\n");
@@ -238,6 +260,10 @@ void Simulation::print_end() {
               solver_->step_count(), solver_->time(), wall_mesh_, wall_setup_, wall_mech_, wall_output_);
   PetscPrintf(comm_, "final energies (J/m): kinetic %.4e, elastic %.4e, external work %.4e, damping %.4e; balance error %.2e\n",
               e.kinetic, e.elastic, e.external_work, e.damping_dissipation, e.balance_error);
+  if (solver_->fracturing())
+    PetscPrintf(comm_, "fracture: %ld broken crack elements, length %.4g m tensile, %.4g m shear, %.4g m mixed; "
+                "fracture energy %.4e J/m, friction %.4e J/m\n", solver_->broken_count(), solver_->broken_length(0),
+                solver_->broken_length(1), solver_->broken_length(2), e.fracture_dissipation, e.friction_dissipation);
   PetscPrintf(comm_, "results in %s: fields.xmf (open in ParaView), fields.h5, series.csv, summary.json\n",
               run_.output_dir.c_str());
 }

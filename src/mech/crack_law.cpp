@@ -47,7 +47,7 @@ CohesiveResponse joint(const CrackStrength& s, double kn, double kt, double open
   if (std::abs(trial) > limit) {
     r.tau = std::copysign(limit, trial);
     const double slipped = (slip - r.tau / kt) - state.plastic_slip;
-    r.dissipated = limit * std::abs(slipped);
+    r.friction = limit * std::abs(slipped);
     state.plastic_slip += slipped;
   } else {
     r.tau = trial;
@@ -71,10 +71,12 @@ CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength
     state.damage = trial;
     if (trial >= 1.0) {
       state.broken = true;
+      const double tensile_share = excess_n * excess_n / (excess_n * excess_n + excess_s * excess_s);
       const double joint_shear = std::min(std::abs(slip) * kt, s.residual_cohesion + compressive * s.tan_residual);
       state.plastic_slip = slip - std::copysign(joint_shear, slip) / kt;
       CohesiveResponse r = joint(s, kn, kt, opening, slip, state);
       r.dissipated += released - cohesive_energy(curve, s, kn, kt, opening, slip, state);
+      r.broke = tensile_share > 0.9 ? BreakMode::Tensile : tensile_share < 0.1 ? BreakMode::Shear : BreakMode::Mixed;
       return r;
     }
     released -= stored(curve, s, kn, kt, opening, slip, state.damage, shear);

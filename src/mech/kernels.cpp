@@ -1,6 +1,8 @@
 // Hot loops of the explicit step: triangle and crack-element forces.
 #include <cmath>
 
+#include "hydrofrac/mech/crack_law.hpp"
+
 #include "hydrofrac/mech/solver.hpp"
 
 namespace hydrofrac {
@@ -99,6 +101,60 @@ double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx
   return energy;
 }
 
+// Crack elements with the Y-Geo law at both ends (crack_law.hpp): damage, breakage, joints.
+// The in-situ traction is carried by an initial gap (opening0, slip0) set up in setup_fracture.
+template <bool Energy>
+ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, const double* y, double* fx,
+                                                            double* fy) {
+  const int n = topology_.crack_count();
+  const int *ia0 = topology_.crack_a0.data(), *ia1 = topology_.crack_a1.data(), *ib0 = topology_.crack_b0.data(),
+            *ib1 = topology_.crack_b1.data();
+  const SofteningCurve& curve = options_.softening;
+  Fracture& f = fracture_;
+  const bool offset = !f.opening0.empty();
+  CrackTotals totals;
+  for (int c = 0; c < n; ++c) {
+    const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
+    double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
+    const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
+    tx *= inv_len;
+    ty *= inv_len;
+    const double nx = ty, ny = -tx;
+    const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
+    const CrackStrength strength = crack_strength(c);
+    for (int end = 0; end < 2; ++end) {
+      const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
+      double opening = gx * nx + gy * ny, slip = gx * tx + gy * ty;
+      if (offset) opening += f.opening0[c], slip += f.slip0[c];
+      const int k = 2 * c + end;
+      CrackPointState point{f.damage[k], f.plastic_slip[k], f.broken[k] != 0};
+      const CohesiveResponse r = cohesive_point(curve, strength, kn, kt, opening, slip, point);
+      f.damage[k] = point.damage;
+      f.plastic_slip[k] = point.plastic_slip;
+      f.broken[k] = point.broken;
+      totals.dissipated += 0.5 * length * r.dissipated;
+      totals.friction += 0.5 * length * r.friction;
+      if (r.broke != BreakMode::None && f.broken[2 * c + 1 - end]) {  // the element's second end broke
+        ++f.broken_count;
+        f.broken_length[static_cast<int>(r.broke) - 1] += length;
+      }
+      if (Energy) totals.energy += 0.5 * length * cohesive_energy(curve, strength, kn, kt, opening, slip, point);
+      const double fn = 0.5 * length * r.sigma, ft = 0.5 * length * r.tau;
+      const double force_x = fn * nx + ft * tx, force_y = fn * ny + ft * ty;
+      fx[a[end]] += force_x;
+      fy[a[end]] += force_y;
+      fx[b[end]] -= force_x;
+      fy[b[end]] -= force_y;
+    }
+  }
+  if (Energy) totals.energy -= f.initial_energy;
+  return totals;
+}
+
+template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double*, const double*, double*,
+                                                                          double*);
+template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<false>(const double*, const double*, double*,
+                                                                           double*);
 template double ExplicitSolver::triangle_forces<true>(const double*, const double*, double*, double*, bool) const;
 template double ExplicitSolver::triangle_forces<false>(const double*, const double*, double*, double*, bool) const;
 template double ExplicitSolver::crack_forces<true>(const double*, const double*, double*, double*, bool) const;

@@ -115,6 +115,24 @@ PetscErrorCode read_material(PetscOptionItems* PetscOptionsObject, const std::st
   PetscCall(PetscOptionsReal(("-" + prefix + "density").c_str(), "Density (kg/m3)", "", m.density, &m.density,
                              &set));
   any_set |= set;
+  struct {
+    const char* name;
+    const char* help;
+    double* value;
+  } fracture[] = {
+      {"tensile_strength", "Crack-element tensile strength ft (Pa)", &m.tensile_strength},
+      {"cohesion", "Crack-element cohesion c of fs = c + sigma_n tan(phi_i) (Pa)", &m.cohesion},
+      {"friction_angle", "Internal friction angle phi_i (degrees)", &m.friction_angle},
+      {"residual_friction_angle", "Friction angle of a broken element (joint) phi_r (degrees)",
+       &m.residual_friction_angle},
+      {"residual_cohesion", "Cohesion of a broken element (joint) (Pa)", &m.residual_cohesion},
+      {"fracture_energy_mode1", "Mode I fracture energy GIc (J/m2)", &m.fracture_energy_mode1},
+      {"fracture_energy_mode2", "Mode II fracture energy GIIc (J/m2)", &m.fracture_energy_mode2},
+  };
+  for (auto& f : fracture) {
+    PetscCall(PetscOptionsReal(("-" + prefix + f.name).c_str(), f.help, "", *f.value, f.value, &set));
+    any_set |= set;
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -123,7 +141,9 @@ std::vector<std::string> regions_in_options() {
   std::vector<std::string> regions;
   for (const std::string& name : all_option_names()) {
     if (name.rfind("mech_region_", 0) != 0) continue;
-    for (const char* property : {"_youngs_modulus", "_poisson_ratio", "_density"}) {
+    for (const char* property :
+         {"_youngs_modulus", "_poisson_ratio", "_density", "_tensile_strength", "_cohesion", "_friction_angle",
+          "_residual_friction_angle", "_residual_cohesion", "_fracture_energy_mode1", "_fracture_energy_mode2"}) {
       const std::string tail = property;
       if (name.size() > 12 + tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0) {
         std::string region = name.substr(12, name.size() - 12 - tail.size());
@@ -169,6 +189,16 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                             o.lanczos_iterations, &o.lanczos_iterations, nullptr));
   PetscCall(PetscOptionsInt("-guard_interval", "Steps between NaN/energy checks (-)", "", o.guard_interval,
                             &o.guard_interval, nullptr));
+  PetscCall(PetscOptionsReal("-softening_a", "Evans-Marthe softening parameter a (-)", "", o.softening.a,
+                             &o.softening.a, nullptr));
+  PetscCall(PetscOptionsReal("-softening_b", "Evans-Marthe softening parameter b (-)", "", o.softening.b,
+                             &o.softening.b, nullptr));
+  PetscCall(PetscOptionsReal("-softening_c", "Evans-Marthe softening parameter c (-)", "", o.softening.c,
+                             &o.softening.c, nullptr));
+  PetscBool joints = o.preexisting_joints ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-preexisting_joints", "Embedded curves start as frictional joints (else bonded)", "",
+                             joints, &joints, nullptr));
+  o.preexisting_joints = joints;
   PetscCall(PetscOptionsRealArray("-gravity", "Gravity vector gx,gy (m/s2)", "", o.gravity, &gravity_count,
                                   &gravity_set));
   PetscCall(PetscOptionsRealArray("-insitu_stress", "Initial stress sxx,syy,sxy (Pa, tension positive)", "",
@@ -191,19 +221,39 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-void validate_material(const Material& m) {
+void validate_material(const Material& m, bool fracturing) {
   std::string p = m.region.empty() ? "mech_" : "mech_region_" + m.region + "_";
   require_positive((p + "youngs_modulus").c_str(), m.youngs_modulus, "Pa");
   require_range((p + "poisson_ratio").c_str(), m.poisson_ratio, -1.0, 0.5, false, false, "");
   require_positive((p + "density").c_str(), m.density, "kg/m3");
+  if (!fracturing) return;
+  require_positive((p + "tensile_strength").c_str(), m.tensile_strength, "Pa");
+  require_positive((p + "cohesion").c_str(), m.cohesion, "Pa");
+  require_range((p + "friction_angle").c_str(), m.friction_angle, 0.0, 90.0, true, false, "degrees");
+  require_range((p + "residual_friction_angle").c_str(), m.residual_friction_angle, 0.0, 90.0, true, false, "degrees");
+  require_nonnegative((p + "residual_cohesion").c_str(), m.residual_cohesion, "Pa");
+  require_positive((p + "fracture_energy_mode1").c_str(), m.fracture_energy_mode1, "J/m2");
+  require_positive((p + "fracture_energy_mode2").c_str(), m.fracture_energy_mode2, "J/m2");
 }
 }  // namespace
 
-MechOptions read_mech_options(MPI_Comm comm) {
+MechOptions read_mech_options(MPI_Comm comm, bool fracturing) {
   MechOptions o;
+  o.fracturing = fracturing;
   std::vector<std::pair<std::string, std::string>> bc_texts;
   HF_PETSC(read_options_block(comm, o, bc_texts));
-  for (const Material& m : o.materials) validate_material(m);
+  for (const Material& m : o.materials) validate_material(m, fracturing);
+  if (fracturing) {
+    require_positive("mech_softening_a", o.softening.a, "");
+    require_positive("mech_softening_b", o.softening.b, "");
+    require_positive("mech_softening_c", o.softening.c, "");
+    o.softening.prepare();
+    for (double d = 0.0; d < 1.0; d += 1e-3)
+      if (!(o.softening(d) >= o.softening(d + 1e-3)) || o.softening(d) > 1.0 + 1e-12)
+        throw InputError("options -mech_softening_a/b/c = " + format_number(o.softening.a) + ", " +
+                         format_number(o.softening.b) + ", " + format_number(o.softening.c) +
+                         ": f(D) must fall monotonically from 1 to 0 (the Evans-Marthe fit is 0.63, 1.8, 6.0)");
+  }
   require_nonnegative("mech_penalty_normal", o.penalty_normal, "Pa");
   require_nonnegative("mech_penalty_tangential", o.penalty_tangential, "Pa");
   require_nonnegative("mech_damping", o.damping, "kg/(m s)");

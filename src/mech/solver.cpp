@@ -24,6 +24,7 @@ ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const F
   LogEventScope scope(events_.mech_setup);
   setup_triangles();
   setup_cracks();
+  if (options_.fracturing) setup_fracture();
   setup_loads();
   setup_constraints();
   compute_stable_step();
@@ -95,6 +96,94 @@ void ExplicitSolver::setup_cracks() {
     crack_.t0n[c] = trx * nx + try_ * ny;
     crack_.t0t[c] = trx * tx + try_ * ty;
   }
+}
+
+// Strength per crack element (the weaker side of an interface), softening lengths from G, the
+// gap that carries the in-situ traction, and embedded curves as joints.
+void ExplicitSolver::setup_fracture() {
+  const int n = topology_.crack_count();
+  Fracture& f = fracture_;
+  for (auto* v : {&f.tensile, &f.cohesion, &f.tan_internal, &f.tan_residual, &f.residual_cohesion,
+                  &f.opening_softening, &f.slip_softening})
+    v->resize(n);
+  f.damage.assign(2 * n, 0.0);
+  f.plastic_slip.assign(2 * n, 0.0);
+  f.broken.assign(2 * n, 0);
+  const SofteningCurve& curve = options_.softening;
+  for (int c = 0; c < n; ++c) {
+    const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
+    const Material& mb = options_.materials[tri_.material[topology_.crack_b0[c] / 3]];
+    const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
+    const double degrees = M_PI / 180.0;
+    f.tensile[c] = std::min(ma.tensile_strength, mb.tensile_strength);
+    f.cohesion[c] = std::min(ma.cohesion, mb.cohesion);
+    f.tan_internal[c] = std::tan(std::min(ma.friction_angle, mb.friction_angle) * degrees);
+    f.tan_residual[c] = std::tan(std::min(ma.residual_friction_angle, mb.residual_friction_angle) * degrees);
+    f.residual_cohesion[c] = std::min(ma.residual_cohesion, mb.residual_cohesion);
+    const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
+    const double gi = std::min(ma.fracture_energy_mode1, mb.fracture_energy_mode1);
+    const double gii = std::min(ma.fracture_energy_mode2, mb.fracture_energy_mode2);
+    f.opening_softening[c] = softening_length(curve, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
+    f.slip_softening[c] = softening_length(curve, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
+    const std::string prefix = weak.region.empty() ? "mech_" : "mech_region_" + weak.region + "_";
+    if (f.opening_softening[c] <= 0.0 || f.slip_softening[c] <= 0.0)
+      throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
+                       " is too small for the pre-peak branch of this penalty on a " + format_number(length) +
+                       " m element: G must exceed (4/3) f^2 L / pn; raise G or -mech_penalty_normal");
+    if (topology_.crack_preexisting[c] && options_.preexisting_joints) f.broken[2 * c] = f.broken[2 * c + 1] = 1;
+  }
+  if (options_.insitu_on) setup_fracture_prestress();
+  f.initial_energy = 0.0;
+  for (int c = 0; c < n; ++c)
+    for (int end = 0; end < 2; ++end) {
+      CrackPointState point{f.damage[2 * c + end], f.plastic_slip[2 * c + end], f.broken[2 * c + end] != 0};
+      f.initial_energy += 0.5 * crack_.length[c] *
+                          cohesive_energy(curve, crack_strength(c), penalty_normal_ / crack_.length[c],
+                                          penalty_tangential_ / crack_.length[c],
+                                          f.opening0.empty() ? 0.0 : f.opening0[c], f.slip0.empty() ? 0.0 : f.slip0[c],
+                                          point);
+    }
+}
+
+// The gap at which the crack law gives the in-situ traction (inverse of the pre-peak branches).
+void ExplicitSolver::setup_fracture_prestress() {
+  Fracture& f = fracture_;
+  const int n = topology_.crack_count();
+  f.opening0.assign(n, 0.0);
+  f.slip0.assign(n, 0.0);
+  for (int c = 0; c < n; ++c) {
+    const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
+    const double sigma = crack_.t0n[c], tau = crack_.t0t[c];
+    if (f.broken[2 * c]) {
+      f.opening0[c] = std::min(sigma, 0.0) / kn;
+      f.slip0[c] = tau / kt;
+      continue;
+    }
+    if (sigma >= f.tensile[c] || std::abs(tau) >= f.cohesion[c] + std::max(0.0, -sigma) * f.tan_internal[c])
+      throw InputError("option -mech_insitu_stress: the initial stress exceeds the crack-element strength "
+                       "(tension >= ft or shear >= c + sigma_n tan(phi_i)); the rock would fail before t = 0");
+    const double delta_p = 2.0 * f.tensile[c] / kn;
+    f.opening0[c] = sigma < 0.0 ? sigma / kn : delta_p * (1.0 - std::sqrt(1.0 - sigma / f.tensile[c]));
+    const double fs = f.cohesion[c] + std::max(0.0, -sigma) * f.tan_internal[c], slip_p = 2.0 * fs / kt;
+    f.slip0[c] = std::copysign(slip_p * (1.0 - std::sqrt(1.0 - std::abs(tau) / fs)), tau);
+  }
+}
+
+void ExplicitSolver::process_zone(double h, double& short_crack, double& long_crack) const {
+  short_crack = long_crack = INFINITY;
+  for (const Material& m : options_.materials) {
+    const double delta_p = 2.0 * m.tensile_strength * h / penalty_normal_;
+    const double delta_c =
+        delta_p + softening_length(options_.softening, m.fracture_energy_mode1, m.tensile_strength, delta_p);
+    short_crack = std::min(short_crack, m.youngs_modulus * delta_c / (4.0 * m.tensile_strength));
+    long_crack = std::min(long_crack, M_PI * m.youngs_modulus * delta_c / (32.0 * m.tensile_strength));
+  }
+}
+
+CrackStrength ExplicitSolver::crack_strength(int c) const {
+  const Fracture& f = fracture_;
+  return {f.tensile[c],          f.cohesion[c],          f.tan_internal[c],  f.tan_residual[c],
+          f.residual_cohesion[c], f.opening_softening[c], f.slip_softening[c]};
 }
 
 void ExplicitSolver::setup_loads() {
@@ -178,9 +267,12 @@ std::size_t ExplicitSolver::state_bytes() const {
   for (const auto* v : {&nodes_.x, &nodes_.y, &nodes_.ref_x, &nodes_.ref_y, &nodes_.vx, &nodes_.vy, &nodes_.fx,
                         &nodes_.fy, &nodes_.inv_mass, &tri_.dinv00, &tri_.dinv01, &tri_.dinv10, &tri_.dinv11,
                         &tri_.area, &tri_.s0xx, &tri_.s0yy, &tri_.s0xy, &crack_.length, &crack_.t0n, &crack_.t0t,
+                        &fracture_.tensile, &fracture_.cohesion, &fracture_.tan_internal, &fracture_.tan_residual,
+                        &fracture_.residual_cohesion, &fracture_.opening_softening, &fracture_.slip_softening,
+                        &fracture_.damage, &fracture_.plastic_slip, &fracture_.opening0, &fracture_.slip0,
                         &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_})
     bytes += vector_bytes(*v);
-  bytes += vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
+  bytes += vector_bytes(fracture_.broken) + vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
            vector_bytes(loads_.condition) + vector_bytes(constraints_.node) + vector_bytes(constraints_.condition_x) +
            vector_bytes(constraints_.condition_y);
   return bytes + topology_.bytes();

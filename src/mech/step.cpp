@@ -170,7 +170,14 @@ void ExplicitSolver::step() {
     LogEventScope scope(events_.mech_crack_forces);
     const double *x = nodes_.x.data(), *y = nodes_.y.data();
     double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
-    elastic += energy_step ? crack_forces<true>(x, y, fx, fy, true) : crack_forces<false>(x, y, fx, fy, true);
+    if (options_.fracturing) {
+      const CrackTotals totals = energy_step ? fracture_forces<true>(x, y, fx, fy) : fracture_forces<false>(x, y, fx, fy);
+      elastic += totals.energy;
+      fracture_.dissipated += totals.dissipated;
+      fracture_.friction += totals.friction;
+    } else {
+      elastic += energy_step ? crack_forces<true>(x, y, fx, fy, true) : crack_forces<false>(x, y, fx, fy, true);
+    }
   }
   double power_before;
   {
@@ -228,7 +235,10 @@ void ExplicitSolver::step() {
       }
     }
     max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
-    const double created = kinetic + elastic + last_.damping_dissipation - last_.external_work - initial_energy_;
+    last_.fracture_dissipation = fracture_.dissipated;
+    last_.friction_dissipation = fracture_.friction;
+    const double created = kinetic + elastic + last_.damping_dissipation + fracture_.dissipated + fracture_.friction -
+                           last_.external_work - initial_energy_;
     last_.balance_error = created / std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
     check_stability();
   }
@@ -302,6 +312,22 @@ void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<do
   fy.assign(topology_.node_count(), 0.0);
   if (triangles) triangle_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
   if (cracks) crack_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
+}
+
+int ExplicitSolver::crack_state(int c) const {
+  if (!options_.fracturing) return 0;
+  const bool broken = fracture_.broken[2 * c] && fracture_.broken[2 * c + 1];
+  if (broken) return 2;
+  return fracture_.broken[2 * c] || fracture_.broken[2 * c + 1] || fracture_.damage[2 * c] > 0 ||
+                 fracture_.damage[2 * c + 1] > 0
+             ? 1
+             : 0;
+}
+
+double ExplicitSolver::crack_damage(int c) const {
+  if (!options_.fracturing) return 0.0;
+  const auto end_damage = [&](int k) { return fracture_.broken[k] ? 1.0 : fracture_.damage[k]; };
+  return std::max(end_damage(2 * c), end_damage(2 * c + 1));
 }
 
 void ExplicitSolver::boundary_reaction(int condition, double& rx, double& ry) const {

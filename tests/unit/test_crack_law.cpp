@@ -42,7 +42,7 @@ PathResult drive(const LawSetup& s, double angle, double lambda_max, int steps =
     const double lambda = lambda_max * i / steps, open = lambda * std::cos(angle), slip = lambda * std::sin(angle);
     CohesiveResponse c = cohesive_point(s.curve, s.strength, kStiffness, kStiffness, open, slip, state);
     r.work += 0.5 * (c.sigma + previous_sigma) * (open - previous_open) + 0.5 * (c.tau + previous_tau) * (slip - previous_slip);
-    r.dissipated += c.dissipated;
+    r.dissipated += c.dissipated + c.friction;
     r.peak = std::max(r.peak, std::hypot(c.sigma, c.tau));
     if (state.broken && !r.broken) r.broken = true, r.break_opening = open, r.break_slip = slip;
     previous_sigma = c.sigma, previous_tau = c.tau, previous_open = open, previous_slip = slip;

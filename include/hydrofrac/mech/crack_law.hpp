@@ -43,9 +43,13 @@ struct CrackPointState {
   bool broken = false;
 };
 
+enum class BreakMode : unsigned char { None = 0, Tensile = 1, Shear = 2, Mixed = 3 };
+
 struct CohesiveResponse {
   double sigma = 0.0, tau = 0.0;  // tractions, Pa (sigma > 0 in tension)
-  double dissipated = 0.0;        // energy per unit length released in this call, J/m2
+  double dissipated = 0.0;        // fracture energy per unit length released in this call, J/m2
+  double friction = 0.0;          // energy per unit length dissipated by joint sliding, J/m2
+  BreakMode broke = BreakMode::None;  // set on the call that breaks the point
 };
 
 // kn = pn / L, kt = pt / L: the penalty stiffness per unit length of this element (Pa/m).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrofrac/mech/crack_law.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 
 namespace hydrofrac {
@@ -14,6 +15,14 @@ struct Material {
   double youngs_modulus = 0.0;   // Pa
   double poisson_ratio = -1.0;   // -
   double density = 0.0;          // kg/m3
+  // Crack-element strength of this region (used with fracturing; an interface takes the weaker side).
+  double tensile_strength = 0.0;        // ft, Pa
+  double cohesion = 0.0;                // c, Pa
+  double friction_angle = 30.0;         // phi_i, degrees
+  double residual_friction_angle = 30.0;  // phi_r of the joint, degrees
+  double residual_cohesion = 0.0;       // Pa
+  double fracture_energy_mode1 = 0.0;   // GIc, J/m2
+  double fracture_energy_mode2 = 0.0;   // GIIc, J/m2
   double lame_lambda() const;    // plane strain
   double shear_modulus() const;
   double p_wave_speed() const;   // sqrt((lambda + 2G)/rho), m/s
@@ -60,10 +69,14 @@ struct MechOptions {
   double insitu_stress[3] = {0.0, 0.0, 0.0};  // sxx, syy, sxy in Pa, tension positive
   bool insitu_on = false;
   std::vector<BoundaryCondition> boundary_conditions;
+  bool fracturing = false;          // -effects_mechanics fdem: softening, breakage, joints
+  SofteningCurve softening;         // -mech_softening_a, _b, _c
+  bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
 };
 
 // Reads and validates every mech_ option in one PetscOptionsBegin block, before any meshing.
-MechOptions read_mech_options(MPI_Comm comm);
+// The fracture properties are required (and checked) only when `fracturing`.
+MechOptions read_mech_options(MPI_Comm comm, bool fracturing);
 // Checks the names the options refer to (boundaries, regions) against the mesh.
 void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh);
 

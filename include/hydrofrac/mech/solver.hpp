@@ -19,6 +19,8 @@ struct EnergyTerms {
   double elastic = 0.0;              // triangles + crack-element penalty springs
   double external_work = 0.0;        // boundary loads, prescribed velocities, gravity
   double damping_dissipation = 0.0;
+  double fracture_dissipation = 0.0;  // energy released by crack softening and breakage
+  double friction_dissipation = 0.0;  // energy dissipated by sliding joints
   double max_velocity = 0.0;         // m/s
   // Energy created by the integrator: (K + U + D - W) - (K0 + U0), relative to the energy input.
   double balance_error = 0.0;
@@ -67,6 +69,16 @@ class ExplicitSolver {
   void triangle_stress(int t, double stress[4]) const;
   // Opening (normal) and slip (tangential) at the crack element's midpoint, m.
   void crack_opening_slip(int c, double& opening, double& slip) const;
+  // Crack-element state: 0 intact, 1 yielded (damaged), 2 broken; damage = the larger of its two ends.
+  int crack_state(int c) const;
+  double crack_damage(int c) const;
+  // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m.
+  long broken_count() const { return fracture_.broken_count; }
+  double broken_length(int mode) const { return fracture_.broken_length[mode]; }
+  bool fracturing() const { return options_.fracturing; }
+  // Process-zone sizes of seed 000 Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
+  // pi E dc / 32 ft) for the material with the smallest zone, with dc on an element of length h.
+  void process_zone(double h, double& short_crack, double& long_crack) const;
   // Total reaction force on a boundary with a displacement condition, N/m.
   void boundary_reaction(int condition, double& rx, double& ry) const;
   std::size_t state_bytes() const;
@@ -82,6 +94,20 @@ class ExplicitSolver {
   struct Cracks {
     std::vector<double> length;  // reference length, m
     std::vector<double> t0n, t0t;  // in-situ traction, allocated only when on
+  };
+  struct Fracture {  // allocated only with fracturing
+    std::vector<double> tensile, cohesion, tan_internal, tan_residual, residual_cohesion;  // per crack
+    std::vector<double> opening_softening, slip_softening;                                 // per crack, m
+    std::vector<double> damage, plastic_slip;  // per crack end (2 per crack)
+    std::vector<std::uint8_t> broken;          // per crack end
+    std::vector<double> opening0, slip0;       // gap that carries the in-situ traction, per crack (when on)
+    double initial_energy = 0.0;               // stored in the crack elements at t = 0
+    double dissipated = 0.0, friction = 0.0;
+    double broken_length[3] = {0.0, 0.0, 0.0};
+    long broken_count = 0;
+  };
+  struct CrackTotals {  // what one crack-force pass adds up
+    double energy = 0.0, dissipated = 0.0, friction = 0.0;
   };
   struct Loads {  // boundary edges with a traction, a pressure or the in-situ traction
     std::vector<int> node0, node1, condition;  // condition -1: in-situ traction only
@@ -99,6 +125,9 @@ class ExplicitSolver {
 
   void setup_triangles();
   void setup_cracks();
+  void setup_fracture();
+  void setup_fracture_prestress();
+  CrackStrength crack_strength(int c) const;
   void setup_loads();
   void setup_constraints();
   void setup_damping();
@@ -109,6 +138,8 @@ class ExplicitSolver {
   double triangle_forces(const double* x, const double* y, double* fx, double* fy, bool initial_stress) const;
   template <bool Energy>
   double crack_forces(const double* x, const double* y, double* fx, double* fy, bool initial_traction) const;
+  template <bool Energy>
+  CrackTotals fracture_forces(const double* x, const double* y, double* fx, double* fy);
   double boundary_forces(double t);
   template <bool Energy, bool Damped>
   void update(double& kinetic, double& dissipation, double& cross, double& vmax);
@@ -124,6 +155,7 @@ class ExplicitSolver {
   NodeState nodes_;
   Triangles tri_;
   Cracks crack_;
+  Fracture fracture_;
   Loads loads_;
   Constraints constraints_;
   MaterialConstants constants_;
