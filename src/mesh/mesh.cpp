@@ -49,6 +49,66 @@ void check_triangles(const ContinuumMesh& mesh) {
   }
 }
 
+// Position along a Hilbert curve on a 2^16 x 2^16 grid.
+std::uint64_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+  const std::uint32_t n = 1u << 16;
+  std::uint64_t d = 0;
+  for (std::uint32_t s = n / 2; s > 0; s /= 2) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) x = n - 1 - x, y = n - 1 - y;
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+// Renumbers triangles along a Hilbert curve through their centroids, and vertices in the order
+// the triangles first use them, so that neighbours sit close in memory. gmsh's own order scatters
+// them: at 1e6 triangles most crack elements joined triangles > 4096 indices apart, and the crack
+// loop ran from cache misses (measured 3x slower, benchmarks/README.md).
+void reorder_for_locality(ContinuumMesh& mesh) {
+  const int n_tri = mesh.triangle_count(), n_vertex = mesh.vertex_count();
+  double x_min = INFINITY, x_max = -INFINITY, y_min = INFINITY, y_max = -INFINITY;
+  for (int v = 0; v < n_vertex; ++v) {
+    x_min = std::min(x_min, mesh.vertex_x[v]), x_max = std::max(x_max, mesh.vertex_x[v]);
+    y_min = std::min(y_min, mesh.vertex_y[v]), y_max = std::max(y_max, mesh.vertex_y[v]);
+  }
+  const double scale = 65535.0 / std::max({x_max - x_min, y_max - y_min, 1e-300});
+  std::vector<std::pair<std::uint64_t, int>> keyed(n_tri);
+  for (int t = 0; t < n_tri; ++t) {
+    double cx = 0, cy = 0;
+    for (int k = 0; k < 3; ++k)
+      cx += mesh.vertex_x[mesh.triangle_vertices[3 * t + k]], cy += mesh.vertex_y[mesh.triangle_vertices[3 * t + k]];
+    keyed[t] = {hilbert_index(static_cast<std::uint32_t>((cx / 3 - x_min) * scale),
+                              static_cast<std::uint32_t>((cy / 3 - y_min) * scale)),
+                t};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> new_vertex(n_vertex, -1), triangles(3 * n_tri), regions(n_tri);
+  std::vector<double> x(n_vertex), y(n_vertex);
+  int next = 0;
+  for (int t = 0; t < n_tri; ++t) {
+    const int old = keyed[t].second;
+    regions[t] = mesh.triangle_region[old];
+    for (int k = 0; k < 3; ++k) {
+      int& v = new_vertex[mesh.triangle_vertices[3 * old + k]];
+      if (v < 0) v = next++, x[v] = mesh.vertex_x[mesh.triangle_vertices[3 * old + k]],
+                  y[v] = mesh.vertex_y[mesh.triangle_vertices[3 * old + k]];
+      triangles[3 * t + k] = v;
+    }
+  }
+  if (next != n_vertex)
+    throw InputError("mesh " + mesh.source + ": " + std::to_string(n_vertex - next) + " vertices belong to no triangle (a physical point or curve not embedded in a surface?)");
+  mesh.vertex_x = std::move(x), mesh.vertex_y = std::move(y);
+  mesh.triangle_vertices = std::move(triangles), mesh.triangle_region = std::move(regions);
+  for (CurveGroup& g : mesh.curve_groups)
+    for (int& v : g.segment_vertices) v = new_vertex[v];
+  for (PointGroup& g : mesh.point_groups)
+    for (int& v : g.vertices) v = new_vertex[v];
+}
+
 void build_edges(ContinuumMesh& mesh) {
   std::unordered_map<std::uint64_t, int> edge_of;
   edge_of.reserve(static_cast<size_t>(mesh.triangle_count()) * 2);
@@ -96,6 +156,7 @@ void finish_mesh(ContinuumMesh& mesh) {
   if (mesh.triangle_count() == 0) throw InputError("mesh " + mesh.source + ": it has no triangles");
   if (mesh.region_names.empty()) mesh.region_names.push_back("rock");
   check_triangles(mesh);
+  reorder_for_locality(mesh);
   build_edges(mesh);
 }
 
