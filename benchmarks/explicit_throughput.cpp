@@ -28,7 +28,8 @@ const char kHelp[] =
     "  -seconds S           target seconds per timed repeat when -steps is not given (default 3)\n"
     "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
     "  -warmup N            untimed steps before timing (default 20)\n"
-    "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n";
+    "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n"
+    "  -fracturing          evaluate the Y-Geo crack law on every crack element (none breaks)\n";
 
 constexpr double kYoungsModulus = 30e9, kPoissonRatio = 0.25, kDensity = 2500.0;  // Pa, -, kg/m3
 constexpr double kInitialSpeed = 0.01;  // m/s: small enough to stay linear, large enough to be non-zero
@@ -41,6 +42,7 @@ struct BenchOptions {
   long repeats = 3;  // best of several: other processes on a small machine only ever slow a run down
   long warmup_steps = 20;
   std::string output = "benchmarks/results/explicit_throughput.csv";
+  bool fracturing = false;  // -fracturing: the Y-Geo crack law on every element (strong enough not to break)
 };
 
 struct Result {
@@ -68,6 +70,9 @@ PetscErrorCode read_options(BenchOptions& o) {
   PetscCall(PetscOptionsGetInt(nullptr, nullptr, "-repeats", &repeats, nullptr));
   PetscCall(PetscOptionsGetReal(nullptr, nullptr, "-seconds", &o.target_seconds, nullptr));
   PetscCall(PetscOptionsGetString(nullptr, nullptr, "-output", output, sizeof output, &have_output));
+  PetscBool fracturing = PETSC_FALSE;
+  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-fracturing", &fracturing, nullptr));
+  o.fracturing = fracturing;
   if (have_sizes) o.target_triangles.assign(sizes, sizes + size_count);
   if (have_steps) o.steps = steps;
   if (have_output) o.output = output;
@@ -135,13 +140,19 @@ hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
   return hydrofrac::load_mesh(options);
 }
 
-hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh) {
+hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, bool fracturing) {
   hydrofrac::MechOptions o;
   hydrofrac::Material rock;
   rock.youngs_modulus = kYoungsModulus;
   rock.poisson_ratio = kPoissonRatio;
   rock.density = kDensity;
+  rock.tensile_strength = 10e6;  // strong enough that the small vibration breaks nothing
+  rock.cohesion = 30e6;
+  rock.fracture_energy_mode1 = 100.0;
+  rock.fracture_energy_mode2 = 1000.0;
   o.materials = {rock};
+  o.fracturing = fracturing;
+  o.softening.prepare();
   o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition("left", "fixed", mesh));
   return o;
 }
@@ -198,7 +209,7 @@ Result run_size(const BenchOptions& o, double target_triangles) {
   const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
   r.mesh_seconds = clock.lap();
   const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh));
+  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing));
   set_initial_velocity(solver.nodes_mutable());
   r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
 

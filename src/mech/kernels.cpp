@@ -101,7 +101,68 @@ double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx
   return energy;
 }
 
+// The pre-peak branches of an element whose two ends have never yielded, the common case, without
+// touching its history. Returns false when either end leaves them (the full law takes over).
+__attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int c, double kn, double kt,
+                                                                             const double opening[2],
+                                                                             const double slip[2], double sigma[2],
+                                                                             double tau[2]) const {
+  const Fracture& f = fracture_;
+  const double ft = f.tensile[c], quarter_inv_ft = f.quarter_inv_tensile[c];
+  const double cohesion = f.cohesion[c], tan_internal = f.tan_internal[c];
+  // ft (2x - x^2) with x = kn d / (2 ft) and fs (2y - y^2) with y = kt |s| / (2 fs), written without
+  // branches: whether an end is in tension or compression is random in a vibrating body, and the
+  // mispredictions cost more than the arithmetic.
+  bool inside = true;
+  for (int end = 0; end < 2; ++end) {
+    const double normal = kn * opening[end], shear = kt * std::abs(slip[end]);
+    const double tension = std::max(normal, 0.0), fs = cohesion + std::max(-normal, 0.0) * tan_internal;
+    inside &= (normal <= 2.0 * ft) & (shear <= 2.0 * fs);
+    sigma[end] = normal - tension * tension * quarter_inv_ft;
+    tau[end] = std::copysign(shear - shear * shear * (0.25 / fs), slip[end]);
+  }
+  return inside;
+}
+
+namespace {
+// Frame of a crack element (its midline, which follows both faces) and the gap at its two ends.
+struct CrackKinematics {
+  double nx, ny, tx, ty;
+  double opening[2], slip[2];
+};
+
+__attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* x, const double* y,
+                                                                        const int a[2], const int b[2]) {
+  CrackKinematics k;
+  double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
+  const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
+  k.tx = tx * inv_len, k.ty = ty * inv_len, k.nx = k.ty, k.ny = -k.tx;
+  for (int end = 0; end < 2; ++end) {
+    const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
+    k.opening[end] = gx * k.nx + gy * k.ny;
+    k.slip[end] = gx * k.tx + gy * k.ty;
+  }
+  return k;
+}
+
+__attribute__((always_inline)) inline void apply_crack_forces(const CrackKinematics& k, double half_length,
+                                                              const double sigma[2], const double tau[2],
+                                                              const int a[2], const int b[2], double* fx, double* fy) {
+  for (int end = 0; end < 2; ++end) {
+    const double fn = half_length * sigma[end], ft = half_length * tau[end];
+    const double force_x = fn * k.nx + ft * k.tx, force_y = fn * k.ny + ft * k.ty;
+    fx[a[end]] += force_x;
+    fy[a[end]] += force_y;
+    fx[b[end]] -= force_x;
+    fy[b[end]] -= force_y;
+  }
+}
+}  // namespace
+
 // Crack elements with the Y-Geo law at both ends (crack_law.hpp): damage, breakage, joints.
+// Two passes: a tight loop over the pristine elements (pre-peak branches, no history), and the
+// full law over the active list (elements that ever left those branches). A pristine element that
+// leaves them joins the list and is evaluated in the same step by the second pass.
 // The in-situ traction is carried by an initial gap (opening0, slip0) set up in setup_fracture.
 template <bool Energy>
 ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, const double* y, double* fx,
@@ -113,39 +174,55 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, con
   Fracture& f = fracture_;
   const bool offset = !f.opening0.empty();
   CrackTotals totals;
+  int* active = f.active.data();
+  int active_count = f.active_count;
   for (int c = 0; c < n; ++c) {
+    if (!f.pristine[c]) continue;
     const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
-    double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
-    const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
-    tx *= inv_len;
-    ty *= inv_len;
-    const double nx = ty, ny = -tx;
+    CrackKinematics k = crack_kinematics(x, y, a, b);
+    if (offset)
+      for (int end = 0; end < 2; ++end) k.opening[end] += f.opening0[c], k.slip[end] += f.slip0[c];
+    const double kn = penalty_normal_ * f.inv_length[c], kt = penalty_tangential_ * f.inv_length[c];
+    double sigma[2], tau[2];
+    if (!pristine_response(c, kn, kt, k.opening, k.slip, sigma, tau)) {
+      f.pristine[c] = 0;
+      active[active_count++] = c;
+      continue;
+    }
+    if (Energy)
+      for (int end = 0; end < 2; ++end)
+        totals.energy += 0.5 * crack_.length[c] *
+                         cohesive_energy(curve, crack_strength(c), kn, kt, k.opening[end], k.slip[end], CrackPointState{});
+    apply_crack_forces(k, 0.5 * crack_.length[c], sigma, tau, a, b, fx, fy);
+  }
+  f.active_count = active_count;
+  for (int i = 0; i < active_count; ++i) {
+    const int c = active[i];
+    const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
+    CrackKinematics k = crack_kinematics(x, y, a, b);
+    if (offset)
+      for (int end = 0; end < 2; ++end) k.opening[end] += f.opening0[c], k.slip[end] += f.slip0[c];
     const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
     const CrackStrength strength = crack_strength(c);
+    double sigma[2], tau[2];
     for (int end = 0; end < 2; ++end) {
-      const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
-      double opening = gx * nx + gy * ny, slip = gx * tx + gy * ty;
-      if (offset) opening += f.opening0[c], slip += f.slip0[c];
-      const int k = 2 * c + end;
-      CrackPointState point{f.damage[k], f.plastic_slip[k], f.broken[k] != 0};
-      const CohesiveResponse r = cohesive_point(curve, strength, kn, kt, opening, slip, point);
-      f.damage[k] = point.damage;
-      f.plastic_slip[k] = point.plastic_slip;
-      f.broken[k] = point.broken;
+      const int p = 2 * c + end;
+      CrackPointState point{f.damage[p], f.plastic_slip[p], f.broken[p] != 0};
+      const CohesiveResponse r = cohesive_point(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
+      f.damage[p] = point.damage;
+      f.plastic_slip[p] = point.plastic_slip;
+      f.broken[p] = point.broken;
       totals.dissipated += 0.5 * length * r.dissipated;
       totals.friction += 0.5 * length * r.friction;
       if (r.broke != BreakMode::None && f.broken[2 * c + 1 - end]) {  // the element's second end broke
         ++f.broken_count;
         f.broken_length[static_cast<int>(r.broke) - 1] += length;
       }
-      if (Energy) totals.energy += 0.5 * length * cohesive_energy(curve, strength, kn, kt, opening, slip, point);
-      const double fn = 0.5 * length * r.sigma, ft = 0.5 * length * r.tau;
-      const double force_x = fn * nx + ft * tx, force_y = fn * ny + ft * ty;
-      fx[a[end]] += force_x;
-      fy[a[end]] += force_y;
-      fx[b[end]] -= force_x;
-      fy[b[end]] -= force_y;
+      if (Energy) totals.energy += 0.5 * length * cohesive_energy(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
+      sigma[end] = r.sigma;
+      tau[end] = r.tau;
     }
+    apply_crack_forces(k, 0.5 * length, sigma, tau, a, b, fx, fy);
   }
   if (Energy) totals.energy -= f.initial_energy;
   return totals;

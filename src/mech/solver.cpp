@@ -104,11 +104,15 @@ void ExplicitSolver::setup_fracture() {
   const int n = topology_.crack_count();
   Fracture& f = fracture_;
   for (auto* v : {&f.tensile, &f.cohesion, &f.tan_internal, &f.tan_residual, &f.residual_cohesion,
-                  &f.opening_softening, &f.slip_softening})
+                  &f.opening_softening, &f.slip_softening, &f.inv_length, &f.quarter_inv_tensile,
+                  &f.quarter_inv_cohesion})
     v->resize(n);
+  for (int c = 0; c < n; ++c) f.inv_length[c] = 1.0 / crack_.length[c];
   f.damage.assign(2 * n, 0.0);
   f.plastic_slip.assign(2 * n, 0.0);
   f.broken.assign(2 * n, 0);
+  f.pristine.assign(n, 1);
+  f.active.assign(n, 0);
   const SofteningCurve& curve = options_.softening;
   for (int c = 0; c < n; ++c) {
     const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
@@ -120,6 +124,8 @@ void ExplicitSolver::setup_fracture() {
     f.tan_internal[c] = std::tan(std::min(ma.friction_angle, mb.friction_angle) * degrees);
     f.tan_residual[c] = std::tan(std::min(ma.residual_friction_angle, mb.residual_friction_angle) * degrees);
     f.residual_cohesion[c] = std::min(ma.residual_cohesion, mb.residual_cohesion);
+    f.quarter_inv_tensile[c] = 0.25 / f.tensile[c];
+    f.quarter_inv_cohesion[c] = 0.25 / f.cohesion[c];
     const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
     const double gi = std::min(ma.fracture_energy_mode1, mb.fracture_energy_mode1);
     const double gii = std::min(ma.fracture_energy_mode2, mb.fracture_energy_mode2);
@@ -130,7 +136,11 @@ void ExplicitSolver::setup_fracture() {
       throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
                        " is too small for the pre-peak branch of this penalty on a " + format_number(length) +
                        " m element: G must exceed (4/3) f^2 L / pn; raise G or -mech_penalty_normal");
-    if (topology_.crack_preexisting[c] && options_.preexisting_joints) f.broken[2 * c] = f.broken[2 * c + 1] = 1;
+    if (topology_.crack_preexisting[c] && options_.preexisting_joints) {
+      f.broken[2 * c] = f.broken[2 * c + 1] = 1;
+      f.pristine[c] = 0;
+      f.active[f.active_count++] = c;
+    }
   }
   if (options_.insitu_on) setup_fracture_prestress();
   f.initial_energy = 0.0;
@@ -268,11 +278,12 @@ std::size_t ExplicitSolver::state_bytes() const {
                         &nodes_.fy, &nodes_.inv_mass, &tri_.dinv00, &tri_.dinv01, &tri_.dinv10, &tri_.dinv11,
                         &tri_.area, &tri_.s0xx, &tri_.s0yy, &tri_.s0xy, &crack_.length, &crack_.t0n, &crack_.t0t,
                         &fracture_.tensile, &fracture_.cohesion, &fracture_.tan_internal, &fracture_.tan_residual,
-                        &fracture_.residual_cohesion, &fracture_.opening_softening, &fracture_.slip_softening,
+                        &fracture_.residual_cohesion, &fracture_.opening_softening, &fracture_.slip_softening, &fracture_.inv_length,
+                        &fracture_.quarter_inv_tensile, &fracture_.quarter_inv_cohesion,
                         &fracture_.damage, &fracture_.plastic_slip, &fracture_.opening0, &fracture_.slip0,
                         &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_})
     bytes += vector_bytes(*v);
-  bytes += vector_bytes(fracture_.broken) + vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
+  bytes += vector_bytes(fracture_.broken) + vector_bytes(fracture_.pristine) + vector_bytes(fracture_.active) + vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
            vector_bytes(loads_.condition) + vector_bytes(constraints_.node) + vector_bytes(constraints_.condition_x) +
            vector_bytes(constraints_.condition_y);
   return bytes + topology_.bytes();

@@ -98,8 +98,13 @@ class ExplicitSolver {
   struct Fracture {  // allocated only with fracturing
     std::vector<double> tensile, cohesion, tan_internal, tan_residual, residual_cohesion;  // per crack
     std::vector<double> opening_softening, slip_softening;                                 // per crack, m
+    std::vector<double> inv_length;                                                        // per crack, 1/m
+    std::vector<double> quarter_inv_tensile, quarter_inv_cohesion;  // 1/(4 ft), 1/(4 c) per crack, 1/Pa
     std::vector<double> damage, plastic_slip;  // per crack end (2 per crack)
     std::vector<std::uint8_t> broken;          // per crack end
+    std::vector<std::uint8_t> pristine;        // per crack: neither end has yielded (fast path)
+    std::vector<int> active;                   // the other elements (capacity: every crack)
+    int active_count = 0;
     std::vector<double> opening0, slip0;       // gap that carries the in-situ traction, per crack (when on)
     double initial_energy = 0.0;               // stored in the crack elements at t = 0
     double dissipated = 0.0, friction = 0.0;
@@ -128,6 +133,8 @@ class ExplicitSolver {
   void setup_fracture();
   void setup_fracture_prestress();
   CrackStrength crack_strength(int c) const;
+  bool pristine_response(int c, double kn, double kt, const double opening[2], const double slip[2], double sigma[2],
+                         double tau[2]) const;
   void setup_loads();
   void setup_constraints();
   void setup_damping();
