@@ -235,17 +235,20 @@ void ExplicitSolver::setup_constraints() {
                        "' prescribe different motions of the same component at a common vertex");
     owner = k;
   };
-  for (int k = 0; k < static_cast<int>(bcs.size()); ++k) {
-    if (!bcs[k].is_displacement()) continue;
-    for (int e : mesh_.curve_groups[bcs[k].curve_group].edges)
-      for (int j = 0; j < 2; ++j) {
-        int v = mesh_.edge_vertices[2 * e + j];
-        for (int p = topology_.vertex_node_offset[v]; p < topology_.vertex_node_offset[v + 1]; ++p) {
-          int node = topology_.vertex_nodes[p];
-          if (bcs[k].constrains_x()) claim(owner_x[node], k);
-          if (bcs[k].constrains_y()) claim(owner_y[node], k);
-        }
-      }
+  // A condition moves the FDEM nodes of its boundary edges (in the triangles that own them). A node
+  // of a triangle that only touches the boundary at a vertex stays free, held by its crack elements:
+  // so the two sides of a joint that reaches the boundary can follow different conditions.
+  std::vector<int> group_condition(mesh_.curve_groups.size(), -1);
+  for (int k = 0; k < static_cast<int>(bcs.size()); ++k)
+    if (bcs[k].is_displacement()) group_condition[bcs[k].curve_group] = k;
+  for (int e = 0; e < topology_.boundary_edge_count(); ++e) {
+    const int group = topology_.boundary_group[e];
+    const int k = group >= 0 ? group_condition[group] : -1;
+    if (k < 0) continue;
+    for (int node : {topology_.boundary_node0[e], topology_.boundary_node1[e]}) {
+      if (bcs[k].constrains_x()) claim(owner_x[node], k);
+      if (bcs[k].constrains_y()) claim(owner_y[node], k);
+    }
   }
   for (int n = 0; n < topology_.node_count(); ++n)
     if (owner_x[n] >= 0 || owner_y[n] >= 0) {

@@ -1,0 +1,67 @@
+// A block on a joint (an interior physical curve, a frictional joint from the start) under normal
+// stress sigma_n starts to slide when the shear reaches sigma_n tan(phi_r).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "test_support.hpp"
+
+using namespace hydrofrac;
+
+namespace {
+const char* kTwoBlocks = R"(
+Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 0.5, 0}; Point(4) = {1, 1, 0};
+Point(5) = {0, 1, 0}; Point(6) = {0, 0.5, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6}; Line(6) = {6, 1};
+Line(7) = {6, 3};
+Curve Loop(1) = {1, 2, -7, 6}; Plane Surface(1) = {1};
+Curve Loop(2) = {7, 3, 4, 5}; Plane Surface(2) = {2};
+Physical Curve("bottom") = {1}; Physical Curve("right_lower") = {2}; Physical Curve("right_upper") = {3};
+Physical Curve("top") = {4}; Physical Curve("left_upper") = {5}; Physical Curve("left_lower") = {6};
+Physical Curve("joint") = {7};
+Physical Surface("lower") = {1}; Physical Surface("upper") = {2};
+)";
+}
+
+TEST(JointFriction, SlidesAtCoulombLimit) {
+  ContinuumMesh mesh = test::mesh_from_geo(kTwoBlocks, 0.1, "two_blocks");
+  FdemTopology topology = build_fdem_topology(mesh);
+  MechOptions o = test::elastic_options(20e9, 0.25, 2500.0);
+  Material& m = o.materials[0];
+  m.tensile_strength = 20e6;
+  m.cohesion = 40e6;
+  m.friction_angle = 40;
+  m.residual_friction_angle = 30;
+  m.fracture_energy_mode1 = 1000;
+  m.fracture_energy_mode2 = 10000;
+  o.fracturing = true;
+  o.softening.prepare();
+  o.damping_critical = 0.01;  // C = mu I also resists the sliding block: keep mu v small
+  const double sigma_n = 5e6, expected = sigma_n * std::tan(30 * M_PI / 180);
+  test::add_bc(o, mesh, "bottom", "fixed");
+  test::add_bc(o, mesh, "left_lower", "fixed_x");
+  test::add_bc(o, mesh, "top", "pressure 5e6 ramp 2e-4");
+  test::add_bc(o, mesh, "left_upper", "velocity_x 0.005 ramp 2e-3");
+  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  int left_upper = 3;  // index of its condition in the order added above
+  double plateau = 0.0, slip_at_end = 0.0;
+  // The upper block compresses by ~3e-4 m before the whole joint slides (at ~0.15 s); sample after.
+  while (solver.time() < 0.2) {
+    solver.step();
+    double rx, ry;
+    solver.boundary_reaction(left_upper, rx, ry);
+    if (solver.time() > 0.17) plateau = std::max(plateau, rx);  // joint length 1 m: shear stress = force
+  }
+  for (int e : mesh.curve_groups[mesh.curve_group_index("joint", "test")].edges) {
+    double opening, slip;
+    solver.crack_opening_slip(topology.edge_crack[e], opening, slip);
+    slip_at_end += std::abs(slip) / mesh.curve_groups[mesh.curve_group_index("joint", "test")].edges.size();
+  }
+  const double error = std::abs(plateau - expected) / expected;
+  std::printf("joint under sigma_n = %.2e Pa: sliding shear %.4e Pa, sigma_n tan(30 deg) = %.4e Pa, error %.4f "
+              "(tolerance 0.02); mean slip %.3e m, friction energy %.3e J/m\n", sigma_n, plateau, expected, error,
+              slip_at_end, solver.energies().friction_dissipation);
+  EXPECT_LT(error, 0.02);
+  EXPECT_GT(slip_at_end, 1e-5);
+}
