@@ -29,7 +29,8 @@ add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene
          -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
 set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)
 set_tests_properties(verification.output_files verification.default_scene PROPERTIES LABELS verification TIMEOUT 600)
-set_tests_properties(verification.default_scene PROPERTIES PASS_REGULAR_EXPRESSION "results in .*summary.json")
+set_tests_properties(verification.default_scene PROPERTIES
+  PASS_REGULAR_EXPRESSION "fracture: [1-9][0-9]* broken crack elements.*results in .*summary.json")
 add_test(NAME stability.unstable_run COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/unstable_run.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 600)
