@@ -95,6 +95,7 @@ void Simulation::setup() {
     for (int c = 0; c < topology_.crack_count(); ++c)
       out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
     out.triangle_region = mesh_.triangle_region;
+    for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
     out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
     fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
     std::vector<std::string> columns{"time", "step", "kinetic_energy", "elastic_energy", "external_work",

@@ -78,6 +78,7 @@ FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh)
   write_dataset(group, "triangles", mesh.triangle_nodes, triangle_count_, 3);
   write_dataset(group, "cracks", mesh.crack_nodes, crack_count_, 2);
   write_dataset(group, "region", mesh.triangle_region, triangle_count_, 1);
+  write_dataset(group, "material", mesh.triangle_material, triangle_count_, 1);
   write_dataset(group, "crack_preexisting", mesh.crack_preexisting, crack_count_, 1);
   H5Gclose(group);
   check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
@@ -164,9 +165,11 @@ void FieldWriter::write_xdmf() const {
       const FieldFrame& layout = layouts_[i];
       attributes(layout.node_fields, static_cast<int>(i), "Node", node_count_);
       if (grid == 0) {
-        x << "      <Attribute Name=\"region\" AttributeType=\"Scalar\" Center=\"Cell\">";
-        item("/mesh/region", triangle_count_, 1, true);
-        x << "</Attribute>\n";
+        for (const char* cell_field : {"region", "material"}) {
+          x << "      <Attribute Name=\"" << cell_field << "\" AttributeType=\"Scalar\" Center=\"Cell\">";
+          item(std::string("/mesh/") + cell_field, triangle_count_, 1, true);
+          x << "</Attribute>\n";
+        }
         attributes(layout.triangle_fields, static_cast<int>(i), "Cell", triangle_count_);
       } else {
         x << "      <Attribute Name=\"preexisting\" AttributeType=\"Scalar\" Center=\"Cell\">";

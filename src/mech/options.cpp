@@ -154,8 +154,57 @@ std::vector<std::string> regions_in_options() {
   return regions;
 }
 
+const char* const kFractureProperties[] = {"tensile_strength",        "cohesion",          "friction_angle",
+                                           "residual_friction_angle", "residual_cohesion", "fracture_energy_mode1",
+                                           "fracture_energy_mode2"};
+
+double* pair_field(PairStrength& p, const std::string& property) {
+  if (property == "tensile_strength") return &p.tensile_strength;
+  if (property == "cohesion") return &p.cohesion;
+  if (property == "friction_angle") return &p.friction_angle;
+  if (property == "residual_friction_angle") return &p.residual_friction_angle;
+  if (property == "residual_cohesion") return &p.residual_cohesion;
+  if (property == "fracture_energy_mode1") return &p.fracture_energy_mode1;
+  return &p.fracture_energy_mode2;
+}
+
+// -mech_pair_<a>_<b>_<property>: the names a and b are split where both are known materials.
+// A malformed name is reported in `bad` (thrown after the options block has closed).
+PetscErrorCode read_pairs(PetscOptionItems* PetscOptionsObject, const std::vector<std::string>& materials,
+                          std::vector<PairStrength>& pairs, std::string& bad) {
+  PetscFunctionBeginUser;
+  for (const std::string& name : all_option_names()) {
+    if (name.rfind("mech_pair_", 0) != 0) continue;
+    std::string property, couple;
+    for (const char* p : kFractureProperties) {
+      const std::string tail = std::string("_") + p;
+      if (name.size() > 10 + tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
+        property = p, couple = name.substr(10, name.size() - 10 - tail.size());
+    }
+    std::string first, second;
+    for (size_t cut = couple.find('_'); cut != std::string::npos; cut = couple.find('_', cut + 1)) {
+      const std::string a = couple.substr(0, cut), b = couple.substr(cut + 1);
+      if (std::count(materials.begin(), materials.end(), a) && std::count(materials.begin(), materials.end(), b))
+        first = a, second = b;
+    }
+    if (property.empty() || first.empty()) {
+      bad = "option -" + name + ": expected -mech_pair_<material>_<material>_<property> with materials "
+            "named by -mech_region_<name>_... or -mech_grain_minerals";
+      continue;
+    }
+    auto it = std::find_if(pairs.begin(), pairs.end(), [&](const PairStrength& p) {
+      return (p.first == first && p.second == second) || (p.first == second && p.second == first);
+    });
+    if (it == pairs.end()) it = pairs.insert(pairs.end(), PairStrength{first, second});
+    double* value = pair_field(*it, property);
+    PetscCall(PetscOptionsReal(("-" + name.substr(5)).c_str(), "Crack strength of an interface (SI)", "", *value, value,
+                               nullptr));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
-                                  std::vector<std::pair<std::string, std::string>>& bc_texts) {
+                                  std::vector<std::pair<std::string, std::string>>& bc_texts, std::string& bad_option) {
   PetscInt gravity_count = 2, stress_count = 3;
   PetscBool gravity_set = PETSC_FALSE, stress_set = PETSC_FALSE, unstable = PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -164,13 +213,48 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   bool unused;
   PetscCall(read_material(PetscOptionsObject, "", rock, unused));
   o.materials = {rock};
-  for (const std::string& region : regions_in_options()) {
+  char* minerals[32] = {nullptr};
+  PetscInt mineral_count = 32, fraction_count = 32;
+  PetscReal fractions[32];
+  PetscBool have_minerals = PETSC_FALSE, have_fractions = PETSC_FALSE;
+  PetscCall(PetscOptionsInt("-grains", "Grain-based heterogeneity: number of Voronoi grains; 0 = off (-)", "",
+                            o.grains.count, &o.grains.count, nullptr));
+  PetscCall(PetscOptionsStringArray("-grain_minerals", "Minerals of the grains (materials -mech_region_<name>_...)",
+                                    "", minerals, &mineral_count, &have_minerals));
+  PetscCall(PetscOptionsRealArray("-grain_fractions", "Area fraction of each mineral (-), summing to 1", "", fractions,
+                                  &fraction_count, &have_fractions));
+  PetscCall(PetscOptionsInt("-grain_seed", "Seed of the grain generator (-)", "", o.grains.seed, &o.grains.seed,
+                            nullptr));
+  if (have_minerals)
+    for (PetscInt i = 0; i < mineral_count; ++i) {
+      o.grains.minerals.emplace_back(minerals[i]);
+      PetscCall(PetscFree(minerals[i]));
+    }
+  if (have_fractions) o.grains.fractions.assign(fractions, fractions + fraction_count);
+  std::vector<std::string> named = regions_in_options();
+  for (const std::string& mineral : o.grains.minerals)
+    if (std::find(named.begin(), named.end(), mineral) == named.end()) named.push_back(mineral);
+  for (const std::string& region : named) {
     Material m = rock;
     bool set = false;
     PetscCall(read_material(PetscOptionsObject, "region_" + region + "_", m, set));
     m.region = region;
-    if (set) o.materials.push_back(m);
+    o.materials.push_back(m);
   }
+  std::vector<std::string> material_names;
+  for (const Material& m : o.materials) material_names.push_back(m.region);
+  PetscCall(read_pairs(PetscOptionsObject, material_names, o.pairs, bad_option));
+  PetscCall(PetscOptionsReal("-weibull_modulus", "Weibull modulus of the per-element strength scatter; 0 = off (-)",
+                             "", o.weibull_modulus, &o.weibull_modulus, nullptr));
+  PetscCall(PetscOptionsInt("-weibull_seed", "Seed of the strength scatter (-)", "", o.weibull_seed, &o.weibull_seed,
+                            nullptr));
+  PetscBool bedding = PETSC_FALSE;
+  PetscCall(PetscOptionsReal("-bedding_angle", "Bedding direction, from the x axis (degrees)", "", o.bedding_angle,
+                             &o.bedding_angle, &bedding));
+  o.bedding_on = bedding;
+  PetscCall(PetscOptionsReal("-bedding_strength_ratio",
+                             "Strength and G parallel / perpendicular to the bedding, linear in between (-)", "",
+                             o.bedding_ratio, &o.bedding_ratio, nullptr));
   PetscCall(PetscOptionsReal("-penalty_normal", "Crack-element normal penalty pn (Pa): sigma = pn opening / edge length; 0 = 100 E", "",
                              o.penalty_normal, &o.penalty_normal, nullptr));
   PetscCall(PetscOptionsReal("-penalty_tangential", "Crack-element tangential penalty (Pa); 0 = the normal one", "",
@@ -221,6 +305,38 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+void validate_heterogeneity(const MechOptions& o) {
+  const GrainOptions& g = o.grains;
+  if (g.count < 0) throw InputError("option -mech_grains = " + std::to_string(g.count) + " must be >= 0");
+  if (g.count > 0) {
+    if (g.minerals.empty()) throw InputError("option -mech_grains needs -mech_grain_minerals (a comma list)");
+    if (g.fractions.size() != g.minerals.size())
+      throw InputError("option -mech_grain_fractions: give one area fraction per mineral (" +
+                       std::to_string(g.minerals.size()) + "), got " + std::to_string(g.fractions.size()));
+    double sum = 0;
+    for (double f : g.fractions) {
+      require_range("mech_grain_fractions", f, 0.0, 1.0, true, true, "");
+      sum += f;
+    }
+    if (std::abs(sum - 1.0) > 1e-6)
+      throw InputError("option -mech_grain_fractions: the fractions sum to " + format_number(sum) + ", not 1");
+  }
+  if (o.weibull_modulus != 0.0) require_range("mech_weibull_modulus", o.weibull_modulus, 1.0, 100.0, true, true, "");
+  require_range("mech_bedding_strength_ratio", o.bedding_ratio, 0.0, 1.0, false, true, "");
+  for (const PairStrength& p : o.pairs) {
+    const std::string prefix = "mech_pair_" + p.first + "_" + p.second + "_";
+    for (auto [name, value] : {std::pair{"tensile_strength", p.tensile_strength}, {"cohesion", p.cohesion},
+                               {"fracture_energy_mode1", p.fracture_energy_mode1},
+                               {"fracture_energy_mode2", p.fracture_energy_mode2}})
+      if (!std::isnan(value)) require_positive((prefix + name).c_str(), value, "SI");
+    for (auto [name, value] : {std::pair{"friction_angle", p.friction_angle},
+                               {"residual_friction_angle", p.residual_friction_angle}})
+      if (!std::isnan(value)) require_range((prefix + name).c_str(), value, 0.0, 90.0, true, false, "degrees");
+    if (!std::isnan(p.residual_cohesion))
+      require_nonnegative((prefix + "residual_cohesion").c_str(), p.residual_cohesion, "Pa");
+  }
+}
+
 void validate_material(const Material& m, bool fracturing) {
   std::string p = m.region.empty() ? "mech_" : "mech_region_" + m.region + "_";
   require_positive((p + "youngs_modulus").c_str(), m.youngs_modulus, "Pa");
@@ -241,8 +357,11 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing) {
   MechOptions o;
   o.fracturing = fracturing;
   std::vector<std::pair<std::string, std::string>> bc_texts;
-  HF_PETSC(read_options_block(comm, o, bc_texts));
+  std::string bad_option;
+  HF_PETSC(read_options_block(comm, o, bc_texts, bad_option));
+  if (!bad_option.empty()) throw InputError(bad_option);
   for (const Material& m : o.materials) validate_material(m, fracturing);
+  validate_heterogeneity(o);
   if (fracturing) {
     require_positive("mech_softening_a", o.softening.a, "");
     require_positive("mech_softening_b", o.softening.b, "");
@@ -277,7 +396,9 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing) {
 }
 
 void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh) {
+  const auto& minerals = options.grains.minerals;
   for (size_t k = 1; k < options.materials.size(); ++k) {
+    if (std::find(minerals.begin(), minerals.end(), options.materials[k].region) != minerals.end()) continue;
     const std::string option = "mech_region_" + options.materials[k].region + "_...";
     mesh.region_index(options.materials[k].region, option.c_str());
   }

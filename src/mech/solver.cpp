@@ -5,6 +5,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mech/heterogeneity.hpp"
 
 namespace hydrofrac {
 
@@ -64,6 +65,14 @@ void ExplicitSolver::setup_triangles() {
     double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
     for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / node_mass;
   }
+  if (options_.grains.count > 0) {
+    GrainSample grains = make_grains(mesh_, options_);
+    tri_.material = std::move(grains.triangle_material);
+    for (int t = 0; t < n_tri; ++t) {
+      const double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
+      for (int k = 0; k < 3; ++k) nodes_.inv_mass[3 * t + k] = 1.0 / node_mass;
+    }
+  }
   if (options_.insitu_on) {
     tri_.s0xx.assign(n_tri, options_.insitu_stress[0]);
     tri_.s0yy.assign(n_tri, options_.insitu_stress[1]);
@@ -114,24 +123,48 @@ void ExplicitSolver::setup_fracture() {
   f.pristine.assign(n, 1);
   f.active.assign(n, 0);
   const SofteningCurve& curve = options_.softening;
+  const std::vector<double> scatter = options_.weibull_modulus > 0
+                                          ? weibull_factors(n, options_.weibull_modulus, options_.weibull_seed)
+                                          : std::vector<double>();
   for (int c = 0; c < n; ++c) {
-    const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
-    const Material& mb = options_.materials[tri_.material[topology_.crack_b0[c] / 3]];
-    const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
+    const int ia = tri_.material[topology_.crack_a0[c] / 3], ib = tri_.material[topology_.crack_b0[c] / 3];
+    const Material& ma = options_.materials[ia];
+    const Material& mb = options_.materials[ib];
+    const PairStrength* pair = nullptr;
+    for (const PairStrength& p : options_.pairs)
+      if ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)) pair = &p;
+    // The interface's own value where the scene gives one, else the weaker side's.
+    auto pick = [&](double pair_value, double a, double b) {
+      return pair && !std::isnan(pair_value) ? pair_value : std::min(a, b);
+    };
     const double degrees = M_PI / 180.0;
-    f.tensile[c] = std::min(ma.tensile_strength, mb.tensile_strength);
-    f.cohesion[c] = std::min(ma.cohesion, mb.cohesion);
-    f.tan_internal[c] = std::tan(std::min(ma.friction_angle, mb.friction_angle) * degrees);
-    f.tan_residual[c] = std::tan(std::min(ma.residual_friction_angle, mb.residual_friction_angle) * degrees);
-    f.residual_cohesion[c] = std::min(ma.residual_cohesion, mb.residual_cohesion);
+    double factor = scatter.empty() ? 1.0 : scatter[c];
+    if (options_.bedding_on) {
+      const double dx = nodes_.ref_x[topology_.crack_a1[c]] - nodes_.ref_x[topology_.crack_a0[c]];
+      const double dy = nodes_.ref_y[topology_.crack_a1[c]] - nodes_.ref_y[topology_.crack_a0[c]];
+      factor *= bedding_factor(std::atan2(dy, dx), options_.bedding_angle * degrees, options_.bedding_ratio);
+    }
+    f.tensile[c] = factor * pick(pair ? pair->tensile_strength : NAN, ma.tensile_strength, mb.tensile_strength);
+    f.cohesion[c] = factor * pick(pair ? pair->cohesion : NAN, ma.cohesion, mb.cohesion);
+    f.tan_internal[c] =
+        std::tan(pick(pair ? pair->friction_angle : NAN, ma.friction_angle, mb.friction_angle) * degrees);
+    f.tan_residual[c] = std::tan(pick(pair ? pair->residual_friction_angle : NAN, ma.residual_friction_angle,
+                                      mb.residual_friction_angle) * degrees);
+    f.residual_cohesion[c] = pick(pair ? pair->residual_cohesion : NAN, ma.residual_cohesion, mb.residual_cohesion);
     f.quarter_inv_tensile[c] = 0.25 / f.tensile[c];
     f.quarter_inv_cohesion[c] = 0.25 / f.cohesion[c];
     const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
-    const double gi = std::min(ma.fracture_energy_mode1, mb.fracture_energy_mode1);
-    const double gii = std::min(ma.fracture_energy_mode2, mb.fracture_energy_mode2);
+    // G scales with the strength so that scatter and bedding keep the critical openings.
+    const double gi =
+        factor * pick(pair ? pair->fracture_energy_mode1 : NAN, ma.fracture_energy_mode1, mb.fracture_energy_mode1);
+    const double gii =
+        factor * pick(pair ? pair->fracture_energy_mode2 : NAN, ma.fracture_energy_mode2, mb.fracture_energy_mode2);
     f.opening_softening[c] = softening_length(curve, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
     f.slip_softening[c] = softening_length(curve, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
-    const std::string prefix = weak.region.empty() ? "mech_" : "mech_region_" + weak.region + "_";
+    const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
+    const std::string prefix = pair ? "mech_pair_" + pair->first + "_" + pair->second + "_"
+                               : weak.region.empty() ? "mech_"
+                                                     : "mech_region_" + weak.region + "_";
     if (f.opening_softening[c] <= 0.0 || f.slip_softening[c] <= 0.0)
       throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
                        " is too small for the pre-peak branch of this penalty on a " + format_number(length) +

@@ -31,6 +31,11 @@ cases = [
     ("bad boundary kind", ["-mech_bc_rim", "glued"], ["-mech_bc_rim", "glued", "allowed"]),
     ("unstable safety factor", ["-mech_dt_safety", "1.5"], ["-mech_dt_safety", "-mech_dt_allow_unstable"]),
     ("negative end time", ["-time_end", "-1"], ["-time_end", "> 0"]),
+    ("grain fractions sum", ["-mech_grains", "50", "-mech_grain_minerals", "quartz,feldspar",
+                             "-mech_grain_fractions", "0.5,0.6"], ["-mech_grain_fractions", "sum to 1.1"]),
+    ("Weibull modulus", ["-mech_weibull_modulus", "0.5"], ["-mech_weibull_modulus", "[1, 100]"]),
+    ("negative tensile strength", ["-mech_tensile_strength", "-1e6"], ["-mech_tensile_strength", "> 0"]),
+    ("unknown pair material", ["-mech_pair_quartz_mica_cohesion", "1e6"], ["-mech_pair_quartz_mica_cohesion"]),
 ]
 
 failures = 0

@@ -41,7 +41,7 @@ check(len(times) >= 5 and abs(times[-1] - t_end) < 1e-6, f"{len(times)} frames, 
 h5 = h5py.File(os.path.join(out, "fields.h5"), "r")
 last = rock_steps[-1]
 items = {a.get("Name"): a.find("DataItem") for a in last.findall("Attribute")}
-check({"displacement", "velocity", "stress", "region"} <= set(items), f"rock attributes {sorted(items)}")
+check({"displacement", "velocity", "stress", "region", "material"} <= set(items), f"rock attributes {sorted(items)}")
 for name, item in items.items():
     path = item.text.split(":", 1)[1]
     dims = tuple(int(d) for d in item.get("Dimensions").split())

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hydrofrac/mech/heterogeneity.hpp"
 #include "test_support.hpp"
 
 using namespace hydrofrac;
@@ -26,7 +27,109 @@ MechOptions fracture_options() {
   o.damping_critical = 0.02;
   return o;
 }
+struct TensionRun {
+  double peak = 0.0;
+  std::vector<int> broken;  // crack elements broken at the end
+};
+
+// Pulls the bar (curves left, right, bottom; bottom on rollers) until it has broken.
+TensionRun pull(const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions o, const std::string& left,
+                const std::string& right) {
+  test::add_bc(o, mesh, left, "fixed_x");
+  test::add_bc(o, mesh, "bottom", "fixed_y");
+  test::add_bc(o, mesh, right, "velocity_x 0.02 ramp 1e-4");
+  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  TensionRun run;
+  double separated_at = INFINITY;  // then pull 0.2 ms more so that the crack opens fully
+  while (solver.time() < std::min(2e-3, separated_at + 2e-4)) {
+    solver.step();
+    double rx, ry;
+    solver.boundary_reaction(0, rx, ry);
+    run.peak = std::max(run.peak, -rx / kHeight);
+    if (solver.broken_count() > 0 && -rx / kHeight < 0.05 * run.peak) separated_at = std::min(separated_at, solver.time());
+  }
+  for (int c = 0; c < topology.crack_count(); ++c)
+    if (solver.crack_state(c) == 2) run.broken.push_back(c);
+  return run;
+}
+
+double edge_angle(const ContinuumMesh& mesh, const FdemTopology& topology, int c) {
+  const int e = topology.crack_edge[c], a = mesh.edge_vertices[2 * e], b = mesh.edge_vertices[2 * e + 1];
+  return std::atan2(mesh.vertex_y[b] - mesh.vertex_y[a], mesh.vertex_x[b] - mesh.vertex_x[a]);
+}
 }  // namespace
+
+// Bedding (seed 000 Fig. 9): strength and G scale linearly from `ratio` (parallel) to 1
+// (perpendicular). A tensile crack across the bar is weak when the bedding runs across it.
+TEST(FractureTension, BeddingChangesThePeakByTheLinearLaw) {
+  ContinuumMesh mesh = test::rectangle(kLength, kHeight, kSize);
+  FdemTopology topology = build_fdem_topology(mesh);
+  const double ratio = 0.5;
+  double peaks[2];
+  for (int k = 0; k < 2; ++k) {
+    const double bedding = k == 0 ? 0.0 : 90.0;  // along the pull, then across it
+    MechOptions o = fracture_options();
+    o.bedding_on = true;
+    o.bedding_angle = bedding;
+    o.bedding_ratio = ratio;
+    TensionRun run = pull(mesh, topology, o, "left", "right");
+    double factor = 0, length = 0;
+    for (int c : run.broken) {
+      const int e = topology.crack_edge[c], a = mesh.edge_vertices[2 * e], b = mesh.edge_vertices[2 * e + 1];
+      const double l = std::hypot(mesh.vertex_x[b] - mesh.vertex_x[a], mesh.vertex_y[b] - mesh.vertex_y[a]);
+      factor += l * bedding_factor(edge_angle(mesh, topology, c), bedding * M_PI / 180, ratio);
+      length += l;
+    }
+    factor /= length;
+    peaks[k] = run.peak;
+    const double error = std::abs(run.peak - factor * kFt) / (factor * kFt);
+    std::printf("bedding %2.0f deg: peak %.4e Pa; the broken elements' mean factor %.3f predicts %.4e Pa: error %.3f "
+                "(tolerance 0.10)\n", bedding, run.peak, factor, factor * kFt, error);
+    EXPECT_LT(error, 0.10);
+  }
+  std::printf("peak across / along the bedding: %.3f (linear law with ratio %.1f: weaker across)\n", peaks[1] / peaks[0],
+              ratio);
+  EXPECT_LT(peaks[1], 0.8 * peaks[0]);
+}
+
+// The interface between two materials takes its own strength (-mech_pair_<a>_<b>_...).
+TEST(FractureTension, InterfaceBreaksAtItsPairStrength) {
+  const char* geo = R"(
+Point(1) = {0, 0, 0}; Point(2) = {0.05, 0, 0}; Point(3) = {0.1, 0, 0};
+Point(4) = {0.1, 0.04, 0}; Point(5) = {0.05, 0.04, 0}; Point(6) = {0, 0.04, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6}; Line(6) = {6, 1};
+Line(7) = {2, 5};
+Curve Loop(1) = {1, 7, 5, 6}; Plane Surface(1) = {1};
+Curve Loop(2) = {2, 3, 4, -7}; Plane Surface(2) = {2};
+Physical Curve("bottom") = {1, 2}; Physical Curve("right") = {3}; Physical Curve("left") = {6};
+Physical Curve("top") = {4, 5};
+Physical Surface("sandstone") = {1}; Physical Surface("shale") = {2};
+)";
+  ContinuumMesh mesh = test::mesh_from_geo(geo, kSize, "two_rocks");
+  FdemTopology topology = build_fdem_topology(mesh);
+  MechOptions o = fracture_options();
+  for (const char* name : {"sandstone", "shale"}) {
+    Material m = o.materials[0];
+    m.region = name;
+    o.materials.push_back(m);
+  }
+  PairStrength weak_contact{"sandstone", "shale"};
+  weak_contact.tensile_strength = 0.5 * kFt;
+  weak_contact.fracture_energy_mode1 = 25.0;
+  o.pairs.push_back(weak_contact);
+  TensionRun run = pull(mesh, topology, o, "left", "right");
+  int on_interface = 0;
+  for (int c : run.broken) {
+    const int e = topology.crack_edge[c];
+    on_interface += std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e]] - 0.05) < 1e-9 &&
+                    std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e + 1]] - 0.05) < 1e-9;
+  }
+  const double error = std::abs(run.peak - 0.5 * kFt) / (0.5 * kFt);
+  std::printf("weak interface: peak %.4e Pa vs its ft %.4e Pa, error %.3f (tolerance 0.10); %d of %zu broken elements "
+              "on the interface\n", run.peak, 0.5 * kFt, error, on_interface, run.broken.size());
+  EXPECT_LT(error, 0.10);
+  EXPECT_EQ(on_interface, static_cast<int>(run.broken.size()));
+}
 
 TEST(FractureTension, PeakStressIsTensileStrength) {
   ContinuumMesh mesh = test::rectangle(kLength, kHeight, kSize);

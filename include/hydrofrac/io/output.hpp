@@ -29,6 +29,7 @@ struct OutputMesh {
   std::vector<int> triangle_nodes;    // 3 per triangle
   std::vector<int> crack_nodes;       // 2 per crack element (its A-side nodes)
   std::vector<int> triangle_region;
+  std::vector<int> triangle_material;  // material (region override or grain mineral) index
   std::vector<int> crack_preexisting;
 };
 

@@ -2,6 +2,7 @@
 #pragma once
 #include <petscsys.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,22 @@ void resolve_boundary_condition(BoundaryCondition& bc, const ContinuumMesh& mesh
 BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
                                            const ContinuumMesh& mesh);
 
+// Crack-element strength of the interface between two materials (seed 001's contact types).
+// NaN fields fall back to the weaker side's value.
+struct PairStrength {
+  std::string first, second;  // material names (regions or minerals)
+  double tensile_strength = NAN, cohesion = NAN, friction_angle = NAN, residual_friction_angle = NAN,
+         residual_cohesion = NAN, fracture_energy_mode1 = NAN, fracture_energy_mode2 = NAN;
+};
+
+// Grain-based heterogeneity: Voronoi grains, each given a mineral so that the area fractions match.
+struct GrainOptions {
+  int count = 0;                      // -mech_grains; 0 = off
+  std::vector<std::string> minerals;  // -mech_grain_minerals: materials named by -mech_region_<mineral>_...
+  std::vector<double> fractions;      // -mech_grain_fractions: area fractions, summing to 1
+  PetscInt seed = 1;                  // -mech_grain_seed
+};
+
 struct MechOptions {
   std::vector<Material> materials;  // [0] is the default; others override named regions
   double penalty_normal = 0.0;      // Pa; crack normal traction = penalty_normal * opening / edge length
@@ -72,6 +89,13 @@ struct MechOptions {
   bool fracturing = false;          // -effects_mechanics fdem: softening, breakage, joints
   SofteningCurve softening;         // -mech_softening_a, _b, _c
   bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
+  std::vector<PairStrength> pairs;  // -mech_pair_<a>_<b>_<property>
+  GrainOptions grains;
+  double weibull_modulus = 0.0;     // -mech_weibull_modulus: scatter of ft, c and G per element; 0 = off
+  PetscInt weibull_seed = 1;        // -mech_weibull_seed
+  bool bedding_on = false;          // -mech_bedding_angle given
+  double bedding_angle = 0.0;       // degrees from the x axis
+  double bedding_ratio = 1.0;       // -mech_bedding_strength_ratio: parallel / perpendicular strength, (0, 1]
 };
 
 // Reads and validates every mech_ option in one PetscOptionsBegin block, before any meshing.

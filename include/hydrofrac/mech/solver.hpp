@@ -82,6 +82,7 @@ class ExplicitSolver {
   // Total reaction force on a boundary with a displacement condition, N/m.
   void boundary_reaction(int condition, double& rx, double& ry) const;
   std::size_t state_bytes() const;
+  int triangle_material(int t) const { return tri_.material[t]; }
   const MechOptions& options() const { return options_; }
   const FdemTopology& topology() const { return topology_; }
 
