@@ -37,6 +37,7 @@ LogEvents log_events() {
   e.mech_boundary_forces = event("MechBndForces");
   e.mech_update = event("MechUpdate");
   e.mech_energy = event("MechEnergy");
+  e.mech_contact = event("MechContact");
   e.io_fields = event("IoFields");
   e.io_series = event("IoSeries");
   e.io_summary = event("IoSummary");

@@ -5,12 +5,14 @@
 namespace hydrofrac {
 
 namespace {
-PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, size_t length) {
+PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* contact, size_t length) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "effects_", "Effects: simulate only what the scene calls for", "couple");
   PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (intact crack elements) | fdem (softening, breakage, joints)",
                                "", mechanics, mechanics, length, nullptr));
   PetscCall(PetscOptionsString("-fluid", "Fluid: none", "", fluid, fluid, length, nullptr));
+  PetscCall(PetscOptionsString("-contact", "Contact: joints (crack elements only) | full (also between fragments)", "",
+                               contact, contact, length, nullptr));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -30,11 +32,13 @@ void check_choice(const char* option, const std::string& value, const std::vecto
 }  // namespace
 
 Effects read_effects(MPI_Comm comm) {
-  char mechanics[64] = "elastic", fluid[64] = "none";
-  HF_PETSC(read_block(comm, mechanics, fluid, sizeof mechanics));
+  char mechanics[64] = "elastic", fluid[64] = "none", contact[64] = "joints";
+  HF_PETSC(read_block(comm, mechanics, fluid, contact, sizeof mechanics));
   Effects e;
   e.mechanics = mechanics;
   e.fluid = fluid;
+  e.contact = contact;
+  check_choice("effects_contact", e.contact, {"joints", "full"}, {});
   check_choice("effects_mechanics", e.mechanics, {"none", "elastic", "fdem"}, {});
   check_choice("effects_fluid", e.fluid, {"none"}, {"cavity", "lubrication"});
   return e;
@@ -44,6 +48,7 @@ std::vector<std::pair<std::string, std::string>> Effects::listing() const {
   std::vector<std::pair<std::string, std::string>> list;
   list.emplace_back("mechanics: " + mechanics, "-effects_mechanics");
   list.emplace_back("fluid: " + fluid, "-effects_fluid");
+  list.emplace_back("contact: " + contact, "-effects_contact");
   if (gravity) list.emplace_back("gravity: on", "-mech_gravity");
   if (insitu_stress) list.emplace_back("in-situ stress: on", "-mech_insitu_stress");
   return list;

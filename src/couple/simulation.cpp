@@ -64,7 +64,7 @@ void Simulation::setup() {
     effects_ = read_effects(comm_);
     run_ = read_run_options(comm_, scene_);
     mesh_options_ = read_mesh_options(comm_);
-    mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem");
+    mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem", effects_.contact == "full");
     if (effects_.mechanics == "none") throw InputError("option -effects_mechanics = none: nothing to simulate");
     prepare_output_dir(run_.output_dir, "output_dir");
     mesh_ = load_mesh(mesh_options_);
@@ -123,6 +123,9 @@ void Simulation::print_start() {
               "stable step: %.4e s (Lanczos 2/omega_max); classical estimates: CST h/c_p %.4e s, penalty spring %.4e s; "
               "using %.4e s (safety %.3g)\n",
               s.lanczos, s.triangle_cfl, s.penalty_limit, s.used, solver_->options().dt_safety);
+  if (solver_->contact())
+    PetscPrintf(comm_, "warning: -effects_contact full is experimental in this version: head-on impacts are "
+                "verified, sustained sliding past a body's corner can gain energy (the guard stops such a run)\n");
   if (solver_->fracturing()) {
     double short_crack, long_crack;
     const double h = mesh_.mean_edge_length();

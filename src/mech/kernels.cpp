@@ -217,6 +217,7 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, con
       if (r.broke != BreakMode::None && f.broken[2 * c + 1 - end]) {  // the element's second end broke
         ++f.broken_count;
         f.broken_length[static_cast<int>(r.broke) - 1] += length;
+        f.newly_broken.push_back(c);
       }
       if (Energy) totals.energy += 0.5 * length * cohesive_energy(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
       sigma[end] = r.sigma;

@@ -248,6 +248,10 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                              "", o.weibull_modulus, &o.weibull_modulus, nullptr));
   PetscCall(PetscOptionsInt("-weibull_seed", "Seed of the strength scatter (-)", "", o.weibull_seed, &o.weibull_seed,
                             nullptr));
+  PetscCall(PetscOptionsReal("-contact_penalty", "Contact penalty (Pa): a penetrating node feels penalty/2 x depth; 0 = 10 E", "",
+                             o.contact_penalty, &o.contact_penalty, nullptr));
+  PetscCall(PetscOptionsReal("-contact_friction_angle", "Friction angle between bodies in contact (degrees)", "",
+                             o.contact_friction_angle, &o.contact_friction_angle, nullptr));
   PetscBool bedding = PETSC_FALSE;
   PetscCall(PetscOptionsReal("-bedding_angle", "Bedding direction, from the x axis (degrees)", "", o.bedding_angle,
                              &o.bedding_angle, &bedding));
@@ -353,15 +357,18 @@ void validate_material(const Material& m, bool fracturing) {
 }
 }  // namespace
 
-MechOptions read_mech_options(MPI_Comm comm, bool fracturing) {
+MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full) {
   MechOptions o;
   o.fracturing = fracturing;
+  o.contact_full = contact_full;
   std::vector<std::pair<std::string, std::string>> bc_texts;
   std::string bad_option;
   HF_PETSC(read_options_block(comm, o, bc_texts, bad_option));
   if (!bad_option.empty()) throw InputError(bad_option);
   for (const Material& m : o.materials) validate_material(m, fracturing);
   validate_heterogeneity(o);
+  require_nonnegative("mech_contact_penalty", o.contact_penalty, "Pa");
+  require_range("mech_contact_friction_angle", o.contact_friction_angle, 0.0, 90.0, true, false, "degrees");
   if (fracturing) {
     require_positive("mech_softening_a", o.softening.a, "");
     require_positive("mech_softening_b", o.softening.b, "");

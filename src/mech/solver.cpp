@@ -30,6 +30,20 @@ ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const F
   setup_constraints();
   compute_stable_step();
   setup_damping();
+  if (options_.contact_full) {
+    double longest = 0.0;
+    for (int e = 0; e < mesh_.edge_count(); ++e) {
+      const int a = mesh_.edge_vertices[2 * e], b = mesh_.edge_vertices[2 * e + 1];
+      longest = std::max(longest, std::hypot(mesh_.vertex_x[b] - mesh_.vertex_x[a], mesh_.vertex_y[b] - mesh_.vertex_y[a]));
+    }
+    // Several nodes may press on one edge at once (every FDEM copy of a vertex), so the contact
+    // default is 10 E, a tenth of the crack penalty, to stay inside the stable step.
+    double e_max = 0.0;
+    for (const Material& m : options_.materials) e_max = std::max(e_max, m.youngs_modulus);
+    const double penalty = options_.contact_penalty > 0 ? options_.contact_penalty : 10.0 * e_max;
+    contact_ = std::make_unique<Contact>(topology_, penalty, std::tan(options_.contact_friction_angle * M_PI / 180.0),
+                                         1.25 * longest);  // 25 % room for deformation
+  }
 }
 
 void ExplicitSolver::setup_triangles() {

@@ -179,6 +179,20 @@ void ExplicitSolver::step() {
       elastic += energy_step ? crack_forces<true>(x, y, fx, fy, true) : crack_forces<false>(x, y, fx, fy, true);
     }
   }
+  if (contact_) {
+    LogEventScope scope(events_.mech_contact);
+    for (int c : fracture_.newly_broken) {  // a0 -> a1 runs counter-clockwise in A, b1 -> b0 in B
+      contact_->mark_surface(topology_.crack_a0[c] / 3, topology_.crack_a0[c] % 3);
+      contact_->mark_surface(topology_.crack_b0[c] / 3, topology_.crack_b1[c] % 3);
+    }
+    fracture_.newly_broken.clear();
+    last_contact_ = contact_->add_forces(nodes_.x.data(), nodes_.y.data(), nodes_.vx.data(), nodes_.vy.data(),
+                                         nodes_.inv_mass.data(), dt_, nodes_.fx.data(), nodes_.fy.data());
+    elastic += last_contact_.energy;
+    contact_friction_ += last_contact_.friction;
+  } else {
+    fracture_.newly_broken.clear();
+  }
   double power_before;
   {
     LogEventScope scope(events_.mech_boundary_forces);
@@ -236,8 +250,8 @@ void ExplicitSolver::step() {
     }
     max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
     last_.fracture_dissipation = fracture_.dissipated;
-    last_.friction_dissipation = fracture_.friction;
-    const double created = kinetic + elastic + last_.damping_dissipation + fracture_.dissipated + fracture_.friction -
+    last_.friction_dissipation = fracture_.friction + contact_friction_;
+    const double created = kinetic + elastic + last_.damping_dissipation + fracture_.dissipated + last_.friction_dissipation -
                            last_.external_work - initial_energy_;
     last_.balance_error = created / std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
     check_stability();

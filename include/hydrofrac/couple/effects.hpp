@@ -10,6 +10,7 @@ namespace hydrofrac {
 struct Effects {
   std::string mechanics = "elastic";  // -effects_mechanics: none | elastic
   std::string fluid = "none";         // -effects_fluid: none
+  std::string contact = "joints";     // -effects_contact: joints | full
   bool gravity = false;               // on when -mech_gravity is non-zero
   bool insitu_stress = false;         // on when -mech_insitu_stress is non-zero
   // Each active effect and the option that switched it on, for the start-up list.

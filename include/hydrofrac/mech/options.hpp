@@ -90,6 +90,9 @@ struct MechOptions {
   SofteningCurve softening;         // -mech_softening_a, _b, _c
   bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
   std::vector<PairStrength> pairs;  // -mech_pair_<a>_<b>_<property>
+  bool contact_full = false;          // -effects_contact full: contact between non-neighbours
+  double contact_penalty = 0.0;       // -mech_contact_penalty, Pa; 0 = the crack normal penalty
+  double contact_friction_angle = 30.0;  // -mech_contact_friction_angle, degrees
   GrainOptions grains;
   double weibull_modulus = 0.0;     // -mech_weibull_modulus: scatter of ft, c and G per element; 0 = off
   PetscInt weibull_seed = 1;        // -mech_weibull_seed
@@ -100,7 +103,7 @@ struct MechOptions {
 
 // Reads and validates every mech_ option in one PetscOptionsBegin block, before any meshing.
 // The fracture properties are required (and checked) only when `fracturing`.
-MechOptions read_mech_options(MPI_Comm comm, bool fracturing);
+MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full = false);
 // Checks the names the options refer to (boundaries, regions) against the mesh.
 void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh);
 

@@ -4,7 +4,10 @@
 #include <petscsys.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
+
+#include "hydrofrac/mech/contact.hpp"
 
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/mech/options.hpp"
@@ -76,6 +79,7 @@ class ExplicitSolver {
   long broken_count() const { return fracture_.broken_count; }
   double broken_length(int mode) const { return fracture_.broken_length[mode]; }
   bool fracturing() const { return options_.fracturing; }
+  const ContactTotals* contact() const { return contact_ ? &last_contact_ : nullptr; }
   // Process-zone sizes of seed 000 Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
   // pi E dc / 32 ft) for the material with the smallest zone, with dc on an element of length h.
   void process_zone(double h, double& short_crack, double& long_crack) const;
@@ -111,6 +115,7 @@ class ExplicitSolver {
     double dissipated = 0.0, friction = 0.0;
     double broken_length[3] = {0.0, 0.0, 0.0};
     long broken_count = 0;
+    std::vector<int> newly_broken;             // since the last step, for the contact surface
   };
   struct CrackTotals {  // what one crack-force pass adds up
     double energy = 0.0, dissipated = 0.0, friction = 0.0;
@@ -164,6 +169,9 @@ class ExplicitSolver {
   Triangles tri_;
   Cracks crack_;
   Fracture fracture_;
+  std::unique_ptr<Contact> contact_;  // only with -effects_contact full
+  double contact_friction_ = 0.0;     // J/m dissipated by sliding contacts
+  ContactTotals last_contact_;
   Loads loads_;
   Constraints constraints_;
   MaterialConstants constants_;
