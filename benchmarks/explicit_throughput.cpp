@@ -29,7 +29,8 @@ const char kHelp[] =
     "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
     "  -warmup N            untimed steps before timing (default 20)\n"
     "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n"
-    "  -fracturing          evaluate the Y-Geo crack law on every crack element (none breaks)\n";
+    "  -fracturing          evaluate the Y-Geo crack law on every crack element (none breaks)\n"
+    "  -contact             contact between non-neighbours on (-effects_contact full)\n";
 
 constexpr double kYoungsModulus = 30e9, kPoissonRatio = 0.25, kDensity = 2500.0;  // Pa, -, kg/m3
 constexpr double kInitialSpeed = 0.01;  // m/s: small enough to stay linear, large enough to be non-zero
@@ -43,6 +44,7 @@ struct BenchOptions {
   long warmup_steps = 20;
   std::string output = "benchmarks/results/explicit_throughput.csv";
   bool fracturing = false;  // -fracturing: the Y-Geo crack law on every element (strong enough not to break)
+  bool contact = false;     // -contact: contact between non-neighbours on (broad phase every step)
 };
 
 struct Result {
@@ -140,7 +142,7 @@ hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
   return hydrofrac::load_mesh(options);
 }
 
-hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, bool fracturing) {
+hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, bool fracturing, bool contact) {
   hydrofrac::MechOptions o;
   hydrofrac::Material rock;
   rock.youngs_modulus = kYoungsModulus;
@@ -152,6 +154,7 @@ hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, 
   rock.fracture_energy_mode2 = 1000.0;
   o.materials = {rock};
   o.fracturing = fracturing;
+  o.contact_full = contact;
   o.softening.prepare();
   o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition("left", "fixed", mesh));
   return o;
@@ -209,7 +212,7 @@ Result run_size(const BenchOptions& o, double target_triangles) {
   const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
   r.mesh_seconds = clock.lap();
   const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing));
+  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing, o.contact));
   set_initial_velocity(solver.nodes_mutable());
   r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
 
