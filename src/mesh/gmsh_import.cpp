@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <unordered_map>
 
 #include "hydrofrac/core/error.hpp"
@@ -19,6 +20,8 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
   char* groups[64] = {nullptr};
   PetscInt group_count = 64;
   PetscBool have_groups = PETSC_FALSE;
+  char surface[256] = "", name[256] = "dfn";
+  PetscInt seed = static_cast<PetscInt>(o.dfn.seed);
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "mesh_", "Mesh (gmsh) options", "mesh");
   PetscCall(PetscOptionsString("-file", "Geometry .geo (meshed with gmsh) or mesh .msh (format 4.1)", "", file, file,
@@ -36,7 +39,24 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
                                sizeof save, nullptr));
   PetscCall(PetscOptionsInt("-verbosity", "gmsh messages: 0 none, 1 warnings, 2 progress", "", o.verbosity,
                             &o.verbosity, nullptr));
+  PetscCall(PetscOptionsInt("-dfn_count", "Number of DFN segments to generate; 0 = none (-)", "", o.dfn.count,
+                            &o.dfn.count, nullptr));
+  PetscCall(PetscOptionsString("-dfn_surface", "Physical surface to place them in (default: the first)", "", surface,
+                               surface, sizeof surface, nullptr));
+  PetscCall(PetscOptionsString("-dfn_name", "Physical curve name of the DFN", "", name, name, sizeof name, nullptr));
+  PetscCall(PetscOptionsReal("-dfn_length_mean", "Mean segment length, log-normal (m)", "", o.dfn.length_mean,
+                             &o.dfn.length_mean, nullptr));
+  PetscCall(PetscOptionsReal("-dfn_length_std", "Standard deviation of the length (m); 0 = constant", "",
+                             o.dfn.length_std, &o.dfn.length_std, nullptr));
+  PetscCall(PetscOptionsReal("-dfn_orientation_mean", "Mean orientation from the x axis (degrees)", "",
+                             o.dfn.orientation_mean, &o.dfn.orientation_mean, nullptr));
+  PetscCall(PetscOptionsReal("-dfn_orientation_std", "Standard deviation of the orientation, normal (degrees)", "",
+                             o.dfn.orientation_std, &o.dfn.orientation_std, nullptr));
+  PetscCall(PetscOptionsInt("-dfn_seed", "Seed of the DFN generator (-)", "", seed, &seed, nullptr));
   PetscOptionsEnd();
+  o.dfn.surface = surface;
+  o.dfn.name = name;
+  o.dfn.seed = seed;
   o.file = file;
   o.save_file = save;
   o.refine_groups.clear();
@@ -76,6 +96,15 @@ MeshOptions read_mesh_options(MPI_Comm comm) {
     if (o.refine_size > o.size)
       throw InputError("option -mesh_refine_size = " + format_number(o.refine_size) +
                        " m is out of range: it must not exceed -mesh_size = " + format_number(o.size) + " m");
+  }
+  if (o.dfn.count < 0) throw InputError("option -mesh_dfn_count = " + std::to_string(o.dfn.count) + " must be >= 0");
+  if (o.dfn.count > 0) {
+    if (!ends_with(o.file, ".geo"))
+      throw InputError("option -mesh_dfn_count: a DFN is generated into a .geo geometry, not into a .msh mesh");
+    require_positive("mesh_dfn_length_mean", o.dfn.length_mean, "m");
+    require_nonnegative("mesh_dfn_length_std", o.dfn.length_std, "m");
+    require_nonnegative("mesh_dfn_orientation_std", o.dfn.orientation_std, "degrees");
+    o.dfn.clearance = 0.5 * o.size;
   }
   if (o.algorithm < 1 || o.algorithm > 9)
     throw InputError("option -mesh_algorithm = " + std::to_string(o.algorithm) + " is out of range: use 5 or 6");
@@ -119,6 +148,67 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::model::mesh::field::setNumber(threshold, "DistMin", 0.0);
   gmsh::model::mesh::field::setNumber(threshold, "DistMax", o.refine_distance);
   gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
+}
+
+// Places the DFN inside its surface and embeds it, split where segments cross (built-in kernel).
+void add_dfn(const MeshOptions& o) {
+  int surface = -1;
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, 2);
+  for (auto [dim, tag] : groups) {
+    std::string name;
+    gmsh::model::getPhysicalName(dim, tag, name);
+    if (!o.dfn.surface.empty() && name != o.dfn.surface) continue;
+    std::vector<int> entities;
+    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
+    if (!entities.empty()) surface = entities.front();
+    break;
+  }
+  if (surface < 0) {
+    gmsh::vectorpair surfaces;
+    gmsh::model::getEntities(surfaces, 2);
+    if (!o.dfn.surface.empty() || surfaces.empty())
+      throw InputError("option -mesh_dfn_surface = " + o.dfn.surface + ": no such physical surface in " + o.file);
+    surface = surfaces.front().second;
+  }
+  double x0, y0, z0, x1, y1, z1;
+  gmsh::model::getBoundingBox(2, surface, x0, y0, z0, x1, y1, z1);
+  // Even-odd test against the surface's boundary curves sampled finely (holes included).
+  std::vector<std::pair<double, double>> edges;  // polyline vertices, two per sampled edge
+  gmsh::vectorpair boundary;
+  gmsh::model::getBoundary({{2, surface}}, boundary, false, false, false);
+  for (auto [dim, curve] : boundary) {
+    std::vector<double> low, high, coord;
+    gmsh::model::getParametrizationBounds(1, std::abs(curve), low, high);
+    std::vector<double> params;
+    for (int k = 0; k <= 128; ++k) params.push_back(low[0] + (high[0] - low[0]) * k / 128.0);
+    gmsh::model::getValue(1, std::abs(curve), params, coord);
+    for (int k = 0; k < 128; ++k)
+      edges.insert(edges.end(), {{coord[3 * k], coord[3 * k + 1]}, {coord[3 * k + 3], coord[3 * k + 4]}});
+  }
+  auto inside = [&edges](double x, double y) {
+    bool in = false;
+    for (size_t k = 0; k < edges.size(); k += 2) {
+      const auto [ax, ay] = edges[k];
+      const auto [bx, by] = edges[k + 1];
+      if ((ay > y) != (by > y) && x < ax + (y - ay) * (bx - ax) / (by - ay)) in = !in;
+    }
+    return in;
+  };
+  const std::vector<double> pieces = split_at_crossings(sample_dfn(o.dfn, x0, y0, x1, y1, inside));
+  std::map<std::pair<double, double>, int> points;
+  auto point = [&points](double x, double y) {
+    auto [it, inserted] = points.emplace(std::pair{x, y}, 0);
+    if (inserted) it->second = gmsh::model::geo::addPoint(x, y, 0.0);
+    return it->second;
+  };
+  std::vector<int> lines;
+  for (size_t k = 0; k < pieces.size(); k += 4)
+    lines.push_back(gmsh::model::geo::addLine(point(pieces[k], pieces[k + 1]), point(pieces[k + 2], pieces[k + 3])));
+  gmsh::model::geo::synchronize();
+  gmsh::model::mesh::embed(1, lines, 2, surface);
+  const int group = gmsh::model::addPhysicalGroup(1, lines);
+  gmsh::model::setPhysicalName(1, group, o.dfn.name);
 }
 
 std::string group_name(int dim, int tag) {
@@ -236,6 +326,7 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
       LogEventScope scope(events.mesh_generate);
       gmsh::open(options.file);
       if (ends_with(options.file, ".geo")) {
+        if (options.dfn.count > 0) add_dfn(options);
         set_size_fields(options, options.file);
         gmsh::model::mesh::generate(2);
       }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "hydrofrac/mesh/dfn.hpp"
+
 namespace hydrofrac {
 
 // A named physical curve. Its edges are boundary edges (one triangle) or embedded edges
@@ -59,6 +61,7 @@ struct MeshOptions {
   int algorithm = 6;                 // -mesh_algorithm: gmsh 2D algorithm (5 Delaunay, 6 Frontal-Delaunay)
   std::string save_file;             // -mesh_save: write the generated mesh as .msh 4.1
   int verbosity = 1;                 // -mesh_verbosity: gmsh terminal output level
+  DfnOptions dfn;                    // -mesh_dfn_*: a generated fracture network (.geo only)
 };
 
 // Reads the mesh_ options (one PetscOptionsBegin block) and validates them.
