@@ -15,7 +15,8 @@ std::uint64_t cell_key(std::int64_t i, std::int64_t j) {
 
 Contact::Contact(const FdemTopology& topology, double penalty, double friction, double cell)
     : topology_(topology), half_penalty_(0.5 * penalty), friction_(friction), cell_(cell),
-      surface_edges_(topology.triangle_count, 0) {
+      surface_edges_(topology.triangle_count, 0),
+      vertex_edges_(topology.vertex_node_offset.size() - 1) {
   for (int b = 0; b < topology.boundary_edge_count(); ++b)
     mark_surface(topology.boundary_node0[b] / 3, topology.boundary_node0[b] % 3);  // n0 -> n1 counter-clockwise
 }
@@ -24,7 +25,27 @@ void Contact::mark_surface(int triangle, int local_edge) {
   const std::uint8_t bit = static_cast<std::uint8_t>(1u << local_edge);
   if (surface_edges_[triangle] & bit) return;
   surface_edges_[triangle] |= bit;
-  edges_.push_back(3 * triangle + local_edge);
+  const int edge = 3 * triangle + local_edge;
+  edges_.push_back(edge);
+  for (int node : {edge, 3 * triangle + (local_edge + 1) % 3}) vertex_edges_[topology_.node_vertex[node]].push_back(edge);
+}
+
+// At a convex corner the body is the intersection of the two edges' half-planes: a node behind the
+// side edge but level with the corner lies outside, below the bottom edge. So a node must also be
+// behind every surface edge that meets this one at a convex corner (at either end).
+bool Contact::inside_corners(int edge, int node, const double* x, const double* y) const {
+  const int a = edge, b = 3 * (edge / 3) + (edge % 3 + 1) % 3;
+  const double ex = x[b] - x[a], ey = y[b] - y[a];
+  for (int end : {a, b})
+    for (int other : vertex_edges_[topology_.node_vertex[end]]) {
+      if (other == edge) continue;
+      const int p = other, q = 3 * (other / 3) + (other % 3 + 1) % 3;
+      const int far = topology_.node_vertex[p] == topology_.node_vertex[end] ? q : p;
+      const double behind = (x[far] - x[a]) * ey - (y[far] - y[a]) * ex;  // < 0: behind this edge
+      if (behind > -1e-9 * (ex * ex + ey * ey)) continue;                    // flat or concave corner
+      if ((x[node] - x[p]) * (y[q] - y[p]) - (y[node] - y[p]) * (x[q] - x[p]) >= 0.0) return false;
+    }
+  return true;
 }
 
 bool Contact::share_vertex(int a, int b) const {
@@ -69,7 +90,7 @@ ContactTotals Contact::add_forces(const double* x, const double* y, const double
             const double depth = -((x[node] - x[a]) * nx + (y[node] - y[a]) * ny);
             if (depth <= 0.0 || depth >= limit) continue;
             const double xi = ((x[node] - x[a]) * dx + (y[node] - y[a]) * dy) / length2;
-            if (xi < 0.0 || xi > 1.0) continue;
+            if (xi < 0.0 || xi > 1.0 || !inside_corners(e, node, x, y)) continue;
             candidates_.push_back({node, e, depth, xi});
           }
         }

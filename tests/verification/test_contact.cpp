@@ -1,5 +1,5 @@
 // Contact between bodies that were never neighbours (-effects_contact full): two fragments meeting
-// head-on. (The sliding-block test of issue #3 is not here yet: see the issue note.)
+// head-on. (The sliding-block test of issue #3 does not pass yet: see the issue note.)
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -34,11 +34,13 @@ class Contact {
     double depth, xi;
   };
   bool share_vertex(int a, int b) const;
+  bool inside_corners(int edge, int node, const double* x, const double* y) const;
 
   const FdemTopology& topology_;
   double half_penalty_, friction_, cell_;
   std::vector<std::uint8_t> surface_edges_;  // per triangle: bit k = its edge k faces free space
   std::vector<int> edges_;  // surface edges as 3 t + k (from node 3t+k to the next node of t)
+  std::vector<std::vector<int>> vertex_edges_;  // per continuum vertex: the surface edges that meet there
   std::vector<std::pair<std::uint64_t, int>> keyed_;  // (cell key, edge), reused every step
   std::vector<Candidate> candidates_;
 };
