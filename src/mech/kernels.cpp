@@ -131,7 +131,8 @@ struct CrackKinematics {
   double opening[2], slip[2];
 };
 
-__attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* x, const double* y,
+__attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* __restrict x,
+                                                                        const double* __restrict y,
                                                                         const int a[2], const int b[2]) {
   CrackKinematics k;
   double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
@@ -147,7 +148,8 @@ __attribute__((always_inline)) inline CrackKinematics crack_kinematics(const dou
 
 __attribute__((always_inline)) inline void apply_crack_forces(const CrackKinematics& k, double half_length,
                                                               const double sigma[2], const double tau[2],
-                                                              const int a[2], const int b[2], double* fx, double* fy) {
+                                                              const int a[2], const int b[2], double* __restrict fx,
+                                                              double* __restrict fy) {
   for (int end = 0; end < 2; ++end) {
     const double fn = half_length * sigma[end], ft = half_length * tau[end];
     const double force_x = fn * k.nx + ft * k.tx, force_y = fn * k.ny + ft * k.ty;
@@ -165,8 +167,8 @@ __attribute__((always_inline)) inline void apply_crack_forces(const CrackKinemat
 // leaves them joins the list and is evaluated in the same step by the second pass.
 // The in-situ traction is carried by an initial gap (opening0, slip0) set up in setup_fracture.
 template <bool Energy>
-ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, const double* y, double* fx,
-                                                            double* fy) {
+ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __restrict x, const double* __restrict y,
+                                                            double* __restrict fx, double* __restrict fy) {
   const int n = topology_.crack_count();
   const int *ia0 = topology_.crack_a0.data(), *ia1 = topology_.crack_a1.data(), *ib0 = topology_.crack_b0.data(),
             *ib1 = topology_.crack_b1.data();
@@ -182,7 +184,7 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, con
     CrackKinematics k = crack_kinematics(x, y, a, b);
     if (offset)
       for (int end = 0; end < 2; ++end) k.opening[end] += f.opening0[c], k.slip[end] += f.slip0[c];
-    const double kn = penalty_normal_ * f.inv_length[c], kt = penalty_tangential_ * f.inv_length[c];
+    const double inv_length = f.inv_length[c], kn = penalty_normal_ * inv_length, kt = penalty_tangential_ * inv_length;
     double sigma[2], tau[2];
     if (!pristine_response(c, kn, kt, k.opening, k.slip, sigma, tau)) {
       f.pristine[c] = 0;
@@ -229,10 +231,12 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* x, con
   return totals;
 }
 
-template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double*, const double*, double*,
-                                                                          double*);
-template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<false>(const double*, const double*, double*,
-                                                                           double*);
+template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double* __restrict,
+                                                                          const double* __restrict,
+                                                                          double* __restrict, double* __restrict);
+template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<false>(const double* __restrict,
+                                                                           const double* __restrict,
+                                                                           double* __restrict, double* __restrict);
 template double ExplicitSolver::triangle_forces<true>(const double*, const double*, double*, double*, bool) const;
 template double ExplicitSolver::triangle_forces<false>(const double*, const double*, double*, double*, bool) const;
 template double ExplicitSolver::crack_forces<true>(const double*, const double*, double*, double*, bool) const;

@@ -152,7 +152,8 @@ class ExplicitSolver {
   template <bool Energy>
   double crack_forces(const double* x, const double* y, double* fx, double* fy, bool initial_traction) const;
   template <bool Energy>
-  CrackTotals fracture_forces(const double* x, const double* y, double* fx, double* fy);
+  CrackTotals fracture_forces(const double* __restrict x, const double* __restrict y, double* __restrict fx,
+                              double* __restrict fy);
   double boundary_forces(double t);
   template <bool Energy, bool Damped>
   void update(double& kinetic, double& dissipation, double& cross, double& vmax);
