@@ -123,9 +123,6 @@ void Simulation::print_start() {
               "stable step: %.4e s (Lanczos 2/omega_max); classical estimates: CST h/c_p %.4e s, penalty spring %.4e s; "
               "using %.4e s (safety %.3g)\n",
               s.lanczos, s.triangle_cfl, s.penalty_limit, s.used, solver_->options().dt_safety);
-  if (solver_->contact())
-    PetscPrintf(comm_, "warning: -effects_contact full is experimental in this version: head-on impacts are "
-                "verified, sustained sliding past a body's corner can gain energy (the guard stops such a run)\n");
   if (solver_->fracturing()) {
     double short_crack, long_crack;
     const double h = mesh_.mean_edge_length();

@@ -30,22 +30,13 @@ void Contact::mark_surface(int triangle, int local_edge) {
   for (int node : {edge, 3 * triangle + (local_edge + 1) % 3}) vertex_edges_[topology_.node_vertex[node]].push_back(edge);
 }
 
-// At a convex corner the body is the intersection of the two edges' half-planes: a node behind the
-// side edge but level with the corner lies outside, below the bottom edge. So a node must also be
-// behind every surface edge that meets this one at a convex corner (at either end).
-bool Contact::inside_corners(int edge, int node, const double* x, const double* y) const {
-  const int a = edge, b = 3 * (edge / 3) + (edge % 3 + 1) % 3;
-  const double ex = x[b] - x[a], ey = y[b] - y[a];
-  for (int end : {a, b})
-    for (int other : vertex_edges_[topology_.node_vertex[end]]) {
-      if (other == edge) continue;
-      const int p = other, q = 3 * (other / 3) + (other % 3 + 1) % 3;
-      const int far = topology_.node_vertex[p] == topology_.node_vertex[end] ? q : p;
-      const double behind = (x[far] - x[a]) * ey - (y[far] - y[a]) * ex;  // < 0: behind this edge
-      if (behind > -1e-9 * (ex * ex + ey * ey)) continue;                    // flat or concave corner
-      if ((x[node] - x[p]) * (y[q] - y[p]) - (y[node] - y[p]) * (x[q] - x[p]) >= 0.0) return false;
-    }
-  return true;
+void Contact::pseudo_normal(int node, const double* x, const double* y, double& nx, double& ny) const {
+  nx = ny = 0.0;
+  for (int e : vertex_edges_[topology_.node_vertex[node]]) {
+    const int a = e, b = 3 * (e / 3) + (e % 3 + 1) % 3;
+    const double dx = x[b] - x[a], dy = y[b] - y[a], inv = 1.0 / std::sqrt(dx * dx + dy * dy);
+    nx += dy * inv, ny -= dx * inv;
+  }
 }
 
 bool Contact::share_vertex(int a, int b) const {
@@ -77,8 +68,8 @@ ContactTotals Contact::add_forces(const double* x, const double* y, const double
     const std::int64_t i = static_cast<std::int64_t>(key >> 32) - (1ll << 31);
     const std::int64_t j = static_cast<std::int64_t>(key & 0xffffffffu) - (1ll << 31);
     const int a = e, b = 3 * (e / 3) + (e % 3 + 1) % 3, owner = e / 3;
-    const double dx = x[b] - x[a], dy = y[b] - y[a], length2 = dx * dx + dy * dy, inv = 1.0 / std::sqrt(length2);
-    const double nx = dy * inv, ny = -dx * inv, limit = 0.5 * length2 * inv;
+    const double dx = x[b] - x[a], dy = y[b] - y[a], length2 = dx * dx + dy * dy;
+    const double limit = 0.5 * std::sqrt(length2);
     for (std::int64_t di = -1; di <= 1; ++di)
       for (std::int64_t dj = -1; dj <= 1; ++dj) {
         auto range = std::equal_range(keyed_.begin(), keyed_.end(), std::pair{cell_key(i + di, j + dj), -1},
@@ -87,26 +78,45 @@ ContactTotals Contact::add_forces(const double* x, const double* y, const double
           const int other = it->second;
           if (other / 3 == owner || share_vertex(owner, other / 3)) continue;  // same body, touching: cracks act
           for (int node : {other, 3 * (other / 3) + (other % 3 + 1) % 3}) {
-            const double depth = -((x[node] - x[a]) * nx + (y[node] - y[a]) * ny);
-            if (depth <= 0.0 || depth >= limit) continue;
-            const double xi = ((x[node] - x[a]) * dx + (y[node] - y[a]) * dy) / length2;
-            if (xi < 0.0 || xi > 1.0 || !inside_corners(e, node, x, y)) continue;
-            candidates_.push_back({node, e, depth, xi});
+            const double xi = std::clamp(((x[node] - x[a]) * dx + (y[node] - y[a]) * dy) / length2, 0.0, 1.0);
+            const double distance = std::hypot(x[node] - (x[a] + xi * dx), y[node] - (y[a] + xi * dy));
+            if (distance < limit) candidates_.push_back({node, e, distance, xi});
           }
         }
       }
   }
-  // One edge per node, the shallowest; a node shared by two surface edges was found twice.
+  // The closest point of the other body's surface decides, per node: inside if behind that edge,
+  // or, where the closest point is a corner, behind the corner's pseudo-normal (the sum of the
+  // normals of the surface edges that meet there). Pushed out towards that point.
   std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& l, const Candidate& r) {
     return l.node != r.node ? l.node < r.node : l.depth < r.depth;
   });
-  ContactTotals totals;
+  size_t kept = 0;
   for (size_t k = 0; k < candidates_.size(); ++k) {
     if (k > 0 && candidates_[k].node == candidates_[k - 1].node) continue;
+    Candidate c = candidates_[k];
+    const int a = c.edge, b = 3 * (c.edge / 3) + (c.edge % 3 + 1) % 3;
+    double nx, ny;
+    if (c.xi > 0.0 && c.xi < 1.0) {
+      const double dx = x[b] - x[a], dy = y[b] - y[a], inv = 1.0 / std::sqrt(dx * dx + dy * dy);
+      nx = dy * inv, ny = -dx * inv;
+    } else {
+      pseudo_normal(c.xi == 0.0 ? a : b, x, y, nx, ny);
+    }
+    const int corner = c.xi == 0.0 ? a : b;
+    const double px = x[c.node] - (c.xi > 0.0 && c.xi < 1.0 ? x[a] : x[corner]);
+    const double py = y[c.node] - (c.xi > 0.0 && c.xi < 1.0 ? y[a] : y[corner]);
+    if (px * nx + py * ny >= 0.0 || c.depth == 0.0) continue;  // outside the other body
+    candidates_[kept++] = c;
+  }
+  candidates_.resize(kept);
+  ContactTotals totals;
+  for (size_t k = 0; k < candidates_.size(); ++k) {
     const Candidate& c = candidates_[k];
     const int node = c.node, a = c.edge, b = 3 * (c.edge / 3) + (c.edge % 3 + 1) % 3;
-    const double dx = x[b] - x[a], dy = y[b] - y[a], inv = 1.0 / std::sqrt(dx * dx + dy * dy);
-    const double nx = dy * inv, ny = -dx * inv, tx = -ny, ty = nx, xi = c.xi;
+    const double xi = c.xi;
+    const double qx = x[a] + xi * (x[b] - x[a]), qy = y[a] + xi * (y[b] - y[a]);
+    const double nx = (qx - x[node]) / c.depth, ny = (qy - y[node]) / c.depth, tx = -ny, ty = nx;
     // A damper in parallel with the penalty spring (ratio 0.2 of critical for the node against the
     // edge) takes out the energy that switching contacts pump in at corners.
     const double approach = (vx[node] - ((1 - xi) * vx[a] + xi * vx[b])) * nx + (vy[node] - ((1 - xi) * vy[a] + xi * vy[b])) * ny;

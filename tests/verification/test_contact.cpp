@@ -1,5 +1,5 @@
-// Contact between bodies that were never neighbours (-effects_contact full): two fragments meeting
-// head-on. (The sliding-block test of issue #3 does not pass yet: see the issue note.)
+// Contact between bodies that were never neighbours (-effects_contact full): a block sliding down an
+// incline, and two fragments meeting head-on.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,6 +42,57 @@ double momentum_x(const ExplicitSolver& s) {
   return p;
 }
 }  // namespace
+
+// Gravity tilted by theta on a horizontal ground is an incline of angle theta.
+TEST(Contact, BlockOnInclineAcceleratesAtGSinMinusMuCos) {
+  const double theta = 30 * M_PI / 180, g = 9.81, mu = std::tan(20 * M_PI / 180);
+  ContinuumMesh mesh = test::mesh_from_geo(box(1, 0, -0.1, 1.0, 0, "ground") + box(11, 0.1, 0, 0.3, 0.1, "block"),
+                                           0.025, "incline");
+  FdemTopology topology = build_fdem_topology(mesh);
+  MechOptions o = contact_options();
+  o.gravity_on = true;
+  o.gravity[0] = g * std::sin(theta);
+  o.gravity[1] = -g * std::cos(theta);
+  test::add_bc(o, mesh, "ground_bottom", "fixed");
+  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  const int block = mesh.region_index("block", "test");
+  std::vector<double> times, positions;
+  while (solver.time() < 0.2) {
+    solver.step();
+    if (solver.step_count() % 50 || solver.time() < 0.05) continue;
+    double sum = 0, mass = 0;
+    for (int t = 0; t < topology.triangle_count; ++t) {
+      if (mesh.triangle_region[t] != block) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double m = 1.0 / solver.nodes().inv_mass[3 * t + k];
+        sum += m * solver.nodes().x[3 * t + k];
+        mass += m;
+      }
+    }
+    times.push_back(solver.time());
+    positions.push_back(sum / mass);
+  }
+  // Least squares x = c0 + c1 t + c2 t^2 over the window, by Cramer's rule on the normal equations.
+  double s[5] = {0}, r[3] = {0};
+  for (size_t i = 0; i < times.size(); ++i) {
+    double power = 1;
+    for (int k = 0; k < 5; ++k) s[k] += power, power *= times[i];
+    r[0] += positions[i], r[1] += positions[i] * times[i], r[2] += positions[i] * times[i] * times[i];
+  }
+  auto det3 = [](const double a[3][3]) {
+    return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+           a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  };
+  const double m[3][3] = {{s[0], s[1], s[2]}, {s[1], s[2], s[3]}, {s[2], s[3], s[4]}};
+  const double m2[3][3] = {{s[0], s[1], r[0]}, {s[1], s[2], r[1]}, {s[2], s[3], r[2]}};
+  const double acceleration = 2 * det3(m2) / det3(m);
+  const double expected = g * (std::sin(theta) - mu * std::cos(theta));
+  const double error = std::abs(acceleration - expected) / expected;
+  std::printf("block on a 30 deg incline, mu = tan 20 deg: acceleration %.4f m/s2, g(sin - mu cos) = %.4f m/s2, "
+              "error %.4f (tolerance 0.02); slid %.4f m; %d contacts at the end\n", acceleration, expected, error,
+              positions.back() - positions.front(), solver.contact()->contacts);
+  EXPECT_LT(error, 0.02);
+}
 
 TEST(Contact, HeadOnCollisionConservesMomentumWithoutInterpenetration) {
   const double size = 0.02;

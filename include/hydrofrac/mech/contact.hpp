@@ -1,6 +1,7 @@
 // Contact between triangles that were never neighbours (fragments, bodies): a cell-grid broad phase
-// over the surface edges (boundary edges and broken crack elements), a node-to-segment penalty
-// narrow phase, and Coulomb friction. Built only for `-effects_contact full`; triangles that share
+// over the surface edges (boundary edges and broken crack elements), a closest-feature node-to-
+// surface penalty narrow phase (inside/outside by the edge normal, or by the pseudo-normal at a
+// corner), a contact damper, and Coulomb friction. Built only for `-effects_contact full`; triangles that share
 // a vertex interact through their crack elements instead.
 #pragma once
 #include <cstdint>
@@ -31,10 +32,10 @@ class Contact {
  private:
   struct Candidate {
     int node, edge;
-    double depth, xi;
+    double depth, xi;  // distance to the closest point of the edge, and where it lies on it
   };
   bool share_vertex(int a, int b) const;
-  bool inside_corners(int edge, int node, const double* x, const double* y) const;
+  void pseudo_normal(int node, const double* x, const double* y, double& nx, double& ny) const;
 
   const FdemTopology& topology_;
   double half_penalty_, friction_, cell_;
