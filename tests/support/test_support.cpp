@@ -44,6 +44,18 @@ MechOptions elastic_options(double youngs_modulus, double poisson_ratio, double 
   return o;
 }
 
+void enable_fracture(MechOptions& options, const Strength& s) {
+  Material& m = options.materials[0];
+  m.tensile_strength = s.tensile;
+  m.cohesion = s.cohesion;
+  m.friction_angle = s.friction_angle;
+  m.residual_friction_angle = s.residual_friction_angle;
+  m.fracture_energy_mode1 = s.mode1;
+  m.fracture_energy_mode2 = s.mode2;
+  options.fracturing = true;
+  options.softening.prepare();
+}
+
 void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text) {
   options.boundary_conditions.push_back(parse_boundary_condition(boundary, text, mesh));
 }

@@ -19,6 +19,12 @@ ContinuumMesh rectangle(double width, double height, double size);
 
 MechOptions elastic_options(double youngs_modulus, double poisson_ratio, double density);
 
+// Crack strength of the default material, fracturing on (the softening curve prepared).
+struct Strength {
+  double tensile, cohesion, friction_angle, residual_friction_angle, mode1, mode2;  // Pa, Pa, deg, deg, J/m2, J/m2
+};
+void enable_fracture(MechOptions& options, const Strength& strength);
+
 // Adds -mech_bc_<boundary> "<text>".
 void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text);
 

@@ -15,15 +15,7 @@ constexpr double kE = 30e9, kFt = 5e6, kLength = 0.1, kHeight = 0.04, kSize = 0.
 
 MechOptions fracture_options() {
   MechOptions o = test::elastic_options(kE, 0.25, 2500.0);
-  Material& m = o.materials[0];
-  m.tensile_strength = kFt;
-  m.cohesion = 10e6;
-  m.friction_angle = 30;
-  m.residual_friction_angle = 30;
-  m.fracture_energy_mode1 = 50.0;
-  m.fracture_energy_mode2 = 500.0;
-  o.fracturing = true;
-  o.softening.prepare();
+  test::enable_fracture(o, {kFt, 10e6, 30, 30, 50.0, 500.0});
   o.damping_critical = 0.02;
   return o;
 }

@@ -28,15 +28,7 @@ TEST(JointFriction, SlidesAtCoulombLimit) {
   ContinuumMesh mesh = test::mesh_from_geo(kTwoBlocks, 0.1, "two_blocks");
   FdemTopology topology = build_fdem_topology(mesh);
   MechOptions o = test::elastic_options(20e9, 0.25, 2500.0);
-  Material& m = o.materials[0];
-  m.tensile_strength = 20e6;
-  m.cohesion = 40e6;
-  m.friction_angle = 40;
-  m.residual_friction_angle = 30;
-  m.fracture_energy_mode1 = 1000;
-  m.fracture_energy_mode2 = 10000;
-  o.fracturing = true;
-  o.softening.prepare();
+  test::enable_fracture(o, {20e6, 40e6, 40, 30, 1000, 10000});
   o.damping_critical = 0.01;  // C = mu I also resists the sliding block: keep mu v small
   const double sigma_n = 5e6, expected = sigma_n * std::tan(30 * M_PI / 180);
   test::add_bc(o, mesh, "bottom", "fixed");
