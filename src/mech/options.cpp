@@ -203,6 +203,26 @@ PetscErrorCode read_pairs(PetscOptionItems* PetscOptionsObject, const std::vecto
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+// -mech_curve_<name>_<property>: the curve is looked up in the mesh later.
+PetscErrorCode read_curve_strengths(PetscOptionItems* PetscOptionsObject, std::vector<PairStrength>& curves) {
+  PetscFunctionBeginUser;
+  for (const std::string& name : all_option_names()) {
+    if (name.rfind("mech_curve_", 0) != 0) continue;
+    for (const char* p : kFractureProperties) {
+      const std::string tail = std::string("_") + p;
+      if (name.size() <= 11 + tail.size() || name.compare(name.size() - tail.size(), tail.size(), tail) != 0) continue;
+      const std::string curve = name.substr(11, name.size() - 11 - tail.size());
+      auto it = std::find_if(curves.begin(), curves.end(), [&](const PairStrength& c) { return c.first == curve; });
+      if (it == curves.end()) it = curves.insert(curves.end(), PairStrength{curve, ""});
+      double* value = pair_field(*it, p);
+      PetscCall(PetscOptionsReal(("-" + name.substr(5)).c_str(), "Strength of an embedded curve (SI)", "", *value,
+                                 value, nullptr));
+      break;
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                                   std::vector<std::pair<std::string, std::string>>& bc_texts, std::string& bad_option) {
   PetscInt gravity_count = 2, stress_count = 3;
@@ -244,6 +264,7 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   std::vector<std::string> material_names;
   for (const Material& m : o.materials) material_names.push_back(m.region);
   PetscCall(read_pairs(PetscOptionsObject, material_names, o.pairs, bad_option));
+  PetscCall(read_curve_strengths(PetscOptionsObject, o.curve_strengths));
   PetscCall(PetscOptionsReal("-weibull_modulus", "Weibull modulus of the per-element strength scatter; 0 = off (-)",
                              "", o.weibull_modulus, &o.weibull_modulus, nullptr));
   PetscCall(PetscOptionsInt("-weibull_seed", "Seed of the strength scatter (-)", "", o.weibull_seed, &o.weibull_seed,
@@ -327,8 +348,11 @@ void validate_heterogeneity(const MechOptions& o) {
   }
   if (o.weibull_modulus != 0.0) require_range("mech_weibull_modulus", o.weibull_modulus, 1.0, 100.0, true, true, "");
   require_range("mech_bedding_strength_ratio", o.bedding_ratio, 0.0, 1.0, false, true, "");
-  for (const PairStrength& p : o.pairs) {
-    const std::string prefix = "mech_pair_" + p.first + "_" + p.second + "_";
+  std::vector<std::pair<std::string, const PairStrength*>> interfaces;
+  for (const PairStrength& p : o.pairs) interfaces.emplace_back("mech_pair_" + p.first + "_" + p.second + "_", &p);
+  for (const PairStrength& c : o.curve_strengths) interfaces.emplace_back("mech_curve_" + c.first + "_", &c);
+  for (const auto& [prefix, pointer] : interfaces) {
+    const PairStrength& p = *pointer;
     for (auto [name, value] : {std::pair{"tensile_strength", p.tensile_strength}, {"cohesion", p.cohesion},
                                {"fracture_energy_mode1", p.fracture_energy_mode1},
                                {"fracture_energy_mode2", p.fracture_energy_mode2}})
@@ -410,6 +434,15 @@ void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh) {
     mesh.region_index(options.materials[k].region, option.c_str());
   }
   for (BoundaryCondition& bc : options.boundary_conditions) resolve_boundary_condition(bc, mesh);
+  options.curve_strength_group.clear();
+  for (const PairStrength& c : options.curve_strengths) {
+    const std::string option = "mech_curve_" + c.first + "_...";
+    const int group = mesh.curve_group_index(c.first, option.c_str());
+    if (mesh.curve_groups[group].embedded_edge_count == 0)
+      throw InputError("option -" + option + ": curve '" + c.first +
+                       "' is on the boundary; only curves inside the mesh (fractures, joints) take a strength");
+    options.curve_strength_group.push_back(group);
+  }
 }
 
 }  // namespace hydrofrac

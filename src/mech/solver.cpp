@@ -136,6 +136,8 @@ void ExplicitSolver::setup_fracture() {
   f.broken.assign(2 * n, 0);
   f.pristine.assign(n, 1);
   f.active.assign(n, 0);
+  if (options_.curve_strength_group.size() != options_.curve_strengths.size())
+    throw Error("curve strengths were not resolved against the mesh (call resolve_mech_options)");
   const SofteningCurve& curve = options_.softening;
   const std::vector<double> scatter = options_.weibull_modulus > 0
                                           ? weibull_factors(n, options_.weibull_modulus, options_.weibull_seed)
@@ -147,6 +149,12 @@ void ExplicitSolver::setup_fracture() {
     const PairStrength* pair = nullptr;
     for (const PairStrength& p : options_.pairs)
       if ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)) pair = &p;
+    bool weak_plane = false;  // an embedded curve with its own strength: intact, not a joint
+    if (topology_.crack_preexisting[c]) {
+      const int group = mesh_.edge_curve_group[topology_.crack_edge[c]];
+      for (size_t k = 0; k < options_.curve_strengths.size(); ++k)
+        if (options_.curve_strength_group[k] == group) pair = &options_.curve_strengths[k], weak_plane = true;
+    }
     // The interface's own value where the scene gives one, else the weaker side's.
     auto pick = [&](double pair_value, double a, double b) {
       return pair && !std::isnan(pair_value) ? pair_value : std::min(a, b);
@@ -176,14 +184,15 @@ void ExplicitSolver::setup_fracture() {
     f.opening_softening[c] = softening_length(curve, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
     f.slip_softening[c] = softening_length(curve, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
     const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
-    const std::string prefix = pair ? "mech_pair_" + pair->first + "_" + pair->second + "_"
+    const std::string prefix = weak_plane ? "mech_curve_" + pair->first + "_"
+                               : pair    ? "mech_pair_" + pair->first + "_" + pair->second + "_"
                                : weak.region.empty() ? "mech_"
                                                      : "mech_region_" + weak.region + "_";
     if (f.opening_softening[c] <= 0.0 || f.slip_softening[c] <= 0.0)
       throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
                        " is too small for the pre-peak branch of this penalty on a " + format_number(length) +
                        " m element: G must exceed (4/3) f^2 L / pn; raise G or -mech_penalty_normal");
-    if (topology_.crack_preexisting[c] && options_.preexisting_joints) {
+    if (topology_.crack_preexisting[c] && options_.preexisting_joints && !weak_plane) {
       f.broken[2 * c] = f.broken[2 * c + 1] = 1;
       f.pristine[c] = 0;
       f.active[f.active_count++] = c;

@@ -36,6 +36,7 @@ cases = [
     ("Weibull modulus", ["-mech_weibull_modulus", "0.5"], ["-mech_weibull_modulus", "[1, 100]"]),
     ("negative tensile strength", ["-mech_tensile_strength", "-1e6"], ["-mech_tensile_strength", "> 0"]),
     ("DFN does not fit", ["-mesh_dfn_count", "500", "-mesh_dfn_length_mean", "0.04"], ["-mesh_dfn_count", "fit"]),
+    ("strength on a boundary curve", ["-mech_curve_rim_tensile_strength", "1e6"], ["-mech_curve_rim_", "boundary"]),
     ("unknown pair material", ["-mech_pair_quartz_mica_cohesion", "1e6"], ["-mech_pair_quartz_mica_cohesion"]),
 ]
 

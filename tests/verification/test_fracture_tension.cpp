@@ -84,9 +84,7 @@ TEST(FractureTension, BeddingChangesThePeakByTheLinearLaw) {
   EXPECT_LT(peaks[1], 0.8 * peaks[0]);
 }
 
-// The interface between two materials takes its own strength (-mech_pair_<a>_<b>_...).
-TEST(FractureTension, InterfaceBreaksAtItsPairStrength) {
-  const char* geo = R"(
+const char* kTwoRocks = R"(
 Point(1) = {0, 0, 0}; Point(2) = {0.05, 0, 0}; Point(3) = {0.1, 0, 0};
 Point(4) = {0.1, 0.04, 0}; Point(5) = {0.05, 0.04, 0}; Point(6) = {0, 0.04, 0};
 Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 5}; Line(5) = {5, 6}; Line(6) = {6, 1};
@@ -95,9 +93,22 @@ Curve Loop(1) = {1, 7, 5, 6}; Plane Surface(1) = {1};
 Curve Loop(2) = {2, 3, 4, -7}; Plane Surface(2) = {2};
 Physical Curve("bottom") = {1, 2}; Physical Curve("right") = {3}; Physical Curve("left") = {6};
 Physical Curve("top") = {4, 5};
-Physical Surface("sandstone") = {1}; Physical Surface("shale") = {2};
+Physical Surface("sandstone") = {1}; Physical Surface("shale") = {2}; Physical Curve("plane") = {7};
 )";
-  ContinuumMesh mesh = test::mesh_from_geo(geo, kSize, "two_rocks");
+
+int on_plane(const ContinuumMesh& mesh, const FdemTopology& topology, const std::vector<int>& broken) {
+  int count = 0;
+  for (int c : broken) {
+    const int e = topology.crack_edge[c];
+    count += std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e]] - 0.05) < 1e-9 &&
+             std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e + 1]] - 0.05) < 1e-9;
+  }
+  return count;
+}
+
+// The interface between two materials takes its own strength (-mech_pair_<a>_<b>_...).
+TEST(FractureTension, InterfaceBreaksAtItsPairStrength) {
+  ContinuumMesh mesh = test::mesh_from_geo(kTwoRocks, kSize, "two_rocks");
   FdemTopology topology = build_fdem_topology(mesh);
   MechOptions o = fracture_options();
   for (const char* name : {"sandstone", "shale"}) {
@@ -109,18 +120,38 @@ Physical Surface("sandstone") = {1}; Physical Surface("shale") = {2};
   weak_contact.tensile_strength = 0.5 * kFt;
   weak_contact.fracture_energy_mode1 = 25.0;
   o.pairs.push_back(weak_contact);
+  o.preexisting_joints = false;  // the curve between the rocks is bonded here: only the pair strength acts
   TensionRun run = pull(mesh, topology, o, "left", "right");
-  int on_interface = 0;
-  for (int c : run.broken) {
-    const int e = topology.crack_edge[c];
-    on_interface += std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e]] - 0.05) < 1e-9 &&
-                    std::abs(mesh.vertex_x[mesh.edge_vertices[2 * e + 1]] - 0.05) < 1e-9;
-  }
+  const int on_interface = on_plane(mesh, topology, run.broken);
   const double error = std::abs(run.peak - 0.5 * kFt) / (0.5 * kFt);
   std::printf("weak interface: peak %.4e Pa vs its ft %.4e Pa, error %.3f (tolerance 0.10); %d of %zu broken elements "
               "on the interface\n", run.peak, 0.5 * kFt, error, on_interface, run.broken.size());
   EXPECT_LT(error, 0.10);
   EXPECT_EQ(on_interface, static_cast<int>(run.broken.size()));
+}
+
+// An embedded curve is a frictional joint from the start (no tension), or, given its own strength
+// (-mech_curve_<name>_...), a weak plane that breaks at that strength.
+TEST(FractureTension, EmbeddedCurveIsAJointOrAWeakPlane) {
+  ContinuumMesh mesh = test::mesh_from_geo(kTwoRocks, kSize, "two_rocks");
+  FdemTopology topology = build_fdem_topology(mesh);
+  MechOptions joint = fracture_options();
+  TensionRun open = pull(mesh, topology, joint, "left", "right");
+  MechOptions weak = fracture_options();
+  PairStrength plane{"plane", ""};
+  plane.tensile_strength = 0.4 * kFt;
+  plane.fracture_energy_mode1 = 20.0;
+  weak.curve_strengths.push_back(plane);
+  resolve_mech_options(weak, mesh);
+  TensionRun broken = pull(mesh, topology, weak, "left", "right");
+  const double error = std::abs(broken.peak - 0.4 * kFt) / (0.4 * kFt);
+  std::printf("embedded curve as a joint: peak %.3e Pa (%.1e of ft, tolerance 0.05); as a weak plane: peak %.4e Pa vs "
+              "its ft %.4e Pa, error %.3f (tolerance 0.10), %d of %zu broken elements on it\n", open.peak,
+              open.peak / kFt, broken.peak, 0.4 * kFt, error, on_plane(mesh, topology, broken.broken),
+              broken.broken.size());
+  EXPECT_LT(open.peak, 0.05 * kFt);
+  EXPECT_LT(error, 0.10);
+  EXPECT_EQ(on_plane(mesh, topology, broken.broken), static_cast<int>(broken.broken.size()));
 }
 
 TEST(FractureTension, PeakStressIsTensileStrength) {

@@ -90,6 +90,10 @@ struct MechOptions {
   SofteningCurve softening;         // -mech_softening_a, _b, _c
   bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
   std::vector<PairStrength> pairs;  // -mech_pair_<a>_<b>_<property>
+  // -mech_curve_<name>_<property>: an embedded curve with its own strength starts intact (a weak
+  // plane); `first` is the curve's name, `second` unused. Other embedded curves start as joints.
+  std::vector<PairStrength> curve_strengths;
+  std::vector<int> curve_strength_group;  // resolved against the mesh
   bool contact_full = false;          // -effects_contact full: contact between non-neighbours
   double contact_penalty = 0.0;       // -mech_contact_penalty, Pa; 0 = the crack normal penalty
   double contact_friction_angle = 30.0;  // -mech_contact_friction_angle, degrees
