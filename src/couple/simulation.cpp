@@ -164,14 +164,16 @@ void Simulation::write_frame() {
   Field state{"crack_state", 1, std::vector<double>(nc, 0.0)};  // 0 intact, 1 yielded, 2 broken
   Field damage{"crack_damage", 1, std::vector<double>(nc, 0.0)};
   Field opening{"crack_opening", 1, std::vector<double>(nc)}, slip{"crack_slip", 1, std::vector<double>(nc)};
+  Field aperture{"crack_aperture", 1, std::vector<double>(nc)};
   for (int c = 0; c < nc; ++c) {
     solver_->crack_opening_slip(c, opening.values[c], slip.values[c]);
     state.values[c] = solver_->crack_state(c);
     damage.values[c] = solver_->crack_damage(c);
+    aperture.values[c] = solver_->crack_aperture(c);
   }
   frame.node_fields = {std::move(displacement), std::move(velocity)};
   frame.triangle_fields = {std::move(stress)};
-  frame.crack_fields = {std::move(state), std::move(damage), std::move(opening), std::move(slip)};
+  frame.crack_fields = {std::move(state), std::move(damage), std::move(opening), std::move(slip), std::move(aperture)};
   fields_->write(frame);
   wall_output_ += seconds(start);
 }

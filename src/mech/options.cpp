@@ -269,6 +269,12 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                              "", o.weibull_modulus, &o.weibull_modulus, nullptr));
   PetscCall(PetscOptionsInt("-weibull_seed", "Seed of the strength scatter (-)", "", o.weibull_seed, &o.weibull_seed,
                             nullptr));
+  PetscCall(PetscOptionsReal("-residual_aperture", "Hydraulic aperture of a closed broken element (m)", "",
+                             o.residual_aperture, &o.residual_aperture, nullptr));
+  PetscBool on_yield = o.aperture_on_yield ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-aperture_on_yield", "Yielded (damaged) elements already have a hydraulic aperture", "",
+                             on_yield, &on_yield, nullptr));
+  o.aperture_on_yield = on_yield;
   PetscCall(PetscOptionsReal("-contact_penalty", "Contact penalty (Pa): a penetrating node feels penalty/2 x depth; 0 = 10 E", "",
                              o.contact_penalty, &o.contact_penalty, nullptr));
   PetscCall(PetscOptionsReal("-contact_friction_angle", "Friction angle between bodies in contact (degrees)", "",
@@ -392,6 +398,7 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full)
   for (const Material& m : o.materials) validate_material(m, fracturing);
   validate_heterogeneity(o);
   require_nonnegative("mech_contact_penalty", o.contact_penalty, "Pa");
+  require_nonnegative("mech_residual_aperture", o.residual_aperture, "m");
   require_range("mech_contact_friction_angle", o.contact_friction_angle, 0.0, 90.0, true, false, "degrees");
   if (fracturing) {
     require_positive("mech_softening_a", o.softening.a, "");

@@ -344,6 +344,14 @@ double ExplicitSolver::crack_damage(int c) const {
   return std::max(end_damage(2 * c), end_damage(2 * c + 1));
 }
 
+double ExplicitSolver::crack_aperture(int c) const {
+  const int state = crack_state(c);
+  if (state == 0 || (state == 1 && !options_.aperture_on_yield)) return 0.0;
+  double opening, slip;
+  crack_opening_slip(c, opening, slip);
+  return std::max(opening, 0.0) + options_.residual_aperture;
+}
+
 void ExplicitSolver::boundary_reaction(int condition, double& rx, double& ry) const {
   rx = constraints_.reaction_x.at(condition);
   ry = constraints_.reaction_y.at(condition);

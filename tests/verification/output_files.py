@@ -47,7 +47,7 @@ for name, item in items.items():
     dims = tuple(int(d) for d in item.get("Dimensions").split())
     check(h5[path].shape == dims, f"{name}: HDF5 shape {h5[path].shape} matches XDMF {dims}")
 crack_items = {a.get("Name") for a in grids["cracks"].findall("Grid")[-1].findall("Attribute")}
-check({"crack_state", "crack_damage", "crack_opening", "crack_slip", "preexisting"} <= crack_items,
+check({"crack_state", "crack_damage", "crack_opening", "crack_slip", "crack_aperture", "preexisting"} <= crack_items,
       f"crack attributes {sorted(crack_items)}")
 
 xy = h5["/mesh/xy"][:]

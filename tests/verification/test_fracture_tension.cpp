@@ -158,6 +158,7 @@ TEST(FractureTension, PeakStressIsTensileStrength) {
   ContinuumMesh mesh = test::rectangle(kLength, kHeight, kSize);
   FdemTopology topology = build_fdem_topology(mesh);
   MechOptions o = fracture_options();
+  o.residual_aperture = 1e-5;
   test::add_bc(o, mesh, "left", "fixed_x");
   test::add_bc(o, mesh, "bottom", "fixed_y");
   test::add_bc(o, mesh, "right", "velocity_x 0.02 ramp 1e-4");
@@ -187,4 +188,18 @@ TEST(FractureTension, PeakStressIsTensileStrength) {
   EXPECT_GT(solver.broken_count(), 0);
   EXPECT_GE(solver.broken_length(0) + solver.broken_length(2), kHeight);
   EXPECT_LT(worst_balance, 0.02);
+  // Hydraulic apertures: opening + residual on broken elements, zero on intact rock.
+  double worst_aperture = 0.0, intact_aperture = 0.0;
+  for (int c = 0; c < topology.crack_count(); ++c) {
+    double opening, slip;
+    solver.crack_opening_slip(c, opening, slip);
+    if (solver.crack_state(c) == 2)
+      worst_aperture = std::max(worst_aperture, std::abs(solver.crack_aperture(c) - (std::max(opening, 0.0) + 1e-5)));
+    else if (solver.crack_state(c) == 0)
+      intact_aperture = std::max(intact_aperture, solver.crack_aperture(c));
+  }
+  std::printf("apertures: broken elements within %.1e m of opening + residual, intact ones %.1e m (tolerance 0)\n",
+              worst_aperture, intact_aperture);
+  EXPECT_EQ(worst_aperture, 0.0);
+  EXPECT_EQ(intact_aperture, 0.0);
 }

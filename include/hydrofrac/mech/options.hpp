@@ -89,6 +89,8 @@ struct MechOptions {
   bool fracturing = false;          // -effects_mechanics fdem: softening, breakage, joints
   SofteningCurve softening;         // -mech_softening_a, _b, _c
   bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
+  double residual_aperture = 0.0;   // -mech_residual_aperture: hydraulic aperture of a closed joint, m
+  bool aperture_on_yield = false;   // -mech_aperture_on_yield: a yielded element already conducts
   std::vector<PairStrength> pairs;  // -mech_pair_<a>_<b>_<property>
   // -mech_curve_<name>_<property>: an embedded curve with its own strength starts intact (a weak
   // plane); `first` is the curve's name, `second` unused. Other embedded curves start as joints.

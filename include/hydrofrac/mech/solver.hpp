@@ -75,6 +75,9 @@ class ExplicitSolver {
   // Crack-element state: 0 intact, 1 yielded (damaged), 2 broken; damage = the larger of its two ends.
   int crack_state(int c) const;
   double crack_damage(int c) const;
+  // Hydraulic aperture, m: opening (never negative) plus the residual aperture on broken elements
+  // (and yielded ones with -mech_aperture_on_yield); 0 on intact rock. The flow will read it.
+  double crack_aperture(int c) const;
   // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m.
   long broken_count() const { return fracture_.broken_count; }
   double broken_length(int mode) const { return fracture_.broken_length[mode]; }
