@@ -146,30 +146,26 @@ double ExplicitSolver::gravity_work() const {
   return work;
 }
 
-void ExplicitSolver::step() {
-  const bool energy_step = energy_requested_ || step_count_ % options_.guard_interval == 0;
-  energy_requested_ = false;
-  energy_evaluated_ = energy_step;
+// Triangle, crack-element and contact forces at x_n; returns their stored energy on energy steps.
+double ExplicitSolver::internal_forces_at_n(bool energy_step) {
+  const double *x = nodes_.x.data(), *y = nodes_.y.data();
+  double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
   double elastic = 0.0;
   {
     LogEventScope scope(events_.mech_triangle_forces);
     if (options_.gravity_on) {
       for (int i = 0; i < topology_.node_count(); ++i) {
-        nodes_.fx[i] = options_.gravity[0] / nodes_.inv_mass[i];
-        nodes_.fy[i] = options_.gravity[1] / nodes_.inv_mass[i];
+        fx[i] = options_.gravity[0] / nodes_.inv_mass[i];
+        fy[i] = options_.gravity[1] / nodes_.inv_mass[i];
       }
     } else {
       std::fill(nodes_.fx.begin(), nodes_.fx.end(), 0.0);
       std::fill(nodes_.fy.begin(), nodes_.fy.end(), 0.0);
     }
-    const double *x = nodes_.x.data(), *y = nodes_.y.data();
-    double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
     elastic += energy_step ? triangle_forces<true>(x, y, fx, fy, true) : triangle_forces<false>(x, y, fx, fy, true);
   }
   {
     LogEventScope scope(events_.mech_crack_forces);
-    const double *x = nodes_.x.data(), *y = nodes_.y.data();
-    double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
     if (options_.fracturing) {
       const CrackTotals totals = energy_step ? fracture_forces<true>(x, y, fx, fy) : fracture_forces<false>(x, y, fx, fy);
       elastic += totals.energy;
@@ -185,14 +181,57 @@ void ExplicitSolver::step() {
       contact_->mark_surface(topology_.crack_a0[c] / 3, topology_.crack_a0[c] % 3);
       contact_->mark_surface(topology_.crack_b0[c] / 3, topology_.crack_b1[c] % 3);
     }
-    fracture_.newly_broken.clear();
-    last_contact_ = contact_->add_forces(nodes_.x.data(), nodes_.y.data(), nodes_.vx.data(), nodes_.vy.data(),
-                                         nodes_.inv_mass.data(), dt_, nodes_.fx.data(), nodes_.fy.data());
+    last_contact_ = contact_->add_forces(x, y, nodes_.vx.data(), nodes_.vy.data(), nodes_.inv_mass.data(), dt_, fx, fy);
     elastic += last_contact_.energy;
     contact_friction_ += last_contact_.friction;
-  } else {
-    fracture_.newly_broken.clear();
   }
+  fracture_.newly_broken.clear();
+  return elastic;
+}
+
+// The energy below which the guard does not look: round-off of the strain energy, and the energy the
+// in-situ stress stores (an excavation may release it).
+double ExplicitSolver::energy_floor() const {
+  double scale = 0.0, insitu = 0.0;
+  const double* s0 = options_.insitu_stress;
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    const double e = options_.materials[tri_.material[t]].youngs_modulus;
+    scale += tri_.area[t] * e;
+    if (options_.insitu_on) insitu += tri_.area[t] * (s0[0] * s0[0] + s0[1] * s0[1] + 2 * s0[2] * s0[2]) / e;
+  }
+  return 1e-24 * scale + 1e-12 * std::abs(initial_energy_) + insitu;
+}
+
+// Energies at t_n: the kinetic energy 1/2 v(n-1/2) M v(n+1/2) is the one central differences conserve;
+// work and damping are the parts consistent with it.
+void ExplicitSolver::record_energies(double kinetic, double elastic, double vmax, double work_at_n,
+                                     double dissipated_before, double cross) {
+  LogEventScope scope(events_.mech_energy);
+  if (step_count_ == 0) {
+    initial_cross_ = cross, initial_half_work_ = work_at_n;
+    initial_energy_ = kinetic + elastic;
+    energy_floor_ = energy_floor();
+  }
+  last_.time = time_;
+  last_.kinetic = kinetic;
+  last_.elastic = elastic;
+  last_.max_velocity = vmax;
+  last_.external_work = work_at_n - initial_half_work_ + gravity_work();
+  last_.damping_dissipation = dissipated_before + cross - initial_cross_;
+  last_.fracture_dissipation = fracture_.dissipated;
+  last_.friction_dissipation = fracture_.friction + contact_friction_;
+  max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
+  const double created = kinetic + elastic + last_.damping_dissipation + last_.fracture_dissipation +
+                         last_.friction_dissipation - last_.external_work - initial_energy_;
+  last_.balance_error = created / std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
+  check_stability();
+}
+
+void ExplicitSolver::step() {
+  const bool energy_step = energy_requested_ || step_count_ % options_.guard_interval == 0;
+  energy_requested_ = false;
+  energy_evaluated_ = energy_step;
+  const double elastic = internal_forces_at_n(energy_step);
   double power_before;
   {
     LogEventScope scope(events_.mech_boundary_forces);
@@ -225,37 +264,7 @@ void ExplicitSolver::step() {
   external_work_ += 0.5 * dt_ * (power_before + power_after + reaction_before + reaction_after);
   const double dissipated_before = damping_dissipation_;
   damping_dissipation_ += dissipation;
-  if (energy_step) {
-    LogEventScope scope(events_.mech_energy);
-    // Evaluated at t_n: the kinetic energy 1/2 v(n-1/2) M v(n+1/2) is the one central differences conserve.
-    last_.time = time_;
-    last_.kinetic = kinetic;
-    last_.elastic = elastic;
-    last_.max_velocity = vmax;
-    last_.external_work = work_at_n - initial_half_work_ + gravity_work();
-    if (step_count_ == 0) initial_cross_ = cross, initial_half_work_ = work_at_n;
-    last_.damping_dissipation = dissipated_before + cross - initial_cross_;
-    if (step_count_ == 0) {
-      initial_energy_ = kinetic + elastic;
-      double scale = 0.0;
-      for (int t = 0; t < topology_.triangle_count; ++t)
-        scale += tri_.area[t] * options_.materials[tri_.material[t]].youngs_modulus;
-      energy_floor_ = 1e-24 * scale + 1e-12 * std::abs(initial_energy_);
-      if (options_.insitu_on) {  // the in-situ stress stores energy that an excavation may release
-        const double* s0 = options_.insitu_stress;
-        for (int t = 0; t < topology_.triangle_count; ++t)
-          energy_floor_ += tri_.area[t] * (s0[0] * s0[0] + s0[1] * s0[1] + 2 * s0[2] * s0[2]) /
-                           options_.materials[tri_.material[t]].youngs_modulus;
-      }
-    }
-    max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
-    last_.fracture_dissipation = fracture_.dissipated;
-    last_.friction_dissipation = fracture_.friction + contact_friction_;
-    const double created = kinetic + elastic + last_.damping_dissipation + fracture_.dissipated + last_.friction_dissipation -
-                           last_.external_work - initial_energy_;
-    last_.balance_error = created / std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_});
-    check_stability();
-  }
+  if (energy_step) record_energies(kinetic, elastic, vmax, work_at_n, dissipated_before, cross);
   time_ += dt_;
   ++step_count_;
 }

@@ -163,6 +163,10 @@ class ExplicitSolver {
   void apply_constraints(double t_mid, double& reaction_power_before, double& reaction_power_after, double& kinetic,
                          double& dissipation, double& cross);
   double gravity_work() const;
+  double internal_forces_at_n(bool energy_step);
+  double energy_floor() const;
+  void record_energies(double kinetic, double elastic, double vmax, double work_at_n, double dissipated_before,
+                       double cross);
 
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
