@@ -143,55 +143,7 @@ void ExplicitSolver::setup_fracture() {
                                           ? weibull_factors(n, options_.weibull_modulus, options_.weibull_seed)
                                           : std::vector<double>();
   for (int c = 0; c < n; ++c) {
-    const int ia = tri_.material[topology_.crack_a0[c] / 3], ib = tri_.material[topology_.crack_b0[c] / 3];
-    const Material& ma = options_.materials[ia];
-    const Material& mb = options_.materials[ib];
-    const PairStrength* pair = nullptr;
-    for (const PairStrength& p : options_.pairs)
-      if ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)) pair = &p;
-    bool weak_plane = false;  // an embedded curve with its own strength: intact, not a joint
-    if (topology_.crack_preexisting[c]) {
-      const int group = mesh_.edge_curve_group[topology_.crack_edge[c]];
-      for (size_t k = 0; k < options_.curve_strengths.size(); ++k)
-        if (options_.curve_strength_group[k] == group) pair = &options_.curve_strengths[k], weak_plane = true;
-    }
-    // The interface's own value where the scene gives one, else the weaker side's.
-    auto pick = [&](double pair_value, double a, double b) {
-      return pair && !std::isnan(pair_value) ? pair_value : std::min(a, b);
-    };
-    const double degrees = M_PI / 180.0;
-    double factor = scatter.empty() ? 1.0 : scatter[c];
-    if (options_.bedding_on) {
-      const double dx = nodes_.ref_x[topology_.crack_a1[c]] - nodes_.ref_x[topology_.crack_a0[c]];
-      const double dy = nodes_.ref_y[topology_.crack_a1[c]] - nodes_.ref_y[topology_.crack_a0[c]];
-      factor *= bedding_factor(std::atan2(dy, dx), options_.bedding_angle * degrees, options_.bedding_ratio);
-    }
-    f.tensile[c] = factor * pick(pair ? pair->tensile_strength : NAN, ma.tensile_strength, mb.tensile_strength);
-    f.cohesion[c] = factor * pick(pair ? pair->cohesion : NAN, ma.cohesion, mb.cohesion);
-    f.tan_internal[c] =
-        std::tan(pick(pair ? pair->friction_angle : NAN, ma.friction_angle, mb.friction_angle) * degrees);
-    f.tan_residual[c] = std::tan(pick(pair ? pair->residual_friction_angle : NAN, ma.residual_friction_angle,
-                                      mb.residual_friction_angle) * degrees);
-    f.residual_cohesion[c] = pick(pair ? pair->residual_cohesion : NAN, ma.residual_cohesion, mb.residual_cohesion);
-    f.quarter_inv_tensile[c] = 0.25 / f.tensile[c];
-    f.quarter_inv_cohesion[c] = 0.25 / f.cohesion[c];
-    const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
-    // G scales with the strength so that scatter and bedding keep the critical openings.
-    const double gi =
-        factor * pick(pair ? pair->fracture_energy_mode1 : NAN, ma.fracture_energy_mode1, mb.fracture_energy_mode1);
-    const double gii =
-        factor * pick(pair ? pair->fracture_energy_mode2 : NAN, ma.fracture_energy_mode2, mb.fracture_energy_mode2);
-    f.opening_softening[c] = softening_length(curve, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
-    f.slip_softening[c] = softening_length(curve, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
-    const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
-    const std::string prefix = weak_plane ? "mech_curve_" + pair->first + "_"
-                               : pair    ? "mech_pair_" + pair->first + "_" + pair->second + "_"
-                               : weak.region.empty() ? "mech_"
-                                                     : "mech_region_" + weak.region + "_";
-    if (f.opening_softening[c] <= 0.0 || f.slip_softening[c] <= 0.0)
-      throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
-                       " is too small for the pre-peak branch of this penalty on a " + format_number(length) +
-                       " m element: G must exceed (4/3) f^2 L / pn; raise G or -mech_penalty_normal");
+    const bool weak_plane = assign_crack_strength(c, scatter.empty() ? 1.0 : scatter[c]);
     if (topology_.crack_preexisting[c] && options_.preexisting_joints && !weak_plane) {
       f.broken[2 * c] = f.broken[2 * c + 1] = 1;
       f.pristine[c] = 0;
@@ -209,6 +161,56 @@ void ExplicitSolver::setup_fracture() {
                                           f.opening0.empty() ? 0.0 : f.opening0[c], f.slip0.empty() ? 0.0 : f.slip0[c],
                                           point);
     }
+}
+
+// The strength of crack element c: an embedded curve's own (then it is a weak plane: returns
+// true), else its material pair's, else the weaker side's; times the scatter and bedding factors.
+bool ExplicitSolver::assign_crack_strength(int c, double scatter) {
+  Fracture& f = fracture_;
+  const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
+  const Material& mb = options_.materials[tri_.material[topology_.crack_b0[c] / 3]];
+  const PairStrength* pair = nullptr;
+  for (const PairStrength& p : options_.pairs)
+    if ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)) pair = &p;
+  bool weak_plane = false;
+  if (topology_.crack_preexisting[c]) {
+    const int group = mesh_.edge_curve_group[topology_.crack_edge[c]];
+    for (size_t k = 0; k < options_.curve_strengths.size(); ++k)
+      if (options_.curve_strength_group[k] == group) pair = &options_.curve_strengths[k], weak_plane = true;
+  }
+  auto pick = [&](double PairStrength::*field, double Material::*property) {
+    return pair && !std::isnan(pair->*field) ? pair->*field : std::min(ma.*property, mb.*property);
+  };
+  const double degrees = M_PI / 180.0;
+  double factor = scatter;
+  if (options_.bedding_on) {
+    const double dx = nodes_.ref_x[topology_.crack_a1[c]] - nodes_.ref_x[topology_.crack_a0[c]];
+    const double dy = nodes_.ref_y[topology_.crack_a1[c]] - nodes_.ref_y[topology_.crack_a0[c]];
+    factor *= bedding_factor(std::atan2(dy, dx), options_.bedding_angle * degrees, options_.bedding_ratio);
+  }
+  f.tensile[c] = factor * pick(&PairStrength::tensile_strength, &Material::tensile_strength);
+  f.cohesion[c] = factor * pick(&PairStrength::cohesion, &Material::cohesion);
+  f.tan_internal[c] = std::tan(pick(&PairStrength::friction_angle, &Material::friction_angle) * degrees);
+  f.tan_residual[c] =
+      std::tan(pick(&PairStrength::residual_friction_angle, &Material::residual_friction_angle) * degrees);
+  f.residual_cohesion[c] = pick(&PairStrength::residual_cohesion, &Material::residual_cohesion);
+  f.quarter_inv_tensile[c] = 0.25 / f.tensile[c];
+  f.quarter_inv_cohesion[c] = 0.25 / f.cohesion[c];
+  // G scales with the strength so that scatter and bedding keep the critical openings.
+  const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
+  const double gi = factor * pick(&PairStrength::fracture_energy_mode1, &Material::fracture_energy_mode1);
+  const double gii = factor * pick(&PairStrength::fracture_energy_mode2, &Material::fracture_energy_mode2);
+  f.opening_softening[c] = softening_length(options_.softening, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
+  f.slip_softening[c] = softening_length(options_.softening, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
+  if (f.opening_softening[c] > 0.0 && f.slip_softening[c] > 0.0) return weak_plane;
+  const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
+  const std::string prefix = weak_plane ? "mech_curve_" + pair->first + "_"
+                             : pair    ? "mech_pair_" + pair->first + "_" + pair->second + "_"
+                             : weak.region.empty() ? "mech_"
+                                                   : "mech_region_" + weak.region + "_";
+  throw InputError("option -" + prefix + "fracture_energy_mode" + (f.opening_softening[c] <= 0.0 ? "1" : "2") +
+                   " is too small for the pre-peak branch of this penalty on a " + format_number(length) +
+                   " m element: G must exceed (4/3) f^2 L / pn; raise G or -mech_penalty_normal");
 }
 
 // The gap at which the crack law gives the in-situ traction (inverse of the pre-peak branches).

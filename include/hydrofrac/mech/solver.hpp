@@ -141,6 +141,7 @@ class ExplicitSolver {
   void setup_cracks();
   void setup_fracture();
   void setup_fracture_prestress();
+  bool assign_crack_strength(int c, double scatter);
   CrackStrength crack_strength(int c) const;
   bool pristine_response(int c, double kn, double kt, const double opening[2], const double slip[2], double sigma[2],
                          double tau[2]) const;
