@@ -103,6 +103,9 @@ void Simulation::setup() {
     if (solver_->fracturing())
       columns.insert(columns.end(), {"fracture_energy", "friction_energy", "broken_count", "broken_length_tensile",
                                      "broken_length_shear", "broken_length_mixed"});
+    for (const BoundaryCondition& bc : solver_->options().boundary_conditions)  // the load on each support, N/m
+      if (bc.is_displacement())
+        columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
     series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
     output_ready_ = true;
     write_summary("running", "");
@@ -186,6 +189,13 @@ void Simulation::write_series_row() {
   if (solver_->fracturing())
     row.insert(row.end(), {e.fracture_dissipation, e.friction_dissipation, static_cast<double>(solver_->broken_count()),
                            solver_->broken_length(0), solver_->broken_length(1), solver_->broken_length(2)});
+  const auto& conditions = solver_->options().boundary_conditions;
+  for (size_t k = 0; k < conditions.size(); ++k)
+    if (conditions[k].is_displacement()) {
+      double rx, ry;
+      solver_->boundary_reaction(static_cast<int>(k), rx, ry);
+      row.insert(row.end(), {rx, ry});
+    }
   series_->row(row);
 }
 

@@ -67,7 +67,7 @@ check(np.all(np.isfinite(h5[items["stress"].text.split(":", 1)[1]][:])), "stress
 
 rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
 check(set(rows[0]) >= {"time", "kinetic_energy", "elastic_energy", "external_work", "damping_dissipation",
-                       "max_velocity"}, f"series.csv columns {list(rows[0])}")
+                       "max_velocity", "reaction_top_platen_y"}, f"series.csv columns {list(rows[0])}")
 balance = max(abs(float(r["energy_balance_error"])) for r in rows[5:])
 check(balance < 1e-3, f"energy balance error in series.csv {balance:.2e} (tolerance 1e-3)")
 summary = json.load(open(os.path.join(out, "summary.json")))
