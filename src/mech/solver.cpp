@@ -238,14 +238,16 @@ void ExplicitSolver::setup_fracture_prestress() {
 }
 
 void ExplicitSolver::process_zone(double h, double& short_crack, double& long_crack) const {
-  short_crack = long_crack = INFINITY;
-  for (const Material& m : options_.materials) {
-    const double delta_p = 2.0 * m.tensile_strength * h / penalty_normal_;
-    const double delta_c =
-        delta_p + softening_length(options_.softening, m.fracture_energy_mode1, m.tensile_strength, delta_p);
-    short_crack = std::min(short_crack, m.youngs_modulus * delta_c / (4.0 * m.tensile_strength));
-    long_crack = std::min(long_crack, M_PI * m.youngs_modulus * delta_c / (32.0 * m.tensile_strength));
-  }
+  // The material that breaks first (lowest ft) sets the zone; a strong platen or inclusion does not.
+  const Material* weakest = &options_.materials[0];
+  for (const Material& m : options_.materials)
+    if (m.tensile_strength < weakest->tensile_strength) weakest = &m;
+  const Material& m = *weakest;
+  const double delta_p = 2.0 * m.tensile_strength * h / penalty_normal_;
+  const double delta_c =
+      delta_p + softening_length(options_.softening, m.fracture_energy_mode1, m.tensile_strength, delta_p);
+  short_crack = m.youngs_modulus * delta_c / (4.0 * m.tensile_strength);
+  long_crack = M_PI * m.youngs_modulus * delta_c / (32.0 * m.tensile_strength);
 }
 
 CrackStrength ExplicitSolver::crack_strength(int c) const {

@@ -84,7 +84,7 @@ class ExplicitSolver {
   bool fracturing() const { return options_.fracturing; }
   const ContactTotals* contact() const { return contact_ ? &last_contact_ : nullptr; }
   // Process-zone sizes of seed 000 Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
-  // pi E dc / 32 ft) for the material with the smallest zone, with dc on an element of length h.
+  // pi E dc / 32 ft) of the material with the lowest ft, with dc on an element of length h.
   void process_zone(double h, double& short_crack, double& long_crack) const;
   // Total reaction force on a boundary with a displacement condition, N/m.
   void boundary_reaction(int condition, double& rx, double& ry) const;
