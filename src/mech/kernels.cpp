@@ -7,6 +7,65 @@
 
 namespace hydrofrac {
 
+namespace {
+// F = dx/dX of triangle t from its current corners, split as F = R U (2D polar decomposition):
+// c, s of R and the co-rotated small strain U - I.
+struct CorotatedStrain {
+  double c, s, exx, eyy, exy;
+};
+
+__attribute__((always_inline)) inline CorotatedStrain corotated_strain(const double* x, const double* y, int t,
+                                                                        double d00, double d01, double d10,
+                                                                        double d11) {
+  const int i = 3 * t;
+  const double e1x = x[i + 1] - x[i], e1y = y[i + 1] - y[i], e2x = x[i + 2] - x[i], e2y = y[i + 2] - y[i];
+  const double F00 = e1x * d00 + e2x * d10, F01 = e1x * d01 + e2x * d11;
+  const double F10 = e1y * d00 + e2y * d10, F11 = e1y * d01 + e2y * d11;
+  const double a = F00 + F11, b = F10 - F01, inv_r = 1.0 / std::sqrt(a * a + b * b);
+  const double c = a * inv_r, s = b * inv_r;
+  return {c, s, c * F00 + s * F10 - 1.0, -s * F01 + c * F11 - 1.0,
+          0.5 * ((c * F01 + s * F11) + (-s * F00 + c * F10))};
+}
+}  // namespace
+
+namespace {
+// Frame of a crack element (its midline, which follows both faces) and the gap at its two ends.
+struct CrackKinematics {
+  double nx, ny, tx, ty;
+  double opening[2], slip[2];
+};
+
+__attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* __restrict x,
+                                                                        const double* __restrict y,
+                                                                        const int a[2], const int b[2]) {
+  CrackKinematics k;
+  double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
+  const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
+  k.tx = tx * inv_len, k.ty = ty * inv_len, k.nx = k.ty, k.ny = -k.tx;
+  for (int end = 0; end < 2; ++end) {
+    const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
+    k.opening[end] = gx * k.nx + gy * k.ny;
+    k.slip[end] = gx * k.tx + gy * k.ty;
+  }
+  return k;
+}
+
+__attribute__((always_inline)) inline void apply_crack_forces(const CrackKinematics& k, double half_length,
+                                                              const double sigma[2], const double tau[2],
+                                                              const int a[2], const int b[2], double* __restrict fx,
+                                                              double* __restrict fy) {
+  for (int end = 0; end < 2; ++end) {
+    const double fn = half_length * sigma[end], ft = half_length * tau[end];
+    const double force_x = fn * k.nx + ft * k.tx, force_y = fn * k.ny + ft * k.ty;
+    fx[a[end]] += force_x;
+    fy[a[end]] += force_y;
+    fx[b[end]] -= force_x;
+    fy[b[end]] -= force_y;
+  }
+}
+}  // namespace
+
+
 // Co-rotational CST: F = R U by 2D polar decomposition, Biot stress T = C:(U - I) + sigma0,
 // first Piola P = R T (exact for an isotropic law), nodal force f_a = -A0 P grad N_a.
 // A rigid rotation gives U = I and no stress.
@@ -22,13 +81,7 @@ double ExplicitSolver::triangle_forces(const double* x, const double* y, double*
   double energy = 0.0;
   for (int t = 0; t < n; ++t) {
     const int i = 3 * t;
-    const double e1x = x[i + 1] - x[i], e1y = y[i + 1] - y[i], e2x = x[i + 2] - x[i], e2y = y[i + 2] - y[i];
-    const double F00 = e1x * d00[t] + e2x * d10[t], F01 = e1x * d01[t] + e2x * d11[t];
-    const double F10 = e1y * d00[t] + e2y * d10[t], F11 = e1y * d01[t] + e2y * d11[t];
-    const double a = F00 + F11, b = F10 - F01, inv_r = 1.0 / std::sqrt(a * a + b * b);
-    const double c = a * inv_r, s = b * inv_r;
-    const double exx = c * F00 + s * F10 - 1.0, eyy = -s * F01 + c * F11 - 1.0;
-    const double exy = 0.5 * ((c * F01 + s * F11) + (-s * F00 + c * F10));
+    const auto [c, s, exx, eyy, exy] = corotated_strain(x, y, t, d00[t], d01[t], d10[t], d11[t]);
     const double lam = lambda[material[t]], mu2 = 2.0 * shear[material[t]];
     const double trace = exx + eyy;
     double txx = lam * trace + mu2 * exx, tyy = lam * trace + mu2 * eyy, txy = mu2 * exy;
@@ -68,35 +121,21 @@ double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx
   const bool pretraction = initial_traction && options_.insitu_on;
   double energy = 0.0;
   for (int c = 0; c < n; ++c) {
-    const int a0 = ia0[c], a1 = ia1[c], b0 = ib0[c], b1 = ib1[c];
-    double tx = 0.5 * ((x[a1] + x[b1]) - (x[a0] + x[b0])), ty = 0.5 * ((y[a1] + y[b1]) - (y[a0] + y[b0]));
-    const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
-    tx *= inv_len;
-    ty *= inv_len;
-    const double nx = ty, ny = -tx;
-    const double g0x = x[b0] - x[a0], g0y = y[b0] - y[a0], g1x = x[b1] - x[a1], g1y = y[b1] - y[a1];
-    const double open0 = g0x * nx + g0y * ny, slip0 = g0x * tx + g0y * ty;
-    const double open1 = g1x * nx + g1y * ny, slip1 = g1x * tx + g1y * ty;
-    double fn0 = half_pn * open0, ft0 = half_pt * slip0, fn1 = half_pn * open1, ft1 = half_pt * slip1;
-    if (Energy) energy += 0.5 * (fn0 * open0 + ft0 * slip0 + fn1 * open1 + ft1 * slip1);
-    if (pretraction) {
-      const double hn = 0.5 * length[c] * crack_.t0n[c], ht = 0.5 * length[c] * crack_.t0t[c];
-      fn0 += hn;
-      fn1 += hn;
-      ft0 += ht;
-      ft1 += ht;
-      if (Energy) energy += hn * (open0 + open1) + ht * (slip0 + slip1);
+    const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
+    const CrackKinematics k = crack_kinematics(x, y, a, b);
+    double sigma[2], tau[2];  // here tractions times L0/2, so the half length passed below is 1
+    for (int end = 0; end < 2; ++end) {
+      sigma[end] = half_pn * k.opening[end];
+      tau[end] = half_pt * k.slip[end];
+      if (Energy) energy += 0.5 * (sigma[end] * k.opening[end] + tau[end] * k.slip[end]);
+      if (pretraction) {
+        const double hn = 0.5 * length[c] * crack_.t0n[c], ht = 0.5 * length[c] * crack_.t0t[c];
+        sigma[end] += hn;
+        tau[end] += ht;
+        if (Energy) energy += hn * k.opening[end] + ht * k.slip[end];
+      }
     }
-    const double f0x = fn0 * nx + ft0 * tx, f0y = fn0 * ny + ft0 * ty;
-    const double f1x = fn1 * nx + ft1 * tx, f1y = fn1 * ny + ft1 * ty;
-    fx[a0] += f0x;
-    fy[a0] += f0y;
-    fx[b0] -= f0x;
-    fy[b0] -= f0y;
-    fx[a1] += f1x;
-    fy[a1] += f1y;
-    fx[b1] -= f1x;
-    fy[b1] -= f1y;
+    apply_crack_forces(k, 1.0, sigma, tau, a, b, fx, fy);
   }
   return energy;
 }
@@ -124,42 +163,6 @@ __attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int
   return inside;
 }
 
-namespace {
-// Frame of a crack element (its midline, which follows both faces) and the gap at its two ends.
-struct CrackKinematics {
-  double nx, ny, tx, ty;
-  double opening[2], slip[2];
-};
-
-__attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* __restrict x,
-                                                                        const double* __restrict y,
-                                                                        const int a[2], const int b[2]) {
-  CrackKinematics k;
-  double tx = 0.5 * ((x[a[1]] + x[b[1]]) - (x[a[0]] + x[b[0]])), ty = 0.5 * ((y[a[1]] + y[b[1]]) - (y[a[0]] + y[b[0]]));
-  const double inv_len = 1.0 / std::sqrt(tx * tx + ty * ty);
-  k.tx = tx * inv_len, k.ty = ty * inv_len, k.nx = k.ty, k.ny = -k.tx;
-  for (int end = 0; end < 2; ++end) {
-    const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
-    k.opening[end] = gx * k.nx + gy * k.ny;
-    k.slip[end] = gx * k.tx + gy * k.ty;
-  }
-  return k;
-}
-
-__attribute__((always_inline)) inline void apply_crack_forces(const CrackKinematics& k, double half_length,
-                                                              const double sigma[2], const double tau[2],
-                                                              const int a[2], const int b[2], double* __restrict fx,
-                                                              double* __restrict fy) {
-  for (int end = 0; end < 2; ++end) {
-    const double fn = half_length * sigma[end], ft = half_length * tau[end];
-    const double force_x = fn * k.nx + ft * k.tx, force_y = fn * k.ny + ft * k.ty;
-    fx[a[end]] += force_x;
-    fy[a[end]] += force_y;
-    fx[b[end]] -= force_x;
-    fy[b[end]] -= force_y;
-  }
-}
-}  // namespace
 
 // Crack elements with the Y-Geo law at both ends (crack_law.hpp): damage, breakage, joints.
 // Two passes: a tight loop over the pristine elements (pre-peak branches, no history), and the
@@ -204,7 +207,8 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __rest
     CrackKinematics k = crack_kinematics(x, y, a, b);
     if (offset)
       for (int end = 0; end < 2; ++end) k.opening[end] += f.opening0[c], k.slip[end] += f.slip0[c];
-    const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
+    const double length = crack_.length[c], kn = penalty_normal_ * f.inv_length[c],
+                 kt = penalty_tangential_ * f.inv_length[c];
     const CrackStrength strength = crack_strength(c);
     double sigma[2], tau[2];
     for (int end = 0; end < 2; ++end) {
@@ -229,6 +233,34 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __rest
   }
   if (Energy) totals.energy -= f.initial_energy;
   return totals;
+}
+
+void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
+  const auto [c, s, exx, eyy, exy] =
+      corotated_strain(nodes_.x.data(), nodes_.y.data(), t, tri_.dinv00[t], tri_.dinv01[t], tri_.dinv10[t],
+                       tri_.dinv11[t]);
+  const double lam = constants_.lambda[tri_.material[t]], mu2 = 2.0 * constants_.shear[tri_.material[t]];
+  double txx = lam * (exx + eyy) + mu2 * exx, tyy = lam * (exx + eyy) + mu2 * eyy, txy = mu2 * exy;
+  double tzz = lam * (exx + eyy);
+  if (options_.insitu_on) {
+    txx += tri_.s0xx[t];
+    tyy += tri_.s0yy[t];
+    txy += tri_.s0xy[t];
+    tzz += options_.materials[tri_.material[t]].poisson_ratio * (tri_.s0xx[t] + tri_.s0yy[t]);
+  }
+  // sigma = R T R^T
+  stress[0] = c * c * txx - 2 * c * s * txy + s * s * tyy;
+  stress[1] = s * s * txx + 2 * c * s * txy + c * c * tyy;
+  stress[2] = c * s * (txx - tyy) + (c * c - s * s) * txy;
+  stress[3] = tzz;
+}
+
+// At the midpoint: the mean of the two ends (the gap is linear along the element).
+void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
+  const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
+  const CrackKinematics k = crack_kinematics(nodes_.x.data(), nodes_.y.data(), a, b);
+  opening = 0.5 * (k.opening[0] + k.opening[1]);
+  slip = 0.5 * (k.slip[0] + k.slip[1]);
 }
 
 template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double* __restrict,

@@ -291,44 +291,6 @@ void ExplicitSolver::check_stability() {
          " J/m put in (energy blow-up)");
 }
 
-void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
-  const int i = 3 * t;
-  const double *x = nodes_.x.data(), *y = nodes_.y.data();
-  const double e1x = x[i + 1] - x[i], e1y = y[i + 1] - y[i], e2x = x[i + 2] - x[i], e2y = y[i + 2] - y[i];
-  const double F00 = e1x * tri_.dinv00[t] + e2x * tri_.dinv10[t], F01 = e1x * tri_.dinv01[t] + e2x * tri_.dinv11[t];
-  const double F10 = e1y * tri_.dinv00[t] + e2y * tri_.dinv10[t], F11 = e1y * tri_.dinv01[t] + e2y * tri_.dinv11[t];
-  const double a = F00 + F11, b = F10 - F01, r = std::sqrt(a * a + b * b), c = a / r, s = b / r;
-  const double exx = c * F00 + s * F10 - 1.0, eyy = -s * F01 + c * F11 - 1.0;
-  const double exy = 0.5 * ((c * F01 + s * F11) + (-s * F00 + c * F10));
-  const double lam = constants_.lambda[tri_.material[t]], mu2 = 2.0 * constants_.shear[tri_.material[t]];
-  double txx = lam * (exx + eyy) + mu2 * exx, tyy = lam * (exx + eyy) + mu2 * eyy, txy = mu2 * exy;
-  double tzz = lam * (exx + eyy);
-  if (options_.insitu_on) {
-    txx += tri_.s0xx[t];
-    tyy += tri_.s0yy[t];
-    txy += tri_.s0xy[t];
-    tzz += options_.materials[tri_.material[t]].poisson_ratio * (tri_.s0xx[t] + tri_.s0yy[t]);
-  }
-  // sigma = R T R^T
-  stress[0] = c * c * txx - 2 * c * s * txy + s * s * tyy;
-  stress[1] = s * s * txx + 2 * c * s * txy + c * c * tyy;
-  stress[2] = c * s * (txx - tyy) + (c * c - s * s) * txy;
-  stress[3] = tzz;
-}
-
-void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
-  const int a0 = topology_.crack_a0[c], a1 = topology_.crack_a1[c], b0 = topology_.crack_b0[c],
-            b1 = topology_.crack_b1[c];
-  const double *x = nodes_.x.data(), *y = nodes_.y.data();
-  double tx = 0.5 * ((x[a1] + x[b1]) - (x[a0] + x[b0])), ty = 0.5 * ((y[a1] + y[b1]) - (y[a0] + y[b0]));
-  const double len = std::hypot(tx, ty);
-  tx /= len;
-  ty /= len;
-  const double gx = 0.5 * ((x[b0] - x[a0]) + (x[b1] - x[a1])), gy = 0.5 * ((y[b0] - y[a0]) + (y[b1] - y[a1]));
-  opening = gx * ty - gy * tx;
-  slip = gx * tx + gy * ty;
-}
-
 void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,
                                      std::vector<double>& fy) const {
   fx.assign(topology_.node_count(), 0.0);
