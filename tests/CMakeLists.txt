@@ -46,3 +46,8 @@ set_tests_properties(input.unused_option_is_reported PROPERTIES LABELS input
 add_test(NAME input.unused_option_can_be_fatal COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
          -mech_yongs_modulus 3e9 -error_on_unused_options -output_dir ${CMAKE_BINARY_DIR}/test_output/unused_fatal)
 set_tests_properties(input.unused_option_can_be_fatal PROPERTIES LABELS input WILL_FAIL TRUE)
+# "residual_friction_angle" also ends in "friction_angle": the region must come out as "rock".
+add_test(NAME input.region_property_suffix COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
+         -mech_region_rock_residual_friction_angle 25 -error_on_unused_options
+         -output_dir ${CMAKE_BINARY_DIR}/test_output/region_suffix -output_progress_interval 0)
+set_tests_properties(input.region_property_suffix PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "results in .*summary.json")

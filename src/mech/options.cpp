@@ -136,27 +136,42 @@ PetscErrorCode read_material(PetscOptionItems* PetscOptionsObject, const std::st
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+const char* const kFractureProperties[] = {"tensile_strength",        "cohesion",          "friction_angle",
+                                           "residual_friction_angle", "residual_cohesion", "fracture_energy_mode1",
+                                           "fracture_energy_mode2"};
+const char* const kElasticProperties[] = {"youngs_modulus", "poisson_ratio", "density"};
+
+// "<prefix><name>_<property>" -> name and property. The longest property that ends the option wins:
+// "residual_friction_angle" also ends in "friction_angle".
+bool split_option(const std::string& option, const std::string& prefix, bool elastic_too, std::string& name,
+                  std::string& property) {
+  if (option.rfind(prefix, 0) != 0) return false;
+  property.clear();
+  auto consider = [&](const char* candidate) {
+    const std::string tail = std::string("_") + candidate;
+    if (option.size() > prefix.size() + tail.size() && tail.size() > property.size() + 1 &&
+        option.compare(option.size() - tail.size(), tail.size(), tail) == 0) {
+      property = candidate;
+      name = option.substr(prefix.size(), option.size() - prefix.size() - tail.size());
+    }
+  };
+  for (const char* p : kFractureProperties) consider(p);
+  if (elastic_too)
+    for (const char* p : kElasticProperties) consider(p);
+  return !property.empty();
+}
+
 // Regions named by -mech_region_<name>_<property> options (the mesh is checked later).
 std::vector<std::string> regions_in_options() {
   std::vector<std::string> regions;
   for (const std::string& name : all_option_names()) {
-    if (name.rfind("mech_region_", 0) != 0) continue;
-    for (const char* property :
-         {"_youngs_modulus", "_poisson_ratio", "_density", "_tensile_strength", "_cohesion", "_friction_angle",
-          "_residual_friction_angle", "_residual_cohesion", "_fracture_energy_mode1", "_fracture_energy_mode2"}) {
-      const std::string tail = property;
-      if (name.size() > 12 + tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0) {
-        std::string region = name.substr(12, name.size() - 12 - tail.size());
-        if (std::find(regions.begin(), regions.end(), region) == regions.end()) regions.push_back(region);
-      }
-    }
+    std::string region, property;
+    if (split_option(name, "mech_region_", true, region, property) &&
+        std::find(regions.begin(), regions.end(), region) == regions.end())
+      regions.push_back(region);
   }
   return regions;
 }
-
-const char* const kFractureProperties[] = {"tensile_strength",        "cohesion",          "friction_angle",
-                                           "residual_friction_angle", "residual_cohesion", "fracture_energy_mode1",
-                                           "fracture_energy_mode2"};
 
 double* pair_field(PairStrength& p, const std::string& property) {
   if (property == "tensile_strength") return &p.tensile_strength;
@@ -176,11 +191,7 @@ PetscErrorCode read_pairs(PetscOptionItems* PetscOptionsObject, const std::vecto
   for (const std::string& name : all_option_names()) {
     if (name.rfind("mech_pair_", 0) != 0) continue;
     std::string property, couple;
-    for (const char* p : kFractureProperties) {
-      const std::string tail = std::string("_") + p;
-      if (name.size() > 10 + tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0)
-        property = p, couple = name.substr(10, name.size() - 10 - tail.size());
-    }
+    split_option(name, "mech_pair_", false, couple, property);
     std::string first, second;
     for (size_t cut = couple.find('_'); cut != std::string::npos; cut = couple.find('_', cut + 1)) {
       const std::string a = couple.substr(0, cut), b = couple.substr(cut + 1);
@@ -207,18 +218,13 @@ PetscErrorCode read_pairs(PetscOptionItems* PetscOptionsObject, const std::vecto
 PetscErrorCode read_curve_strengths(PetscOptionItems* PetscOptionsObject, std::vector<PairStrength>& curves) {
   PetscFunctionBeginUser;
   for (const std::string& name : all_option_names()) {
-    if (name.rfind("mech_curve_", 0) != 0) continue;
-    for (const char* p : kFractureProperties) {
-      const std::string tail = std::string("_") + p;
-      if (name.size() <= 11 + tail.size() || name.compare(name.size() - tail.size(), tail.size(), tail) != 0) continue;
-      const std::string curve = name.substr(11, name.size() - 11 - tail.size());
-      auto it = std::find_if(curves.begin(), curves.end(), [&](const PairStrength& c) { return c.first == curve; });
-      if (it == curves.end()) it = curves.insert(curves.end(), PairStrength{curve, ""});
-      double* value = pair_field(*it, p);
-      PetscCall(PetscOptionsReal(("-" + name.substr(5)).c_str(), "Strength of an embedded curve (SI)", "", *value,
-                                 value, nullptr));
-      break;
-    }
+    std::string curve, property;
+    if (!split_option(name, "mech_curve_", false, curve, property)) continue;
+    auto it = std::find_if(curves.begin(), curves.end(), [&](const PairStrength& c) { return c.first == curve; });
+    if (it == curves.end()) it = curves.insert(curves.end(), PairStrength{curve, ""});
+    double* value = pair_field(*it, property);
+    PetscCall(PetscOptionsReal(("-" + name.substr(5)).c_str(), "Strength of an embedded curve (SI)", "", *value, value,
+                               nullptr));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
