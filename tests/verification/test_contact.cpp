@@ -120,10 +120,10 @@ TEST(Contact, HeadOnCollisionConservesMomentumWithoutInterpenetration) {
       for (int k = 0; k < 3; ++k) right_momentum += n.vx[3 * t + k] / n.inv_mass[3 * t + k];
   const double c = std::sqrt(kE / kRho), estimate = 2 * kRho * c * v0 * size / (10 * kE);
   std::printf("collision: momentum %.6e -> %.6e kg m/s per m (change %.2e, tolerance 1e-2); %.0f %% of it passed to "
-              "the struck body; deepest penetration %.3e m = %.2e h (penalty estimate %.1e m, tolerance 1e-2 h); "
+              "the struck body; deepest penetration %.3e m = %.2e h (penalty estimate %.1e m, tolerance 1e-3 h); "
               "%d steps in contact\n", before, after, std::abs(after - before) / before, 100 * right_momentum / before,
               deepest, deepest / size, estimate, contact_steps);
   EXPECT_LT(std::abs(after - before) / before, 1e-2);
   EXPECT_GT(right_momentum / before, 0.2);  // they did collide
-  EXPECT_LT(deepest, 1e-2 * size);
+  EXPECT_LT(deepest, 1e-3 * size);
 }
