@@ -29,8 +29,9 @@ file(GLOB HF_CORE   CONFIGURE_DEPENDS src/core/*.cpp)
 file(GLOB HF_MESH   CONFIGURE_DEPENDS src/mesh/*.cpp)
 file(GLOB HF_MECH   CONFIGURE_DEPENDS src/mech/*.cpp)
 file(GLOB HF_IO     CONFIGURE_DEPENDS src/io/*.cpp)
+file(GLOB HF_FLOW   CONFIGURE_DEPENDS src/flow/*.cpp)
 file(GLOB HF_COUPLE CONFIGURE_DEPENDS src/couple/*.cpp)
-add_library(hydrofrac_lib STATIC ${HF_CORE} ${HF_MESH} ${HF_MECH} ${HF_IO} ${HF_COUPLE})
+add_library(hydrofrac_lib STATIC ${HF_CORE} ${HF_MESH} ${HF_MECH} ${HF_FLOW} ${HF_IO} ${HF_COUPLE})
 target_include_directories(hydrofrac_lib PUBLIC include PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(hydrofrac_lib
   PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen ${GMSH_LIBRARY}

@@ -23,7 +23,7 @@ PetscLogEvent event(const char* name) {
 }
 }  // namespace
 
-LogStages log_stages() { return {stage("Mesh"), stage("Setup"), stage("Mechanics"), stage("Output")}; }
+LogStages log_stages() { return {stage("Mesh"), stage("Setup"), stage("Mechanics"), stage("Flow"), stage("Output")}; }
 
 LogEvents log_events() {
   LogEvents e{};
@@ -38,6 +38,10 @@ LogEvents log_events() {
   e.mech_update = event("MechUpdate");
   e.mech_energy = event("MechEnergy");
   e.mech_contact = event("MechContact");
+  e.flow_setup = event("FlowSetup");
+  e.flow_assemble = event("FlowAssemble");
+  e.flow_rhs = event("FlowRhs");
+  e.flow_balance = event("FlowBalance");
   e.io_fields = event("IoFields");
   e.io_series = event("IoSeries");
   e.io_summary = event("IoSummary");

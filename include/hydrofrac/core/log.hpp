@@ -5,13 +5,14 @@
 namespace hydrofrac {
 
 struct LogStages {
-  PetscLogStage mesh, setup, mechanics, output;
+  PetscLogStage mesh, setup, mechanics, flow, output;
 };
 
 struct LogEvents {
   PetscLogEvent mesh_generate, mesh_extract, mesh_topology;
   PetscLogEvent mech_setup, mech_stable_step, mech_triangle_forces, mech_crack_forces, mech_boundary_forces,
       mech_update, mech_energy, mech_contact;
+  PetscLogEvent flow_setup, flow_assemble, flow_rhs, flow_balance;
   PetscLogEvent io_fields, io_series, io_summary;
 };
 

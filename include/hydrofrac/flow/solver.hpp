@@ -1,0 +1,158 @@
+// One pressure field for the rock matrix (P1 Darcy on the triangles) and the fractures (cubic-law
+// line elements on mesh edges), integrated in time by PETSc TS with the linear solve by KSP.
+#pragma once
+#include <petscts.h>
+
+#include <memory>
+#include <vector>
+
+#include "hydrofrac/core/log.hpp"
+#include "hydrofrac/flow/options.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+
+namespace hydrofrac {
+
+// The fracture edges (structure of arrays). faces = 2 for an embedded edge, 1 on the boundary.
+struct FractureEdges {
+  std::vector<int> mesh_edge, vertex0, vertex1;
+  std::vector<double> length, mid_x, mid_y, tangent_x, tangent_y, faces;
+  int count() const { return static_cast<int>(mesh_edge.size()); }
+};
+
+// Hydraulic apertures of the fracture edges: the scene gives them now, the mechanics will later.
+class ApertureSource {
+ public:
+  virtual ~ApertureSource() = default;
+  // w (m) of every fracture edge at time t (before the minimum aperture is applied).
+  virtual void apertures(double t, const FractureEdges& edges, double* w) const = 0;
+};
+
+// w(x, y, t) from an expression, evaluated at the edge midpoints.
+class ExpressionAperture : public ApertureSource {
+ public:
+  explicit ExpressionAperture(Expression w) : w_(std::move(w)) {}
+  void apertures(double t, const FractureEdges& edges, double* w) const override;
+
+ private:
+  Expression w_;
+};
+
+// Cumulative volumes per unit thickness (m2) since the start, and the mass balance.
+struct FlowVolumes {
+  double injected = 0.0;  // wells and flux conditions (net, into the domain)
+  double fracture = 0.0;  // change of fluid stored in the fractures: opening and compression
+  double matrix = 0.0;    // change of fluid stored in the matrix
+  double leaked = 0.0;    // uniform/carter: removed by the sink; darcy: passed from fractures into the matrix
+  double outflow = 0.0;   // out through pressure conditions and pressure wells
+  double balance_error = 0.0;  // |injected - fracture - matrix - sink - outflow| / max(injected, stored scale)
+};
+
+class FlowSolver {
+ public:
+  FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end);
+  ~FlowSolver();
+  FlowSolver(const FlowSolver&) = delete;
+  FlowSolver& operator=(const FlowSolver&) = delete;
+
+  void set_aperture_source(const ApertureSource* source);  // nullptr: the scene's -flow_aperture
+  void step();  // one TS step, then the volume bookkeeping
+  bool finished() const;
+  double time() const { return time_; }
+  double last_dt() const { return last_dt_; }
+  long step_count() const { return steps_; }
+
+  // Results gathered on every rank.
+  int unknowns() const { return dof_count_; }
+  bool has_matrix_flow() const { return options_.leakoff == Leakoff::Darcy; }
+  double vertex_pressure(int vertex) const;  // Pa; only for vertices in the solve
+  bool in_solve(int vertex) const { return dof_of_vertex_[vertex] >= 0; }
+  void darcy_flux(std::vector<double>& flux) const;         // 2 per triangle (m/s)
+  void fracture_pressure(std::vector<double>& p) const;     // per fracture edge, mean of its ends (Pa)
+  void leakoff_rate(std::vector<double>& rate) const;       // per fracture edge, both faces (m/s = m2/s per m)
+  void vertex_inflow(std::vector<double>& inflow) const;    // per vertex: what pressure conditions inject (m2/s)
+  const FractureEdges& fractures() const { return edges_; }
+  const std::vector<double>& aperture() const { return aperture_; }
+  const FlowVolumes& volumes() const { return volumes_; }
+  const FlowOptions& options() const { return options_; }
+  long linear_iterations() const { return linear_iterations_; }
+  long preconditioner_setups() const { return pc_setups_; }
+
+ private:
+  friend PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
+  friend PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
+  friend PetscErrorCode flow_prestage(TS, PetscReal);
+
+  void build_fractures();
+  void build_dofs();
+  void partition_dofs();
+  void build_element_lists();
+  void create_petsc_objects();
+  void build_matrix_terms();     // storage and gravity of the triangles: constant in time
+  void set_initial_pressure();
+  void create_time_stepper();
+  void update_apertures(double t);
+  void assemble_operator();
+  void find_floating_parts(const std::vector<double>& diagonal, const std::vector<double>& edge_conductance);
+  void assemble_rhs(double t, Vec rhs);
+  void compute_sources(double t0, double t1);  // fills sources_ with step averages over [t0, t1]
+  void gather_pressure();
+  void account_step(double t_old, double t_new);
+  double leakoff_sink_volume(int edge, double t0, double t1) const;  // both faces, m2
+  double dirichlet_value(int dof, double t) const;
+
+  MPI_Comm comm_;
+  const ContinuumMesh& mesh_;
+  FlowOptions options_;
+  double t_end_;
+  int rank_ = 0;
+  const ApertureSource* aperture_source_ = nullptr;
+  std::unique_ptr<ExpressionAperture> scene_aperture_;
+
+  FractureEdges edges_;
+  std::vector<double> aperture_, aperture_old_, aperture_rate_, edge_open_time_;  // per fracture edge
+  std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
+  double shift_pc_ = -1.0;
+
+  // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
+  int dof_count_ = 0, first_ = 0, last_ = 0;
+  std::vector<int> dof_of_vertex_, vertex_of_dof_;
+  std::vector<int> dirichlet_source_;       // per dof: boundary (>= 0), well (-2 - w) or -1
+  std::vector<int> local_triangles_, local_edges_;  // elements with at least one owned dof
+  std::vector<std::vector<int>> well_dofs_;
+  std::vector<std::vector<double>> well_shares_;
+  std::vector<int> flux_vertex_;            // flux conditions, lumped on vertices
+  std::vector<double> flux_weight_;         // m of curve per vertex
+  std::vector<int> flux_condition_;
+  struct Coupling {
+    int row, column;
+    double value;
+  };
+  std::vector<Coupling> lift_;           // free row, Dirichlet column, K entry (owned rows)
+  std::vector<Coupling> dirichlet_rows_;  // every K entry of a Dirichlet row (all ranks, for the outflow)
+  std::vector<double> matrix_storage_, fracture_storage_, gravity_source_;  // per dof (all dofs)
+  std::vector<double> regularised_;        // per dof: storage added where nothing else holds the pressure
+  std::vector<int> dirichlet_triangles_, fracture_triangles_;  // triangles touching a Dirichlet / fracture dof
+  std::vector<double> sources_;            // per dof, scratch: every source but the Dirichlet lift
+  std::vector<double> leakoff_vertex_;     // per dof: flow from the fracture into the matrix (m2/s), darcy
+  std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
+  std::vector<char> edge_open_;            // per fracture edge: the scene's aperture is > 0
+  std::vector<double> assembled_aperture_;  // apertures in the assembled operator
+  std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
+  double first_dt_ = 0.0;
+  LogEvents events_{};
+  double dirichlet_scale_ = 1.0;
+
+  Mat operator_ = nullptr, jacobian_ = nullptr;
+  Vec solution_ = nullptr, storage_ = nullptr, work_ = nullptr;
+  VecScatter to_all_ = nullptr;
+  Vec pressure_all_ = nullptr;
+  TS ts_ = nullptr;
+  std::vector<double> pressure_, pressure_old_;  // per dof, gathered
+
+  double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0;
+  long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
+  bool operator_dirty_ = true;
+  FlowVolumes volumes_;
+};
+
+}  // namespace hydrofrac

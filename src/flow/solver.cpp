@@ -1,0 +1,446 @@
+// Set-up of the flow solve: fracture edges, unknowns, partition, PETSc objects and the TS callbacks.
+#include "hydrofrac/flow/solver.hpp"
+
+#include <petscksp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/log.hpp"
+#include "hydrofrac/core/options.hpp"
+
+namespace hydrofrac {
+
+PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
+PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
+PetscErrorCode flow_prestage(TS, PetscReal);
+
+void ExpressionAperture::apertures(double t, const FractureEdges& edges, double* w) const {
+  for (int e = 0; e < edges.count(); ++e) w[e] = w_(edges.mid_x[e], edges.mid_y[e], t);
+}
+
+FlowSolver::FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end)
+    : comm_(comm), mesh_(mesh), options_(std::move(options)), t_end_(t_end) {
+  LogEventScope scope(log_events().flow_setup);
+  MPI_Comm_rank(comm_, &rank_);
+  scene_aperture_ = std::make_unique<ExpressionAperture>(options_.aperture);
+  aperture_source_ = scene_aperture_.get();
+  build_fractures();
+  build_dofs();
+  partition_dofs();
+  build_element_lists();
+  create_petsc_objects();
+}
+
+FlowSolver::~FlowSolver() {
+  TSDestroy(&ts_);
+  MatDestroy(&operator_);
+  MatDestroy(&jacobian_);
+  VecDestroy(&solution_);
+  VecDestroy(&storage_);
+  VecDestroy(&work_);
+  VecDestroy(&pressure_all_);
+  VecScatterDestroy(&to_all_);
+}
+
+void FlowSolver::set_aperture_source(const ApertureSource* source) {
+  aperture_source_ = source ? source : scene_aperture_.get();
+  update_apertures(time_);
+  std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+}
+
+void FlowSolver::build_fractures() {
+  std::vector<char> taken(mesh_.edge_count(), 0);
+  for (const std::string& curve : options_.fracture_curves) {
+    const CurveGroup& group = mesh_.curve_groups[mesh_.curve_group_index(curve, "flow_fractures")];
+    for (int e : group.edges) {
+      if (taken[e]) continue;
+      taken[e] = 1;
+      int a = mesh_.edge_vertices[2 * e], b = mesh_.edge_vertices[2 * e + 1];
+      double dx = mesh_.vertex_x[b] - mesh_.vertex_x[a], dy = mesh_.vertex_y[b] - mesh_.vertex_y[a];
+      double length = std::hypot(dx, dy);
+      edges_.mesh_edge.push_back(e);
+      edges_.vertex0.push_back(a);
+      edges_.vertex1.push_back(b);
+      edges_.length.push_back(length);
+      edges_.mid_x.push_back(0.5 * (mesh_.vertex_x[a] + mesh_.vertex_x[b]));
+      edges_.mid_y.push_back(0.5 * (mesh_.vertex_y[a] + mesh_.vertex_y[b]));
+      edges_.tangent_x.push_back(dx / length);
+      edges_.tangent_y.push_back(dy / length);
+      edges_.faces.push_back(mesh_.is_boundary_edge(e) ? 1.0 : 2.0);
+    }
+  }
+  const size_t n = edges_.mesh_edge.size();
+  aperture_.assign(n, 0.0);
+  aperture_old_.assign(n, 0.0);
+  aperture_rate_.assign(n, 0.0);
+  edge_open_time_.assign(n, -1.0);
+  cubic_pc_.assign(n, -1.0);
+}
+
+// Which vertices carry an unknown, and which of those a pressure condition or well holds.
+void FlowSolver::build_dofs() {
+  const int nv = mesh_.vertex_count();
+  std::vector<char> active(nv, options_.leakoff == Leakoff::Darcy ? 1 : 0);
+  for (int e = 0; e < edges_.count(); ++e) active[edges_.vertex0[e]] = active[edges_.vertex1[e]] = 1;
+  std::vector<int> vertex_dirichlet(nv, -1);
+  for (size_t b = 0; b < options_.boundaries.size(); ++b) {
+    const FlowBoundary& bc = options_.boundaries[b];
+    if (bc.kind != FlowBoundary::Kind::Pressure) continue;
+    int touched = 0;
+    for (int e : mesh_.curve_groups[bc.curve_group].edges)
+      for (int k = 0; k < 2; ++k) {
+        int v = mesh_.edge_vertices[2 * e + k];
+        if (!active[v]) continue;
+        vertex_dirichlet[v] = static_cast<int>(b);
+        ++touched;
+      }
+    if (!touched)
+      throw InputError("option -flow_bc_" + bc.curve + ": the curve touches no unknown of the flow (with leakoff " +
+                       leakoff_name(options_.leakoff) + " only fracture vertices carry pressure)");
+  }
+  std::vector<std::vector<int>> well_vertex_lists(options_.wells.size());
+  for (size_t w = 0; w < options_.wells.size(); ++w) {
+    const FlowWell& well = options_.wells[w];
+    std::vector<double> shares;
+    well_vertices(well, mesh_, well_vertex_lists[w], shares);
+    well_shares_.push_back(shares);
+    for (int v : well_vertex_lists[w]) {
+      if (!active[v])
+        throw InputError("option -flow_well_" + well.name + ": the well is not on a fracture, and with leakoff " +
+                         leakoff_name(options_.leakoff) + " the matrix carries no flow");
+      const int held = vertex_dirichlet[v];
+      if (held != -1)
+        throw InputError("option -flow_well_" + well.name + ": the well sits on a vertex whose pressure " +
+                         (held >= 0 ? "-flow_bc_" + options_.boundaries[held].curve
+                                    : "-flow_well_" + options_.wells[-2 - held].name) + " already prescribes");
+      if (well.kind == FlowWell::Kind::Pressure) vertex_dirichlet[v] = -2 - static_cast<int>(w);
+    }
+  }
+  dof_of_vertex_.assign(nv, -1);
+  for (int v = 0; v < nv; ++v)
+    if (active[v]) {
+      dof_of_vertex_[v] = static_cast<int>(vertex_of_dof_.size());
+      vertex_of_dof_.push_back(v);
+    }
+  dof_count_ = static_cast<int>(vertex_of_dof_.size());
+  dirichlet_source_.assign(dof_count_, -1);
+  for (int d = 0; d < dof_count_; ++d) dirichlet_source_[d] = vertex_dirichlet[vertex_of_dof_[d]];
+  for (size_t w = 0; w < options_.wells.size(); ++w) {
+    std::vector<int> dofs;
+    for (int v : well_vertex_lists[w]) dofs.push_back(v);  // vertices for now; numbered after the partition
+    well_dofs_.push_back(dofs);
+  }
+  for (size_t b = 0; b < options_.boundaries.size(); ++b) {
+    const FlowBoundary& bc = options_.boundaries[b];
+    if (bc.kind != FlowBoundary::Kind::Flux) continue;
+    std::vector<double> weight(nv, 0.0);
+    for (int e : mesh_.curve_groups[bc.curve_group].edges) {
+      int a = mesh_.edge_vertices[2 * e], c = mesh_.edge_vertices[2 * e + 1];
+      double length = std::hypot(mesh_.vertex_x[c] - mesh_.vertex_x[a], mesh_.vertex_y[c] - mesh_.vertex_y[a]);
+      weight[a] += 0.5 * length;
+      weight[c] += 0.5 * length;
+    }
+    for (int v = 0; v < nv; ++v)
+      if (weight[v] > 0.0 && active[v]) {
+        flux_vertex_.push_back(v);
+        flux_weight_.push_back(weight[v]);
+        flux_condition_.push_back(static_cast<int>(b));
+      }
+  }
+}
+
+void FlowSolver::partition_dofs() {
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
+  std::vector<int> new_of_old(dof_count_);
+  std::iota(new_of_old.begin(), new_of_old.end(), 0);
+  first_ = 0;
+  last_ = dof_count_;
+  if (size > 1) {
+    std::vector<std::vector<int>> neighbours(dof_count_);
+    for (int e = 0; e < mesh_.edge_count(); ++e) {
+      int a = dof_of_vertex_[mesh_.edge_vertices[2 * e]], b = dof_of_vertex_[mesh_.edge_vertices[2 * e + 1]];
+      if (a < 0 || b < 0) continue;
+      neighbours[a].push_back(b);
+      neighbours[b].push_back(a);
+    }
+    PetscInt local = PETSC_DECIDE, global = dof_count_, start = 0;
+    HF_PETSC(PetscSplitOwnership(comm_, &local, &global));
+    MPI_Scan(&local, &start, 1, MPIU_INT, MPI_SUM, comm_);
+    start -= local;
+    PetscInt *row_start = nullptr, *columns = nullptr, nonzeros = 0;
+    for (PetscInt d = start; d < start + local; ++d) nonzeros += neighbours[d].size();
+    HF_PETSC(PetscMalloc1(local + 1, &row_start));
+    HF_PETSC(PetscMalloc1(std::max<PetscInt>(nonzeros, 1), &columns));
+    row_start[0] = 0;
+    for (PetscInt d = start, k = 0; d < start + local; ++d) {
+      for (int n : neighbours[d]) columns[k++] = n;
+      row_start[d - start + 1] = k;
+    }
+    Mat adjacency;  // owns row_start and columns
+    HF_PETSC(MatCreateMPIAdj(comm_, local, global, row_start, columns, nullptr, &adjacency));
+    MatPartitioning partitioning;
+    HF_PETSC(MatPartitioningCreate(comm_, &partitioning));
+    HF_PETSC(MatPartitioningSetAdjacency(partitioning, adjacency));
+#if defined(PETSC_HAVE_PTSCOTCH)
+    HF_PETSC(MatPartitioningSetType(partitioning, MATPARTITIONINGPTSCOTCH));
+#endif
+    HF_PETSC(PetscObjectSetOptionsPrefix(reinterpret_cast<PetscObject>(partitioning), "flow_"));
+    HF_PETSC(MatPartitioningSetFromOptions(partitioning));
+    IS owner, numbering, gathered;
+    HF_PETSC(MatPartitioningApply(partitioning, &owner));
+    HF_PETSC(ISPartitioningToNumbering(owner, &numbering));
+    std::vector<PetscInt> counts(size);
+    HF_PETSC(ISPartitioningCount(owner, size, counts.data()));
+    HF_PETSC(ISAllGather(numbering, &gathered));
+    const PetscInt* index = nullptr;
+    HF_PETSC(ISGetIndices(gathered, &index));
+    for (int d = 0; d < dof_count_; ++d) new_of_old[d] = static_cast<int>(index[d]);
+    HF_PETSC(ISRestoreIndices(gathered, &index));
+    first_ = 0;
+    for (int r = 0; r < rank_; ++r) first_ += static_cast<int>(counts[r]);
+    last_ = first_ + static_cast<int>(counts[rank_]);
+    ISDestroy(&gathered);
+    ISDestroy(&numbering);
+    ISDestroy(&owner);
+    MatPartitioningDestroy(&partitioning);
+    MatDestroy(&adjacency);
+  }
+  std::vector<int> vertex_of_dof(dof_count_), dirichlet(dof_count_);
+  for (int d = 0; d < dof_count_; ++d) {
+    vertex_of_dof[new_of_old[d]] = vertex_of_dof_[d];
+    dirichlet[new_of_old[d]] = dirichlet_source_[d];
+  }
+  vertex_of_dof_ = std::move(vertex_of_dof);
+  dirichlet_source_ = std::move(dirichlet);
+  for (int d = 0; d < dof_count_; ++d) dof_of_vertex_[vertex_of_dof_[d]] = d;
+  for (auto& dofs : well_dofs_)
+    for (int& v : dofs) v = dof_of_vertex_[v];
+}
+
+void FlowSolver::build_element_lists() {
+  auto owned = [&](int vertex) {
+    int d = dof_of_vertex_[vertex];
+    return d >= first_ && d < last_;
+  };
+  auto dirichlet = [&](int vertex) { return dof_of_vertex_[vertex] >= 0 && dirichlet_source_[dof_of_vertex_[vertex]] != -1; };
+  std::vector<char> fracture_vertex(mesh_.vertex_count(), 0);
+  for (int e = 0; e < edges_.count(); ++e) {
+    fracture_vertex[edges_.vertex0[e]] = fracture_vertex[edges_.vertex1[e]] = 1;
+    if (owned(edges_.vertex0[e]) || owned(edges_.vertex1[e])) local_edges_.push_back(e);
+  }
+  if (options_.leakoff == Leakoff::Darcy)
+    for (int t = 0; t < mesh_.triangle_count(); ++t) {
+      const int* v = &mesh_.triangle_vertices[3 * t];
+      if (owned(v[0]) || owned(v[1]) || owned(v[2])) local_triangles_.push_back(t);
+      if (dirichlet(v[0]) || dirichlet(v[1]) || dirichlet(v[2])) dirichlet_triangles_.push_back(t);
+      if (fracture_vertex[v[0]] || fracture_vertex[v[1]] || fracture_vertex[v[2]]) fracture_triangles_.push_back(t);
+    }
+}
+
+void FlowSolver::create_petsc_objects() {
+  const int local = last_ - first_;
+  std::vector<PetscInt> diagonal(local, 1), off_diagonal(local, 0);
+  std::vector<std::pair<int, int>> pattern;
+  auto couple = [&](int va, int vb) {
+    int a = dof_of_vertex_[va], b = dof_of_vertex_[vb];
+    if (a < 0 || b < 0) return;
+    for (int k = 0; k < 2; ++k, std::swap(a, b)) {
+      if (a < first_ || a >= last_) continue;
+      (b >= first_ && b < last_ ? diagonal : off_diagonal)[a - first_]++;
+      pattern.emplace_back(a, b);
+    }
+  };
+  // Every mesh edge between two unknowns is in the pattern, so a fracture that opens later never reallocates.
+  for (int e = 0; e < mesh_.edge_count(); ++e) couple(mesh_.edge_vertices[2 * e], mesh_.edge_vertices[2 * e + 1]);
+  HF_PETSC(MatCreate(comm_, &operator_));
+  HF_PETSC(MatSetSizes(operator_, local, local, dof_count_, dof_count_));
+  HF_PETSC(MatSetType(operator_, MATAIJ));
+  HF_PETSC(MatSeqAIJSetPreallocation(operator_, 0, diagonal.data()));
+  HF_PETSC(MatMPIAIJSetPreallocation(operator_, 0, diagonal.data(), 0, off_diagonal.data()));
+  HF_PETSC(MatSetOption(operator_, MAT_SYMMETRIC, PETSC_TRUE));
+  HF_PETSC(MatSetOption(operator_, MAT_SYMMETRY_ETERNAL, PETSC_TRUE));
+  for (int d = first_; d < last_; ++d) HF_PETSC(MatSetValue(operator_, d, d, 0.0, ADD_VALUES));
+  for (const auto& [a, b] : pattern) HF_PETSC(MatSetValue(operator_, a, b, 0.0, ADD_VALUES));
+  HF_PETSC(MatAssemblyBegin(operator_, MAT_FINAL_ASSEMBLY));
+  HF_PETSC(MatAssemblyEnd(operator_, MAT_FINAL_ASSEMBLY));
+  HF_PETSC(MatSetOption(operator_, MAT_NEW_NONZERO_LOCATION_ERR, PETSC_TRUE));
+  HF_PETSC(MatDuplicate(operator_, MAT_DO_NOT_COPY_VALUES, &jacobian_));
+  HF_PETSC(MatCreateVecs(operator_, &solution_, &storage_));
+  HF_PETSC(VecDuplicate(solution_, &work_));
+  HF_PETSC(VecScatterCreateToAll(solution_, &to_all_, &pressure_all_));
+
+  events_ = log_events();
+  first_dt_ = options_.dt > 0.0 ? options_.dt : t_end_ / 100.0;
+  matrix_storage_.assign(dof_count_, 0.0);
+  gravity_source_.assign(dof_count_, 0.0);
+  fracture_storage_.assign(dof_count_, 0.0);
+  regularised_.assign(dof_count_, 0.0);
+  sources_.assign(dof_count_, 0.0);
+  leakoff_vertex_.assign(dof_count_, 0.0);
+  dirichlet_inflow_.assign(dof_count_, 0.0);
+  edge_open_.assign(edges_.count(), 0);
+  assembled_aperture_.assign(edges_.count(), -1.0);
+  build_matrix_terms();
+  update_apertures(0.0);
+  std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  set_initial_pressure();
+  create_time_stepper();
+}
+
+void FlowSolver::set_initial_pressure() {
+  PetscScalar* p = nullptr;
+  HF_PETSC(VecGetArray(solution_, &p));
+  for (int d = first_; d < last_; ++d) {
+    int v = vertex_of_dof_[d];
+    p[d - first_] = dirichlet_source_[d] != -1 ? dirichlet_value(d, 0.0)
+                                               : options_.initial_pressure(mesh_.vertex_x[v], mesh_.vertex_y[v], 0.0);
+  }
+  HF_PETSC(VecRestoreArray(solution_, &p));
+  gather_pressure();
+  pressure_old_ = pressure_;
+}
+
+void FlowSolver::create_time_stepper() {
+  HF_PETSC(TSCreate(comm_, &ts_));
+  HF_PETSC(TSSetOptionsPrefix(ts_, "flow_"));
+  HF_PETSC(TSSetApplicationContext(ts_, this));
+  HF_PETSC(TSSetProblemType(ts_, TS_LINEAR));
+  HF_PETSC(TSSetType(ts_, TSBEULER));
+  HF_PETSC(TSSetIFunction(ts_, nullptr, flow_ifunction, this));
+  HF_PETSC(TSSetIJacobian(ts_, jacobian_, jacobian_, flow_ijacobian, this));
+  HF_PETSC(TSSetPreStage(ts_, flow_prestage));
+  HF_PETSC(TSSetTime(ts_, 0.0));
+  HF_PETSC(TSSetTimeStep(ts_, first_dt_));
+  HF_PETSC(TSSetMaxTime(ts_, t_end_));
+  HF_PETSC(TSSetMaxSteps(ts_, PETSC_MAX_INT));
+  HF_PETSC(TSSetExactFinalTime(ts_, TS_EXACTFINALTIME_MATCHSTEP));
+  HF_PETSC(TSSetErrorIfStepFails(ts_, PETSC_FALSE));
+  SNES snes;
+  KSP ksp;
+  PC pc;
+  HF_PETSC(TSGetSNES(ts_, &snes));
+  HF_PETSC(SNESGetKSP(snes, &ksp));
+  HF_PETSC(KSPSetType(ksp, KSPCG));
+  HF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
+  HF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  HF_PETSC(KSPGetPC(ksp, &pc));
+#if defined(PETSC_HAVE_HYPRE)
+  HF_PETSC(PCSetType(pc, PCHYPRE));
+#else
+  HF_PETSC(PCSetType(pc, PCGAMG));
+#endif
+  HF_PETSC(TSSetFromOptions(ts_));
+  HF_PETSC(TSSetSolution(ts_, solution_));
+  HF_PETSC(TSSetUp(ts_));
+}
+
+PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {
+  void* context = nullptr;
+  PetscFunctionBeginUser;
+  PetscCall(TSGetApplicationContext(ts, &context));
+  auto* flow = static_cast<FlowSolver*>(context);
+  try {
+    flow->update_apertures(stage_time);
+  } catch (const std::exception& e) {
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// F = S dp/dt + A p - rhs(t): S the storage, A the conductance with Dirichlet rows lifted.
+PetscErrorCode flow_ifunction(TS, PetscReal t, Vec pressure, Vec rate, Vec residual, void* context) {
+  auto* flow = static_cast<FlowSolver*>(context);
+  PetscFunctionBeginUser;
+  PetscCall(VecPointwiseMult(residual, flow->storage_, rate));
+  PetscCall(MatMultAdd(flow->operator_, pressure, residual, residual));
+  try {
+    flow->assemble_rhs(t, flow->work_);
+  } catch (const std::exception& e) {
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
+  }
+  PetscCall(VecAXPY(residual, -1.0, flow->work_));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode flow_ijacobian(TS ts, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat jacobian, void* context) {
+  auto* flow = static_cast<FlowSolver*>(context);
+  PetscFunctionBeginUser;
+  PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
+  PetscCall(VecCopy(flow->storage_, flow->work_));
+  PetscCall(VecScale(flow->work_, shift));
+  PetscCall(MatDiagonalSet(jacobian, flow->work_, ADD_VALUES));
+  // Keep the preconditioner while the fracture conductances and the shift move little.
+  double change = flow->shift_pc_ > 0.0 ? std::abs(shift - flow->shift_pc_) / flow->shift_pc_ : 1.0;
+  for (size_t e = 0; e < flow->aperture_.size() && change <= flow->options_.reuse_pc_tolerance; ++e) {
+    double cubic = std::pow(flow->aperture_[e], 3), before = flow->cubic_pc_[e];
+    if (cubic != before) change = std::max(change, std::abs(cubic - before) / std::max(before, 1e-300));
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, flow->comm_));
+  const bool rebuild = change > flow->options_.reuse_pc_tolerance;
+  SNES snes;
+  KSP ksp;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESGetKSP(snes, &ksp));
+  PetscCall(KSPSetReusePreconditioner(ksp, rebuild ? PETSC_FALSE : PETSC_TRUE));
+  if (rebuild) {
+    flow->shift_pc_ = shift;
+    for (size_t e = 0; e < flow->aperture_.size(); ++e) flow->cubic_pc_[e] = std::pow(flow->aperture_[e], 3);
+    flow->pc_setups_++;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void FlowSolver::gather_pressure() {
+  HF_PETSC(VecScatterBegin(to_all_, solution_, pressure_all_, INSERT_VALUES, SCATTER_FORWARD));
+  HF_PETSC(VecScatterEnd(to_all_, solution_, pressure_all_, INSERT_VALUES, SCATTER_FORWARD));
+  const PetscScalar* p = nullptr;
+  HF_PETSC(VecGetArrayRead(pressure_all_, &p));
+  pressure_.assign(p, p + dof_count_);
+  HF_PETSC(VecRestoreArrayRead(pressure_all_, &p));
+}
+
+bool FlowSolver::finished() const { return time_ >= t_end_ * (1.0 - 1e-12); }
+
+void FlowSolver::step() {
+  if (finished()) return;
+  PetscReal dt = 0.0;
+  HF_PETSC(TSGetTimeStep(ts_, &dt));
+  if (time_ + dt > t_end_) HF_PETSC(TSSetTimeStep(ts_, t_end_ - time_));
+  step_start_ = time_;
+  pressure_old_ = pressure_;
+  std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  HF_PETSC(TSStep(ts_));
+  SNES snes;
+  SNESConvergedReason reason;
+  TSConvergedReason ts_reason;
+  PetscInt iterations = 0;
+  HF_PETSC(TSGetSNES(ts_, &snes));
+  HF_PETSC(SNESGetConvergedReason(snes, &reason));
+  HF_PETSC(TSGetConvergedReason(ts_, &ts_reason));
+  HF_PETSC(SNESGetLinearSolveIterations(snes, &iterations));
+  linear_iterations_ += iterations;
+  PetscReal t = 0.0;
+  HF_PETSC(TSGetTime(ts_, &t));
+  if (reason < 0 || ts_reason < 0)
+    throw InstabilityError("flow step " + std::to_string(steps_ + 1) + " at t = " + format_number(time_) +
+                           " s: the linear solve failed (" + SNESConvergedReasons[reason] +
+                           "); try -flow_pc_type lu -flow_pc_factor_mat_solver_type mumps or a smaller -flow_dt");
+  last_dt_ = t - time_;
+  time_ = t;
+  ++steps_;
+  gather_pressure();
+  for (int d = 0; d < dof_count_; ++d)
+    if (!std::isfinite(pressure_[d]))
+      throw InstabilityError("flow step " + std::to_string(steps_) + " at t = " + format_number(time_) +
+                             " s: the pressure at vertex " + std::to_string(vertex_of_dof_[d]) + " is not finite; "
+                             "try a smaller -flow_dt, -flow_ts_type beuler or -flow_min_aperture");
+  account_step(step_start_, time_);
+}
+
+double FlowSolver::vertex_pressure(int vertex) const { return pressure_[dof_of_vertex_[vertex]]; }
+
+}  // namespace hydrofrac
