@@ -11,6 +11,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/couple/simulation.hpp"
+#include "hydrofrac/flow/options.hpp"
 
 namespace {
 
@@ -80,10 +81,16 @@ void print_help(MPI_Comm comm) {
   quietly([&] { read_run_options(comm, ""); });
   quietly([&] { read_mesh_options(comm); });
   quietly([&] { read_mech_options(comm, true); });
+  quietly([&] { read_flow_options(comm, Leakoff::Darcy); });
   PetscPrintf(comm,
               "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V"
               " | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
-              "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
+              "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n"
+              "Flow wells: -flow_well_<point|curve> \"rate Q [T1 Q1 ...] [at X Y] | pressure EXPR [at X Y]\" (m2/s, Pa)\n"
+              "Flow conditions: -flow_bc_<curve> \"noflow | pressure EXPR | flux EXPR\" (Pa, m2/s per m); EXPR is a "
+              "formula of x, y, t (m, s)\n"
+              "Per-region matrix: -flow_region_<surface>_permeability|storage|biot_modulus\n"
+              "Flow time stepping and solvers: -flow_ts_type beuler|bdf|cn, -flow_ksp_type, -flow_pc_type (PETSc TS/KSP)\n");
 }
 
 // File names inside a scene are relative to the scene's folder; on the command line, to the cwd.

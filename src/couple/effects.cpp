@@ -5,12 +5,15 @@
 namespace hydrofrac {
 
 namespace {
-PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* contact, size_t length) {
+PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* contact, char* leakoff, size_t length) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "effects_", "Effects: simulate only what the scene calls for", "couple");
   PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (intact crack elements) | fdem (softening, breakage, joints)",
                                "", mechanics, mechanics, length, nullptr));
-  PetscCall(PetscOptionsString("-fluid", "Fluid: none", "", fluid, fluid, length, nullptr));
+  PetscCall(PetscOptionsString("-fluid", "Fluid: none | lubrication (cubic-law fractures, Darcy matrix)", "", fluid,
+                               fluid, length, nullptr));
+  PetscCall(PetscOptionsString("-leakoff", "Leak-off: none | uniform (qL0) | carter (C_L/sqrt(t - t0)) | darcy (matrix flow)",
+                               "", leakoff, leakoff, length, nullptr));
   PetscCall(PetscOptionsString("-contact", "Contact: joints (crack elements only) | full (also between fragments)", "",
                                contact, contact, length, nullptr));
   PetscOptionsEnd();
@@ -32,15 +35,24 @@ void check_choice(const char* option, const std::string& value, const std::vecto
 }  // namespace
 
 Effects read_effects(MPI_Comm comm) {
-  char mechanics[64] = "elastic", fluid[64] = "none", contact[64] = "joints";
-  HF_PETSC(read_block(comm, mechanics, fluid, contact, sizeof mechanics));
+  char mechanics[64] = "elastic", fluid[64] = "none", contact[64] = "joints", leakoff[64] = "none";
+  HF_PETSC(read_block(comm, mechanics, fluid, contact, leakoff, sizeof mechanics));
   Effects e;
   e.mechanics = mechanics;
   e.fluid = fluid;
   e.contact = contact;
+  e.leakoff = leakoff;
   check_choice("effects_contact", e.contact, {"joints", "full"}, {});
   check_choice("effects_mechanics", e.mechanics, {"none", "elastic", "fdem"}, {});
-  check_choice("effects_fluid", e.fluid, {"none"}, {"cavity", "lubrication"});
+  check_choice("effects_fluid", e.fluid, {"none", "lubrication"}, {"cavity"});
+  check_choice("effects_leakoff", e.leakoff, {"none", "uniform", "carter", "darcy"}, {});
+  if (e.leakoff != "none" && e.fluid != "lubrication")
+    throw InputError("option -effects_leakoff = " + e.leakoff + " needs -effects_fluid lubrication (it is " + e.fluid + ")");
+  if (e.fluid != "none" && e.mechanics != "none")
+    throw InputError("options -effects_mechanics = " + e.mechanics + " and -effects_fluid = " + e.fluid +
+                     ": the hydro-mechanical coupling is not in this version; run the flow with -effects_mechanics none");
+  if (e.fluid == "none" && e.mechanics == "none")
+    throw InputError("options -effects_mechanics = none and -effects_fluid = none: nothing to simulate");
   return e;
 }
 
@@ -48,7 +60,8 @@ std::vector<std::pair<std::string, std::string>> Effects::listing() const {
   std::vector<std::pair<std::string, std::string>> list;
   list.emplace_back("mechanics: " + mechanics, "-effects_mechanics");
   list.emplace_back("fluid: " + fluid, "-effects_fluid");
-  list.emplace_back("contact: " + contact, "-effects_contact");
+  if (fluid != "none") list.emplace_back("leakoff: " + leakoff + (leakoff == "darcy" ? " (matrix Darcy flow)" : ""), "-effects_leakoff");
+  if (mechanics != "none") list.emplace_back("contact: " + contact, "-effects_contact");
   if (gravity) list.emplace_back("gravity: on", "-mech_gravity");
   if (insitu_stress) list.emplace_back("in-situ stress: on", "-mech_insitu_stress");
   return list;

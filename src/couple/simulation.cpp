@@ -57,61 +57,121 @@ void Simulation::setup() {
   LogStages stages = log_stages();
   int size = 1;
   MPI_Comm_size(comm_, &size);
-  if (size > 1) throw InputError("the explicit mechanics runs on one MPI rank in this version; run without mpiexec");
+  MPI_Comm_rank(comm_, &rank_);
   auto start = Clock::now();
   {
     LogStageScope stage(stages.mesh);
     effects_ = read_effects(comm_);
+    if (size > 1 && effects_.mechanics != "none")
+      throw InputError("the explicit mechanics runs on one MPI rank in this version; run without mpiexec "
+                       "(flow-only scenes, -effects_mechanics none, run on several)");
     run_ = read_run_options(comm_, scene_);
     mesh_options_ = read_mesh_options(comm_);
-    mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem", effects_.contact == "full");
-    if (effects_.mechanics == "none") throw InputError("option -effects_mechanics = none: nothing to simulate");
-    prepare_output_dir(run_.output_dir, "output_dir");
+    if (effects_.mechanics != "none")
+      mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem", effects_.contact == "full");
+    if (effects_.fluid == "lubrication") flow_options_ = read_flow_options(comm_, parse_leakoff(effects_.leakoff));
+    if (rank_ == 0) prepare_output_dir(run_.output_dir, "output_dir");
     mesh_ = load_mesh(mesh_options_);
-    topology_ = build_fdem_topology(mesh_);
+    if (effects_.mechanics != "none") topology_ = build_fdem_topology(mesh_);
   }
   wall_mesh_ = seconds(start);
   start = Clock::now();
   {
     LogStageScope stage(stages.setup);
-    MechOptions mech = std::move(mech_options_);
-    resolve_mech_options(mech, mesh_);
-    effects_.gravity = mech.gravity_on;
-    effects_.insitu_stress = mech.insitu_on;
+    if (effects_.mechanics != "none") {
+      MechOptions mech = std::move(mech_options_);
+      resolve_mech_options(mech, mesh_);
+      effects_.gravity = mech.gravity_on;
+      effects_.insitu_stress = mech.insitu_on;
+      mech_options_ = std::move(mech);
+    }
+    if (flow_) flow_.reset();
+    if (effects_.fluid == "lubrication") {
+      resolve_flow_options(flow_options_, mesh_);
+      effects_.gravity = effects_.gravity || flow_options_.gravity_on;
+    }
     std::vector<std::string> unused = report_unused_options(comm_);
     if (run_.error_on_unused && !unused.empty())
       throw InputError("option -" + unused.front() + " was given but no module uses it (-error_on_unused_options)");
-    solver_ = std::make_unique<ExplicitSolver>(comm_, mesh_, topology_, std::move(mech));
+    if (effects_.mechanics != "none")
+      solver_ = std::make_unique<ExplicitSolver>(comm_, mesh_, topology_, std::move(mech_options_));
+    if (effects_.fluid == "lubrication") flow_ = std::make_unique<FlowSolver>(comm_, mesh_, flow_options_, run_.time_end);
   }
   wall_setup_ = seconds(start);
   start = Clock::now();
   {
     LogStageScope stage(stages.output);
-    OutputMesh out;
-    const NodeState& nodes = solver_->nodes();
-    for (int i = 0; i < topology_.node_count(); ++i) out.node_xy.insert(out.node_xy.end(), {nodes.ref_x[i], nodes.ref_y[i]});
-    out.triangle_nodes.resize(topology_.node_count());
-    for (int i = 0; i < topology_.node_count(); ++i) out.triangle_nodes[i] = i;
-    for (int c = 0; c < topology_.crack_count(); ++c)
-      out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
-    out.triangle_region = mesh_.triangle_region;
-    for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
-    out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
-    fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
-    std::vector<std::string> columns{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
-                                     "damping_dissipation", "energy_balance_error", "max_velocity"};
-    if (solver_->fracturing())
-      columns.insert(columns.end(), {"fracture_energy", "friction_energy", "broken_count", "broken_length_tensile",
-                                     "broken_length_shear", "broken_length_mixed"});
-    for (const BoundaryCondition& bc : solver_->options().boundary_conditions)  // the load on each support, N/m
-      if (bc.is_displacement())
-        columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
-    series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
+    if (rank_ == 0) {
+      if (solver_) setup_output();
+      else setup_flow_output();
+    }
     output_ready_ = true;
     write_summary("running", "");
   }
   wall_output_ += seconds(start);
-  print_start();
+  if (solver_) print_start();
+  else print_flow_start();
+}
+
+void Simulation::setup_output() {
+  OutputMesh out;
+  const NodeState& nodes = solver_->nodes();
+  for (int i = 0; i < topology_.node_count(); ++i) out.node_xy.insert(out.node_xy.end(), {nodes.ref_x[i], nodes.ref_y[i]});
+  out.triangle_nodes.resize(topology_.node_count());
+  for (int i = 0; i < topology_.node_count(); ++i) out.triangle_nodes[i] = i;
+  for (int c = 0; c < topology_.crack_count(); ++c)
+    out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
+  out.triangle_region = mesh_.triangle_region;
+  for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
+  out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
+  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
+  std::vector<std::string> columns{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
+                                   "damping_dissipation", "energy_balance_error", "max_velocity"};
+  if (solver_->fracturing())
+    columns.insert(columns.end(), {"fracture_energy", "friction_energy", "broken_count", "broken_length_tensile",
+                                   "broken_length_shear", "broken_length_mixed"});
+  for (const BoundaryCondition& bc : solver_->options().boundary_conditions)  // the load on each support, N/m
+    if (bc.is_displacement())
+      columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
+  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
+}
+
+namespace {
+// The vertex where the first rate well injects, or -1.
+int injection_vertex(const FlowOptions& options, const ContinuumMesh& mesh) {
+  for (const FlowWell& well : options.wells)
+    if (well.kind == FlowWell::Kind::Rate) {
+      std::vector<int> vertices;
+      std::vector<double> shares;
+      well_vertices(well, mesh, vertices, shares);
+      return vertices.front();
+    }
+  return -1;
+}
+}  // namespace
+
+std::vector<std::string> Simulation::flow_series_columns() const {
+  std::vector<std::string> columns{"time", "step", "dt"};
+  if (injection_vertex(flow_->options(), mesh_) >= 0) columns.push_back("injection_pressure");
+  columns.insert(columns.end(), {"injected_volume", "fracture_volume", "matrix_volume", "leaked_volume",
+                                 "outflow_volume", "mass_balance_error", "linear_iterations"});
+  return columns;
+}
+
+// A flow-only run writes the continuum mesh: pressure on its vertices, the fractures as the line grid.
+void Simulation::setup_flow_output() {
+  OutputMesh out;
+  for (int v = 0; v < mesh_.vertex_count(); ++v) out.node_xy.insert(out.node_xy.end(), {mesh_.vertex_x[v], mesh_.vertex_y[v]});
+  out.triangle_nodes = mesh_.triangle_vertices;
+  const FractureEdges& edges = flow_->fractures();
+  for (int e = 0; e < edges.count(); ++e) out.crack_nodes.insert(out.crack_nodes.end(), {edges.vertex0[e], edges.vertex1[e]});
+  out.triangle_region = mesh_.triangle_region;
+  out.triangle_material = mesh_.triangle_region;
+  out.crack_preexisting.assign(edges.count(), 1);
+  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
+  series_ = std::make_unique<SeriesWriter>(
+      run_.output_dir + "/series.csv",
+      flow_series_columns());
 }
 
 void Simulation::print_start() {
@@ -200,6 +260,11 @@ void Simulation::write_series_row() {
 }
 
 void Simulation::run() {
+  if (solver_) run_mechanics();
+  else run_flow();
+}
+
+void Simulation::run_mechanics() {
   LogStages stages = log_stages();
   write_frame();
   Progress progress(comm_, run_.time_end, run_.progress_interval);
@@ -232,38 +297,148 @@ void Simulation::run() {
   print_end();
 }
 
+void Simulation::run_flow() {
+  write_flow_frame();
+  write_flow_series_row();
+  Progress progress(comm_, run_.time_end, run_.progress_interval);
+  double next_frame = run_.fields_interval, next_row = run_.series_interval;
+  auto start = Clock::now();
+  while (!flow_->finished() && !(run_.max_steps > 0 && flow_->step_count() >= run_.max_steps)) {
+    {
+      LogStageScope stage(log_stages().flow);
+      flow_->step();
+    }
+    if (flow_->time() >= next_row * (1 - 1e-12) || flow_->finished()) {
+      write_flow_series_row();
+      next_row = flow_->time() + run_.series_interval;
+    }
+    if (run_.fields_interval > 0 && flow_->time() >= next_frame && !flow_->finished()) {
+      write_flow_frame();
+      next_frame += run_.fields_interval * std::floor((flow_->time() - next_frame) / run_.fields_interval + 1);
+    }
+    progress.update(flow_->time(), flow_->step_count());
+  }
+  wall_flow_ = seconds(start) - wall_output_;
+  write_flow_frame();
+  progress.finish(flow_->time(), flow_->step_count());
+  write_summary("complete", "");
+  print_flow_end();
+}
+
+void Simulation::write_flow_frame() {
+  if (rank_ != 0) return;
+  auto start = Clock::now();
+  LogStageScope stage(log_stages().output);
+  FieldFrame frame;
+  frame.time = flow_->time();
+  if (flow_->has_matrix_flow()) {
+    Field pressure{"pressure", 1, std::vector<double>(mesh_.vertex_count())};
+    for (int v = 0; v < mesh_.vertex_count(); ++v) pressure.values[v] = flow_->vertex_pressure(v);
+    std::vector<double> flux;
+    flow_->darcy_flux(flux);
+    Field darcy{"darcy_flux", 3, std::vector<double>(3 * mesh_.triangle_count(), 0.0)};
+    for (int t = 0; t < mesh_.triangle_count(); ++t) darcy.values[3 * t] = flux[2 * t], darcy.values[3 * t + 1] = flux[2 * t + 1];
+    frame.node_fields.push_back(std::move(pressure));
+    frame.triangle_fields.push_back(std::move(darcy));
+  }
+  Field fracture_pressure{"fracture_pressure", 1, {}}, aperture{"aperture", 1, flow_->aperture()};
+  Field leakoff{"leakoff_rate", 1, {}};
+  flow_->fracture_pressure(fracture_pressure.values);
+  flow_->leakoff_rate(leakoff.values);
+  frame.crack_fields = {std::move(fracture_pressure), std::move(aperture), std::move(leakoff)};
+  fields_->write(frame);
+  wall_output_ += seconds(start);
+}
+
+void Simulation::write_flow_series_row() {
+  if (rank_ != 0) return;
+  LogStageScope stage(log_stages().output);
+  const FlowVolumes& v = flow_->volumes();
+  std::vector<double> row{flow_->time(), static_cast<double>(flow_->step_count()), flow_->last_dt()};
+  const int well = injection_vertex(flow_->options(), mesh_);
+  if (well >= 0) row.push_back(flow_->vertex_pressure(well));
+  row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
+                         static_cast<double>(flow_->linear_iterations())});
+  for (double value : row)
+    if (!std::isfinite(value))
+      throw InstabilityError("flow step " + std::to_string(flow_->step_count()) + ": a series value is not finite");
+  series_->row(row);
+}
+
+void Simulation::print_flow_start() {
+  PetscPrintf(comm_, "hydrofrac %s: scene %s\n", HYDROFRAC_VERSION, scene_.empty() ? "(options only)" : scene_.c_str());
+  PetscPrintf(comm_, "effects:\n");
+  for (const auto& [effect, option] : effects_.listing()) PetscPrintf(comm_, "  %-24s (%s)\n", effect.c_str(), option.c_str());
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
+  PetscPrintf(comm_, "mesh %s: %d vertices, %d triangles, h in [%.3g, %.3g] m\n", mesh_.source.c_str(),
+              mesh_.vertex_count(), mesh_.triangle_count(), mesh_.min_edge_length(), mesh_.mean_edge_length());
+  PetscPrintf(comm_, "flow: %d pressure unknowns on %d rank(s), %d fracture edges, leak-off %s, t_end = %.4g s\n",
+              flow_->unknowns(), size, flow_->fractures().count(), leakoff_name(flow_->options().leakoff),
+              run_.time_end);
+}
+
+void Simulation::print_flow_end() {
+  const FlowVolumes& v = flow_->volumes();
+  PetscPrintf(comm_, "done: %ld flow steps to t = %.4e s, %ld linear iterations, %ld preconditioner set-ups; "
+              "wall time: mesh %.2f s, setup %.2f s, flow %.2f s, output %.2f s\n", flow_->step_count(), flow_->time(),
+              flow_->linear_iterations(), flow_->preconditioner_setups(), wall_mesh_, wall_setup_, wall_flow_,
+              wall_output_);
+  PetscPrintf(comm_, "volumes (m2 per unit thickness): injected %.4e, fractures %.4e, matrix %.4e, leaked %.4e, "
+              "outflow %.4e; mass balance error %.2e\n", v.injected, v.fracture, v.matrix, v.leaked, v.outflow,
+              v.balance_error);
+  PetscPrintf(comm_, "results in %s: fields.xmf (open in ParaView), fields.h5, series.csv, summary.json\n",
+              run_.output_dir.c_str());
+}
+
 void Simulation::fail(const std::string& message) {
   if (output_ready_) write_summary("failed", message);
 }
 
 void Simulation::write_summary(const std::string& status, const std::string& message) {
+  if (rank_ != 0) return;
   LogStageScope stage(log_stages().output);
   LogEventScope scope(log_events().io_summary);
   char* all = nullptr;
   PetscOptionsGetAll(nullptr, &all);
   std::string options = all ? all : "";
   PetscFree(all);
-  JsonObject mesh, wall, step, effects;
+  JsonObject mesh, wall, effects;
   mesh.add("source", mesh_.source).add("vertices", static_cast<long>(mesh_.vertex_count()))
       .add("triangles", static_cast<long>(mesh_.triangle_count()))
-      .add("fdem_nodes", static_cast<long>(topology_.node_count()))
-      .add("crack_elements", static_cast<long>(topology_.crack_count()))
-      .add("boundary_edges", static_cast<long>(topology_.boundary_edge_count()))
       .add("min_edge_length_m", mesh_.min_edge_length()).add("mean_edge_length_m", mesh_.mean_edge_length());
-  wall.add("mesh_s", wall_mesh_).add("setup_s", wall_setup_).add("mechanics_s", wall_mech_).add("output_s", wall_output_);
-  const StableStep& s = solver_->stable_step();
-  step.add("dt_s", s.used).add("lanczos_s", s.lanczos).add("triangle_cfl_s", s.triangle_cfl)
-      .add("penalty_limit_s", s.penalty_limit).add("safety", solver_->options().dt_safety);
+  if (solver_)
+    mesh.add("fdem_nodes", static_cast<long>(topology_.node_count()))
+        .add("crack_elements", static_cast<long>(topology_.crack_count()))
+        .add("boundary_edges", static_cast<long>(topology_.boundary_edge_count()));
+  wall.add("mesh_s", wall_mesh_).add("setup_s", wall_setup_).add("mechanics_s", wall_mech_).add("flow_s", wall_flow_)
+      .add("output_s", wall_output_);
   for (const auto& [effect, option] : effects_.listing()) effects.add(effect.substr(0, effect.find(':')), effect.substr(effect.find(':') + 2));
   JsonObject summary;
   summary.add("status", status);
   if (!message.empty()) summary.add("message", message);
   summary.add("hydrofrac_version", std::string(HYDROFRAC_VERSION)).add("scene", scene_).add("options", options)
-      .add_raw("effects", effects.str(2)).add_raw("mesh", mesh.str(2)).add_raw("time_step", step.str(2))
-      .add("steps", solver_->step_count())
-      .add("broken_crack_elements", solver_->broken_count()).add("simulated_time_s", solver_->time())
-      .add("state_bytes_per_triangle", static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()))
-      .add_raw("wall_time", wall.str(2));
+      .add_raw("effects", effects.str(2)).add_raw("mesh", mesh.str(2));
+  if (solver_) {
+    JsonObject step;
+    const StableStep& s = solver_->stable_step();
+    step.add("dt_s", s.used).add("lanczos_s", s.lanczos).add("triangle_cfl_s", s.triangle_cfl)
+        .add("penalty_limit_s", s.penalty_limit).add("safety", solver_->options().dt_safety);
+    summary.add_raw("time_step", step.str(2)).add("steps", solver_->step_count())
+        .add("broken_crack_elements", solver_->broken_count()).add("simulated_time_s", solver_->time())
+        .add("state_bytes_per_triangle", static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()));
+  }
+  if (flow_) {
+    JsonObject flow;
+    const FlowVolumes& v = flow_->volumes();
+    flow.add("unknowns", static_cast<long>(flow_->unknowns())).add("fracture_edges", static_cast<long>(flow_->fractures().count()))
+        .add("steps", flow_->step_count()).add("simulated_time_s", flow_->time())
+        .add("linear_iterations", flow_->linear_iterations()).add("preconditioner_setups", flow_->preconditioner_setups())
+        .add("injected_volume_m2", v.injected).add("fracture_volume_m2", v.fracture).add("matrix_volume_m2", v.matrix)
+        .add("leaked_volume_m2", v.leaked).add("outflow_volume_m2", v.outflow).add("mass_balance_error", v.balance_error);
+    summary.add_raw("flow", flow.str(2));
+  }
+  summary.add_raw("wall_time", wall.str(2));
   write_file_atomically(run_.output_dir + "/summary.json", summary.str() + "\n");
 }
 

@@ -333,6 +333,9 @@ void FlowSolver::create_time_stepper() {
 #else
   HF_PETSC(PCSetType(pc, PCGAMG));
 #endif
+  TSAdapt adapt;  // a fixed step unless the user asks for adaptivity (-flow_ts_adapt_type basic)
+  HF_PETSC(TSGetAdapt(ts_, &adapt));
+  HF_PETSC(TSAdaptSetType(adapt, TSADAPTNONE));
   HF_PETSC(TSSetFromOptions(ts_));
   HF_PETSC(TSSetSolution(ts_, solution_));
   HF_PETSC(TSSetUp(ts_));
@@ -409,7 +412,8 @@ void FlowSolver::step() {
   if (finished()) return;
   PetscReal dt = 0.0;
   HF_PETSC(TSGetTimeStep(ts_, &dt));
-  if (time_ + dt > t_end_) HF_PETSC(TSSetTimeStep(ts_, t_end_ - time_));
+  const double limit = stop_time_ > time_ * (1.0 + 1e-12) ? std::min(stop_time_, t_end_) : t_end_;
+  if (time_ + dt > limit * (1.0 - 1e-12)) HF_PETSC(TSSetTimeStep(ts_, limit - time_));
   step_start_ = time_;
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());

@@ -9,7 +9,8 @@ namespace hydrofrac {
 
 struct Effects {
   std::string mechanics = "elastic";  // -effects_mechanics: none | elastic
-  std::string fluid = "none";         // -effects_fluid: none
+  std::string fluid = "none";         // -effects_fluid: none | lubrication
+  std::string leakoff = "none";       // -effects_leakoff: none | uniform | carter | darcy (matrix flow)
   std::string contact = "joints";     // -effects_contact: joints | full
   bool gravity = false;               // on when -mech_gravity is non-zero
   bool insitu_stress = false;         // on when -mech_insitu_stress is non-zero
@@ -17,7 +18,7 @@ struct Effects {
   std::vector<std::pair<std::string, std::string>> listing() const;
 };
 
-// Reads the effects_ options and rejects unknown or not-yet-available choices.
+// Reads the effects_ options and rejects unknown, not-yet-available or inconsistent choices, before any work.
 Effects read_effects(MPI_Comm comm);
 
 }  // namespace hydrofrac

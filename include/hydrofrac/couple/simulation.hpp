@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hydrofrac/couple/effects.hpp"
+#include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/io/output.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -36,8 +37,17 @@ class Simulation {
   void fail(const std::string& message);  // marks the run failed in summary.json, if it exists
 
  private:
+  void setup_output();
+  void setup_flow_output();
+  void run_mechanics();
+  void run_flow();
   void write_frame();
+  void write_flow_frame();
   void write_series_row();
+  void write_flow_series_row();
+  void print_flow_start();
+  void print_flow_end();
+  std::vector<std::string> flow_series_columns() const;
   void write_summary(const std::string& status, const std::string& message);
   void print_start();
   void print_end();
@@ -50,10 +60,13 @@ class Simulation {
   MechOptions mech_options_;  // read before meshing, resolved against the mesh after
   ContinuumMesh mesh_;
   FdemTopology topology_;
-  std::unique_ptr<ExplicitSolver> solver_;
+  std::unique_ptr<ExplicitSolver> solver_;   // only with mechanics
+  FlowOptions flow_options_;
+  std::unique_ptr<FlowSolver> flow_;         // only with a fluid
+  int rank_ = 0;
   std::unique_ptr<FieldWriter> fields_;
   std::unique_ptr<SeriesWriter> series_;
-  double wall_mesh_ = 0, wall_setup_ = 0, wall_mech_ = 0, wall_output_ = 0;
+  double wall_mesh_ = 0, wall_setup_ = 0, wall_mech_ = 0, wall_flow_ = 0, wall_output_ = 0;
   bool output_ready_ = false;
 };
 

@@ -55,7 +55,8 @@ class FlowSolver {
   FlowSolver& operator=(const FlowSolver&) = delete;
 
   void set_aperture_source(const ApertureSource* source);  // nullptr: the scene's -flow_aperture
-  void step();  // one TS step, then the volume bookkeeping
+  void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
+  void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
   bool finished() const;
   double time() const { return time_; }
   double last_dt() const { return last_dt_; }
@@ -149,7 +150,7 @@ class FlowSolver {
   TS ts_ = nullptr;
   std::vector<double> pressure_, pressure_old_;  // per dof, gathered
 
-  double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0;
+  double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0, stop_time_ = 0.0;
   long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
   bool operator_dirty_ = true;
   FlowVolumes volumes_;
