@@ -25,6 +25,9 @@ add_test(NAME input.bad_input COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DI
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 add_test(NAME verification.output_files COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/output_files.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+add_test(NAME verification.brazilian_strength COMMAND ${DEBIAN_PYTHON}
+         ${CMAKE_CURRENT_SOURCE_DIR}/verification/brazilian_strength.py $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+set_tests_properties(verification.brazilian_strength PROPERTIES LABELS verification TIMEOUT 900)
 add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE}
          -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
 set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)

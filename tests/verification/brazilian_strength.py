@@ -1,0 +1,62 @@
+#!/usr/bin/python3
+"""Brazilian disc (issue 3): on a mesh the process-zone rule calls fine enough, loaded slowly enough
+to be quasi-static, the peak load gives sigma_t = 2P/(pi D) within 10 % of ft, and the crack runs
+through the centre along the loaded diameter."""
+import csv
+import math
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+hydrofrac, scene = sys.argv[1], sys.argv[2]
+out = tempfile.mkdtemp(prefix="hydrofrac_brazilian_")
+diameter, ft, speed = 0.05, 10e6, 0.025  # m, Pa, m/s per platen
+run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-time_end", "2.6e-3",
+                      "-output_fields_interval", "0", "-output_series_interval", "5e-6",
+                      "-output_progress_interval", "0",
+                      "-mech_bc_top_platen", f"velocity 0 {-speed} ramp 4e-4",
+                      "-mech_bc_bottom_platen", f"velocity 0 {speed} ramp 4e-4"],
+                     capture_output=True, text=True, timeout=900)
+print(run.stdout[-1500:], run.stderr[-1500:])
+assert run.returncode == 0, f"hydrofrac exited {run.returncode}"
+failures = []
+
+
+def check(condition, text):
+    print(("ok   " if condition else "FAIL ") + text)
+    if not condition:
+        failures.append(text)
+
+
+check("warning: the mesh is too coarse" not in run.stdout, "the process-zone rule calls the mesh fine enough")
+rows = list(csv.DictReader(open(f"{out}/series.csv")))
+load = [abs(float(r["reaction_top_platen_y"])) for r in rows]
+peak = max(load)
+sigma = 2 * peak / (math.pi * diameter)
+check(abs(sigma / ft - 1) < 0.10,
+      f"peak load {peak:.4e} N/m: sigma_t = 2P/(pi D) = {sigma / 1e6:.3f} MPa = {sigma / ft:.4f} ft "
+      f"(|error| {abs(sigma / ft - 1) * 100:.1f} %, tolerance 10 %)")
+check(load[-1] < 0.5 * peak, f"the disc has split: final load {load[-1] / peak:.3f} of the peak")
+
+with h5py.File(f"{out}/fields.h5", "r") as f:
+    xy = f["mesh/xy"][:]
+    cracks = f["mesh/cracks"][:]
+    last = sorted(k for k in f if k.startswith("frame_"))[-1]
+    state = f[last]["crack_state"][:]
+broken = state >= 2
+a, b = xy[cracks[:, 0]], xy[cracks[:, 1]]
+mid = 0.5 * (a + b)
+length = np.linalg.norm(b - a, axis=1)
+near_axis = np.abs(mid[:, 0]) < 0.1 * diameter / 2
+share = length[broken & near_axis].sum() / max(length[broken].sum(), 1e-30)
+check(share > 0.5, f"{share * 100:.0f} % of the broken length lies within 0.1 R of the loaded diameter")
+through_centre = broken & near_axis & (np.abs(mid[:, 1]) < 0.1 * diameter / 2)
+check(through_centre.any(), "broken crack elements at the centre of the disc")
+axis_y = mid[broken & near_axis, 1]
+span = (axis_y.max() - axis_y.min()) / diameter if axis_y.size else 0.0
+check(span > 0.5, f"the axial crack spans {span * 100:.0f} % of the diameter")
+if failures:
+    sys.exit(f"{len(failures)} check(s) failed")
