@@ -21,13 +21,18 @@ endforeach()
 
 # Runs of the hydrofrac command (Debian's python3 sees h5py; the PATH one may not).
 set(HF_SCENE ${PROJECT_SOURCE_DIR}/input/brazilian_disc.yaml)
+set(HF_FLOW_SCENE ${PROJECT_SOURCE_DIR}/input/ghassemi_leakoff.yaml)
 add_test(NAME input.bad_input COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/input/bad_input.py
-         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+         $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_FLOW_SCENE})
 add_test(NAME verification.output_files COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/output_files.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 add_test(NAME verification.brazilian_strength COMMAND ${DEBIAN_PYTHON}
          ${CMAKE_CURRENT_SOURCE_DIR}/verification/brazilian_strength.py $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 set_tests_properties(verification.brazilian_strength PROPERTIES LABELS verification TIMEOUT 900)
+find_program(HF_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+add_test(NAME verification.flow_mpi COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/flow_mpi.py
+         ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
+set_tests_properties(verification.flow_mpi PROPERTIES LABELS verification TIMEOUT 600)
 add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE}
          -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
 set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)

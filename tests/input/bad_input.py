@@ -7,7 +7,7 @@ import subprocess
 import sys
 import tempfile
 
-hydrofrac, scene = sys.argv[1], sys.argv[2]
+hydrofrac, scene, flow_scene = sys.argv[1], sys.argv[2], sys.argv[3]
 work = tempfile.mkdtemp(prefix="hydrofrac_bad_input_")
 bad_yaml = os.path.join(work, "bad.yaml")
 with open(bad_yaml, "w") as f:
@@ -38,12 +38,31 @@ cases = [
     ("DFN does not fit", ["-mesh_dfn_count", "500", "-mesh_dfn_length_mean", "0.04"], ["-mesh_dfn_count", "fit"]),
     ("strength on a boundary curve", ["-mech_curve_rim_tensile_strength", "1e6"], ["-mech_curve_rim_", "boundary"]),
     ("unknown pair material", ["-mech_pair_quartz_mica_cohesion", "1e6"], ["-mech_pair_quartz_mica_cohesion"]),
+    ("leak-off without a fluid", ["-effects_leakoff", "darcy"], ["-effects_leakoff", "lubrication"]),
 ]
+darcy = ["-effects_leakoff", "darcy", "-flow_leakoff_rate", "0"]
+flow_cases = [
+    ("negative viscosity", ["-flow_viscosity", "-1e-3"], ["-flow_viscosity", "> 0"]),
+    ("negative permeability", darcy + ["-flow_permeability", "-1e-15"], ["-flow_permeability", ">= 0"]),
+    ("unknown leak-off", ["-effects_leakoff", "magic"], ["-effects_leakoff", "magic", "unknown"]),
+    ("flow with mechanics", ["-effects_mechanics", "elastic"], ["-effects_mechanics", "coupling"]),
+    ("well outside the domain", ["-flow_well_injection", "rate 1e-4 at 5000 0"], ["-flow_well_injection", "outside"]),
+    ("unknown well", ["-flow_well_nowhere", "rate 1e-4"], ["-flow_well_nowhere", "no physical point"]),
+    ("bad well kind", ["-flow_well_injection", "flow 1e-4"], ["-flow_well_injection", "allowed"]),
+    ("bad expression", ["-flow_aperture", "1e-3*(1-x"], ["-flow_aperture", "missing ')'"]),
+    ("unknown fracture curve", ["-flow_fractures", "crack"], ["-flow_fractures", "crack"]),
+    ("uniform leak-off without rate", ["-flow_leakoff_rate", "0"], ["-flow_leakoff_rate"]),
+    ("closed incompressible fracture", ["-flow_well_extraction", "rate 0"], ["closed region", "-flow_fluid_compressibility"]),
+    ("storage given twice", darcy + ["-flow_storage", "1e-9", "-flow_biot_modulus", "1e9"], ["-flow_storage", "-flow_biot_modulus"]),
+    ("flow condition on unknown curve", ["-flow_bc_top", "pressure 0"], ["-flow_bc_top"]),
+    ("negative minimum aperture", ["-flow_min_aperture", "-1e-6"], ["-flow_min_aperture", ">= 0"]),
+]
+cases = [(n, e, w, scene) for n, e, w in cases] + [(n, e, w, flow_scene) for n, e, w in flow_cases]
 
 failures = 0
-for name, extra, words in cases:
+for name, extra, words, case_scene in cases:
     out = os.path.join(work, name.replace(" ", "_"))
-    args = [hydrofrac, "-scene", scene, "-output_dir", out, "-output_progress_interval", "0"] + extra
+    args = [hydrofrac, "-scene", case_scene, "-output_dir", out, "-output_progress_interval", "0"] + extra
     run = subprocess.run(args, capture_output=True, text=True, timeout=120)
     lines = [l for l in run.stderr.splitlines() if l.strip()]
     problems = []
