@@ -1,3 +1,5 @@
 # Benchmarks: programs run by hand, not CTest tests (their timings depend on the machine).
 add_executable(bench_explicit_throughput explicit_throughput.cpp)
 target_link_libraries(bench_explicit_throughput PRIVATE hydrofrac_lib hydrofrac_warnings)
+add_executable(bench_flow_step flow_step.cpp)
+target_link_libraries(bench_flow_step PRIVATE hydrofrac_lib hydrofrac_warnings)

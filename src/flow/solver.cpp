@@ -351,6 +351,25 @@ PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {
   } catch (const std::exception& e) {
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
   }
+  // Keep the preconditioner while the time step and the fracture conductances move little. SNES owns
+  // the decision (its lag overrides the KSP's reuse flag): -2 rebuilds once, -1 keeps.
+  PetscReal dt = 0.0;
+  PetscCall(TSGetTimeStep(ts, &dt));
+  double change = flow->dt_pc_ > 0.0 ? std::abs(dt - flow->dt_pc_) / flow->dt_pc_ : 1.0;
+  for (size_t e = 0; e < flow->aperture_.size() && change <= flow->options_.reuse_pc_tolerance; ++e) {
+    const double cubic = std::pow(flow->aperture_[e], 3), before = flow->cubic_pc_[e];
+    if (cubic != before) change = std::max(change, std::abs(cubic - before) / std::max(before, 1e-300));
+  }
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, flow->comm_));
+  const bool rebuild = change > flow->options_.reuse_pc_tolerance;
+  SNES snes;
+  PetscCall(TSGetSNES(ts, &snes));
+  PetscCall(SNESSetLagPreconditioner(snes, rebuild ? -2 : -1));
+  if (rebuild) {
+    flow->dt_pc_ = dt;
+    for (size_t e = 0; e < flow->aperture_.size(); ++e) flow->cubic_pc_[e] = std::pow(flow->aperture_[e], 3);
+    flow->pc_setups_++;
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -369,31 +388,13 @@ PetscErrorCode flow_ifunction(TS, PetscReal t, Vec pressure, Vec rate, Vec resid
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode flow_ijacobian(TS ts, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat jacobian, void* context) {
+PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat jacobian, void* context) {
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
   PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
   PetscCall(VecCopy(flow->storage_, flow->work_));
   PetscCall(VecScale(flow->work_, shift));
   PetscCall(MatDiagonalSet(jacobian, flow->work_, ADD_VALUES));
-  // Keep the preconditioner while the fracture conductances and the shift move little.
-  double change = flow->shift_pc_ > 0.0 ? std::abs(shift - flow->shift_pc_) / flow->shift_pc_ : 1.0;
-  for (size_t e = 0; e < flow->aperture_.size() && change <= flow->options_.reuse_pc_tolerance; ++e) {
-    double cubic = std::pow(flow->aperture_[e], 3), before = flow->cubic_pc_[e];
-    if (cubic != before) change = std::max(change, std::abs(cubic - before) / std::max(before, 1e-300));
-  }
-  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_DOUBLE, MPI_MAX, flow->comm_));
-  const bool rebuild = change > flow->options_.reuse_pc_tolerance;
-  SNES snes;
-  KSP ksp;
-  PetscCall(TSGetSNES(ts, &snes));
-  PetscCall(SNESGetKSP(snes, &ksp));
-  PetscCall(KSPSetReusePreconditioner(ksp, rebuild ? PETSC_FALSE : PETSC_TRUE));
-  if (rebuild) {
-    flow->shift_pc_ = shift;
-    for (size_t e = 0; e < flow->aperture_.size(); ++e) flow->cubic_pc_[e] = std::pow(flow->aperture_[e], 3);
-    flow->pc_setups_++;
-  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -112,7 +112,7 @@ class FlowSolver {
   FractureEdges edges_;
   std::vector<double> aperture_, aperture_old_, aperture_rate_, edge_open_time_;  // per fracture edge
   std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
-  double shift_pc_ = -1.0;
+  double dt_pc_ = -1.0;  // time step when the preconditioner was last built
 
   // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
   int dof_count_ = 0, first_ = 0, last_ = 0;
