@@ -1,6 +1,6 @@
-// Flow step time against the number of unknowns (matrix Darcy on a structured square), split into
+// Flow step time against the number of unknowns (matrix Darcy on a perturbed square), split into
 // set-up and solve, with iteration counts; beside it a bare PETSc backward-Euler diffusion solve of
-// the same size (5-point operator, same KSP/PC, same tolerance). Writes a table and a CSV.
+// the same P1 operator (KSP alone, same PC, same tolerance). Writes a table and a CSV.
 #include <petscksp.h>
 
 #include <chrono>
@@ -19,11 +19,23 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// A square of n x n split cells with the interior vertices moved by up to h/4 (a fixed pseudo-random
+// pattern), so that no coupling is exactly zero, as in an unstructured mesh.
 ContinuumMesh square(int n) {
   ContinuumMesh mesh;
-  mesh.source = "structured square";
+  mesh.source = "perturbed square";
+  unsigned state = 12345u;
+  auto jitter = [&]() {
+    state = state * 1664525u + 1013904223u;
+    return (state / 4294967296.0 - 0.5) * 0.5 / n;
+  };
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) mesh.vertex_x.push_back(double(i) / n), mesh.vertex_y.push_back(double(j) / n);
+    for (int i = 0; i <= n; ++i) {
+      const bool interior = i > 0 && i < n && j > 0 && j < n;
+      const double dx = jitter(), dy = jitter();
+      mesh.vertex_x.push_back(double(i) / n + (interior ? dx : 0.0));
+      mesh.vertex_y.push_back(double(j) / n + (interior ? dy : 0.0));
+    }
   auto id = [n](int i, int j) { return j * (n + 1) + i; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
@@ -70,62 +82,63 @@ Timing time_flow(const ContinuumMesh& mesh, int steps) {
   return t;
 }
 
-// Backward-Euler diffusion on the (n+1)^2 grid, 5-point, p = 1e6 on the left column.
-PetscErrorCode time_bare(int n, int steps, Timing& t) {
+// The same P1 operator assembled straight into PETSc (lumped storage, Dirichlet rows scaled like
+// the interior), solved by backward Euler with KSP alone: no TS, no SNES, no bookkeeping.
+PetscErrorCode time_bare(const ContinuumMesh& mesh, int steps, Timing& t) {
   PetscFunctionBeginUser;
-  const PetscInt size = (n + 1) * (n + 1);
-  const double h = 1.0 / n, c = 1e-12 / 1e-3, storage = 1e-9, dt = 1e-3;
+  const PetscInt size = mesh.vertex_count();
+  const double c = 1e-12 / 1e-3, storage = 1e-9, dt = 1e-3;
   auto start = Clock::now();
+  std::vector<char> held(size, 0);
+  for (int e : mesh.curve_groups[0].edges) held[mesh.edge_vertices[2 * e]] = held[mesh.edge_vertices[2 * e + 1]] = 1;
+  std::vector<double> mass(size, 0.0), lift(size, 0.0);
   Mat a;
-  Vec x, b;
+  Vec x, b, m;
   KSP ksp;
-  PetscCall(MatCreateAIJ(PETSC_COMM_WORLD, PETSC_DECIDE, PETSC_DECIDE, size, size, 5, nullptr, 2, nullptr, &a));
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      const PetscInt row = j * (n + 1) + i;
-      if (i == 0) {
-        PetscCall(MatSetValue(a, row, row, 4.0 * c, INSERT_VALUES));  // scaled like the interior rows
-        continue;
+  PetscCall(MatCreateAIJ(PETSC_COMM_WORLD, PETSC_DECIDE, PETSC_DECIDE, size, size, 9, nullptr, 0, nullptr, &a));
+  for (int tri = 0; tri < mesh.triangle_count(); ++tri) {
+    const int* v = &mesh.triangle_vertices[3 * tri];
+    const double x0 = mesh.vertex_x[v[0]], y0 = mesh.vertex_y[v[0]], x1 = mesh.vertex_x[v[1]], y1 = mesh.vertex_y[v[1]];
+    const double x2 = mesh.vertex_x[v[2]], y2 = mesh.vertex_y[v[2]];
+    const double twice = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const double gx[3] = {(y1 - y2) / twice, (y2 - y0) / twice, (y0 - y1) / twice};
+    const double gy[3] = {(x2 - x1) / twice, (x0 - x2) / twice, (x1 - x0) / twice};
+    for (int i = 0; i < 3; ++i) {
+      mass[v[i]] += storage * twice / 6.0 / dt;
+      if (held[v[i]]) continue;
+      for (int j = 0; j < 3; ++j) {
+        const double k = 0.5 * twice * c * (gx[i] * gx[j] + gy[i] * gy[j]);
+        if (held[v[j]]) lift[v[i]] -= k * 1e6;  // the held value moves to the right-hand side
+        else PetscCall(MatSetValue(a, v[i], v[j], k, ADD_VALUES));
       }
-      const double mass = storage * h * h / dt;
-      double diagonal = mass;
-      const int di[4] = {-1, 1, 0, 0}, dj[4] = {0, 0, -1, 1};
-      for (int k = 0; k < 4; ++k) {
-        const int ii = i + di[k], jj = j + dj[k];
-        if (ii < 0 || ii > n || jj < 0 || jj > n) continue;
-        diagonal += c;
-        if (ii > 0) PetscCall(MatSetValue(a, row, jj * (n + 1) + ii, -c, INSERT_VALUES));
-      }
-      PetscCall(MatSetValue(a, row, row, diagonal, INSERT_VALUES));
     }
+  }
+  for (PetscInt i = 0; i < size; ++i) PetscCall(MatSetValue(a, i, i, held[i] ? 4.0 * c : mass[i], ADD_VALUES));
   PetscCall(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
   PetscCall(MatCreateVecs(a, &x, &b));
+  PetscCall(VecDuplicate(x, &m));
+  for (PetscInt i = 0; i < size; ++i) PetscCall(VecSetValue(m, i, held[i] ? 0.0 : mass[i], INSERT_VALUES));
+  PetscCall(VecAssemblyBegin(m));
+  PetscCall(VecAssemblyEnd(m));
   PetscCall(KSPCreate(PETSC_COMM_WORLD, &ksp));
   PetscCall(KSPSetOptionsPrefix(ksp, "bare_"));
   PetscCall(KSPSetOperators(ksp, a, a));
   PetscCall(KSPSetType(ksp, KSPCG));
   PetscCall(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
   PetscCall(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  PetscCall(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE));  // from the last step, like the flow's Newton update,
+  PetscCall(KSPConvergedDefaultSetUIRNorm(ksp));            // and rtol relative to that step's initial residual
   PetscCall(KSPSetFromOptions(ksp));
   PetscCall(KSPSetReusePreconditioner(ksp, PETSC_TRUE));
   t.setup = since(start);
-  auto rhs = [&]() -> PetscErrorCode {  // b = M/dt x (lifting the Dirichlet column)
-    PetscFunctionBeginUser;
-    PetscCall(VecCopy(x, b));
-    PetscCall(VecScale(b, storage * h * h / dt));
-    PetscScalar* values;  // one rank: the global index is the local one
-    PetscCall(VecGetArray(b, &values));
-    for (int j = 0; j <= n; ++j) {
-      values[j * (n + 1)] = 4.0 * c * 1e6;
-      values[j * (n + 1) + 1] += c * 1e6;
-    }
-    PetscCall(VecRestoreArray(b, &values));
-    PetscFunctionReturn(PETSC_SUCCESS);
-  };
   for (int s = 0; s <= steps; ++s) {
     start = Clock::now();
-    PetscCall(rhs());
+    PetscCall(VecPointwiseMult(b, m, x));  // b = M/dt x + lift, and the held values
+    PetscScalar* values;  // one rank: the global index is the local one
+    PetscCall(VecGetArray(b, &values));
+    for (PetscInt i = 0; i < size; ++i) values[i] = held[i] ? 4.0 * c * 1e6 : values[i] + lift[i];
+    PetscCall(VecRestoreArray(b, &values));
     PetscCall(KSPSolve(ksp, b, x));
     PetscInt iterations;
     PetscCall(KSPGetIterationNumber(ksp, &iterations));
@@ -136,6 +149,7 @@ PetscErrorCode time_bare(int n, int steps, Timing& t) {
   PetscCall(KSPDestroy(&ksp));
   PetscCall(VecDestroy(&x));
   PetscCall(VecDestroy(&b));
+  PetscCall(VecDestroy(&m));
   PetscCall(MatDestroy(&a));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -171,7 +185,7 @@ int main(int argc, char** argv) {
       Timing flow = time_flow(mesh, int(steps));
       PetscMemoryGetCurrentUsage(&after);
       Timing bare;
-      HF_PETSC(time_bare(n, int(steps), bare));
+      HF_PETSC(time_bare(mesh, int(steps), bare));
       const double unknowns = double(mesh.vertex_count());
       const double per_unknown = (after - before) / unknowns;
       std::printf("%10.0f %10.3f %10.4f %10.4f %6.1f | %10.3f %10.4f %10.4f %6.1f | %6.2f %8.0f\n", unknowns,
