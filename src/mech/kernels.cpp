@@ -142,23 +142,25 @@ double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx
 
 // The pre-peak branches of an element whose two ends have never yielded, the common case, without
 // touching its history. Returns false when either end leaves them (the full law takes over).
-__attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int c, double kn, double kt,
-                                                                             const double opening[2],
+// Written in force units, traction x L/2: with N = pn d and S = pt |s| (Pa m), the branches
+// ft (2x - x^2), x = kn d / (2 ft), and fs (2y - y^2), y = kt |s| / (2 fs), become N/2 - N^2/(8 ft L)
+// and S/2 - S^2/(8 fs L), fs L = c L + max(-N, 0) tan(phi_i): three numbers per element, no 1/L.
+__attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int c, const double opening[2],
                                                                              const double slip[2], double sigma[2],
                                                                              double tau[2]) const {
   const Fracture& f = fracture_;
-  const double ft = f.tensile[c], quarter_inv_ft = f.quarter_inv_tensile[c];
-  const double cohesion = f.cohesion[c], tan_internal = f.tan_internal[c];
-  // ft (2x - x^2) with x = kn d / (2 ft) and fs (2y - y^2) with y = kt |s| / (2 fs), written without
-  // branches: whether an end is in tension or compression is random in a vibrating body, and the
+  const double inv_8ftl = f.inv_8_tensile_length[c], cohesion_length = f.cohesion_length[c];
+  const double tan_internal = f.tan_internal[c];
+  // No branches: whether an end is in tension or compression is random in a vibrating body, and the
   // mispredictions cost more than the arithmetic.
   bool inside = true;
   for (int end = 0; end < 2; ++end) {
-    const double normal = kn * opening[end], shear = kt * std::abs(slip[end]);
-    const double tension = std::max(normal, 0.0), fs = cohesion + std::max(-normal, 0.0) * tan_internal;
-    inside &= (normal <= 2.0 * ft) & (shear <= 2.0 * fs);
-    sigma[end] = normal - tension * tension * quarter_inv_ft;
-    tau[end] = std::copysign(shear - shear * shear * (0.25 / fs), slip[end]);
+    const double normal = penalty_normal_ * opening[end], shear = penalty_tangential_ * std::abs(slip[end]);
+    const double tension = std::max(normal, 0.0);
+    const double fs_length = cohesion_length + std::max(-normal, 0.0) * tan_internal;
+    inside &= (tension * inv_8ftl <= 0.25) & (shear <= 2.0 * fs_length);
+    sigma[end] = 0.5 * normal - tension * tension * inv_8ftl;
+    tau[end] = std::copysign(0.5 * shear - shear * shear * (0.125 / fs_length), slip[end]);
   }
   return inside;
 }
@@ -187,18 +189,19 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __rest
     CrackKinematics k = crack_kinematics(x, y, a, b);
     if (offset)
       for (int end = 0; end < 2; ++end) k.opening[end] += f.opening0[c], k.slip[end] += f.slip0[c];
-    const double inv_length = f.inv_length[c], kn = penalty_normal_ * inv_length, kt = penalty_tangential_ * inv_length;
-    double sigma[2], tau[2];
-    if (!pristine_response(c, kn, kt, k.opening, k.slip, sigma, tau)) {
+    double sigma[2], tau[2];  // tractions times L/2
+    if (!pristine_response(c, k.opening, k.slip, sigma, tau)) {
       f.pristine[c] = 0;
       active[active_count++] = c;
       continue;
     }
-    if (Energy)
+    if (Energy) {
+      const double kn = penalty_normal_ * f.inv_length[c], kt = penalty_tangential_ * f.inv_length[c];
       for (int end = 0; end < 2; ++end)
         totals.energy += 0.5 * crack_.length[c] *
                          cohesive_energy(curve, crack_strength(c), kn, kt, k.opening[end], k.slip[end], CrackPointState{});
-    apply_crack_forces(k, 0.5 * crack_.length[c], sigma, tau, a, b, fx, fy);
+    }
+    apply_crack_forces(k, 1.0, sigma, tau, a, b, fx, fy);
   }
   f.active_count = active_count;
   for (int i = 0; i < active_count; ++i) {

@@ -127,8 +127,8 @@ void ExplicitSolver::setup_fracture() {
   const int n = topology_.crack_count();
   Fracture& f = fracture_;
   for (auto* v : {&f.tensile, &f.cohesion, &f.tan_internal, &f.tan_residual, &f.residual_cohesion,
-                  &f.opening_softening, &f.slip_softening, &f.inv_length, &f.quarter_inv_tensile,
-                  &f.quarter_inv_cohesion})
+                  &f.opening_softening, &f.slip_softening, &f.inv_length, &f.inv_8_tensile_length,
+                  &f.cohesion_length})
     v->resize(n);
   for (int c = 0; c < n; ++c) f.inv_length[c] = 1.0 / crack_.length[c];
   f.damage.assign(2 * n, 0.0);
@@ -194,8 +194,8 @@ bool ExplicitSolver::assign_crack_strength(int c, double scatter) {
   f.tan_residual[c] =
       std::tan(pick(&PairStrength::residual_friction_angle, &Material::residual_friction_angle) * degrees);
   f.residual_cohesion[c] = pick(&PairStrength::residual_cohesion, &Material::residual_cohesion);
-  f.quarter_inv_tensile[c] = 0.25 / f.tensile[c];
-  f.quarter_inv_cohesion[c] = 0.25 / f.cohesion[c];
+  f.inv_8_tensile_length[c] = 1.0 / (8.0 * f.tensile[c] * crack_.length[c]);
+  f.cohesion_length[c] = f.cohesion[c] * crack_.length[c];
   // G scales with the strength so that scatter and bedding keep the critical openings.
   const double length = crack_.length[c], kn = penalty_normal_ / length, kt = penalty_tangential_ / length;
   const double gi = factor * pick(&PairStrength::fracture_energy_mode1, &Material::fracture_energy_mode1);
@@ -342,7 +342,7 @@ std::size_t ExplicitSolver::state_bytes() const {
                         &tri_.area, &tri_.s0xx, &tri_.s0yy, &tri_.s0xy, &crack_.length, &crack_.t0n, &crack_.t0t,
                         &fracture_.tensile, &fracture_.cohesion, &fracture_.tan_internal, &fracture_.tan_residual,
                         &fracture_.residual_cohesion, &fracture_.opening_softening, &fracture_.slip_softening, &fracture_.inv_length,
-                        &fracture_.quarter_inv_tensile, &fracture_.quarter_inv_cohesion,
+                        &fracture_.inv_8_tensile_length, &fracture_.cohesion_length,
                         &fracture_.damage, &fracture_.plastic_slip, &fracture_.opening0, &fracture_.slip0,
                         &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_})
     bytes += vector_bytes(*v);

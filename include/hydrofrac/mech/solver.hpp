@@ -107,7 +107,8 @@ class ExplicitSolver {
     std::vector<double> tensile, cohesion, tan_internal, tan_residual, residual_cohesion;  // per crack
     std::vector<double> opening_softening, slip_softening;                                 // per crack, m
     std::vector<double> inv_length;                                                        // per crack, 1/m
-    std::vector<double> quarter_inv_tensile, quarter_inv_cohesion;  // 1/(4 ft), 1/(4 c) per crack, 1/Pa
+    // The pre-peak branches in force units (traction x L/2): 1/(8 ft L) in 1/(Pa m), and c L in Pa m.
+    std::vector<double> inv_8_tensile_length, cohesion_length;
     std::vector<double> damage, plastic_slip;  // per crack end (2 per crack)
     std::vector<std::uint8_t> broken;          // per crack end
     std::vector<std::uint8_t> pristine;        // per crack: neither end has yielded (fast path)
@@ -143,7 +144,7 @@ class ExplicitSolver {
   void setup_fracture_prestress();
   bool assign_crack_strength(int c, double scatter);
   CrackStrength crack_strength(int c) const;
-  bool pristine_response(int c, double kn, double kt, const double opening[2], const double slip[2], double sigma[2],
+  bool pristine_response(int c, const double opening[2], const double slip[2], double sigma[2],
                          double tau[2]) const;
   void setup_loads();
   void setup_constraints();
