@@ -152,17 +152,19 @@ __attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int
   const double inv_8ftl = f.inv_8_tensile_length[c], cohesion_length = f.cohesion_length[c];
   const double tan_internal = f.tan_internal[c];
   // No branches: whether an end is in tension or compression is random in a vibrating body, and the
-  // mispredictions cost more than the arithmetic.
-  bool inside = true;
-  for (int end = 0; end < 2; ++end) {
-    const double normal = penalty_normal_ * opening[end], shear = penalty_tangential_ * std::abs(slip[end]);
-    const double tension = std::max(normal, 0.0);
-    const double fs_length = cohesion_length + std::max(-normal, 0.0) * tan_internal;
-    inside &= (tension * inv_8ftl <= 0.25) & (shear <= 2.0 * fs_length);
-    sigma[end] = 0.5 * normal - tension * tension * inv_8ftl;
-    tau[end] = std::copysign(0.5 * shear - shear * shear * (0.125 / fs_length), slip[end]);
-  }
-  return inside;
+  // mispredictions cost more than the arithmetic. The two ends share each instruction (one divide).
+  typedef double Pair __attribute__((vector_size(16)));
+  const Pair zero = {0.0, 0.0}, gap = {opening[0], opening[1]}, slide = {slip[0], slip[1]};
+  const Pair normal = penalty_normal_ * gap;
+  const Pair shear = penalty_tangential_ * (slide < zero ? -slide : slide);
+  const Pair tension = normal > zero ? normal : zero;
+  const Pair fs_length = cohesion_length + (normal < zero ? -normal : zero) * tan_internal;
+  const auto ok = (tension * inv_8ftl <= 0.25) & (shear <= 2.0 * fs_length);
+  const Pair sigma_pair = 0.5 * normal - tension * tension * inv_8ftl;
+  const Pair magnitude = 0.5 * shear - shear * shear * (0.125 / fs_length);
+  const Pair tau_pair = slide < zero ? -magnitude : magnitude;
+  sigma[0] = sigma_pair[0], sigma[1] = sigma_pair[1], tau[0] = tau_pair[0], tau[1] = tau_pair[1];
+  return ok[0] && ok[1];
 }
 
 
