@@ -38,6 +38,7 @@ LogEvents log_events() {
   e.mech_update = event("MechUpdate");
   e.mech_energy = event("MechEnergy");
   e.mech_contact = event("MechContact");
+  e.mech_quasistatic = event("MechQuasiStatic");
   e.flow_setup = event("FlowSetup");
   e.flow_assemble = event("FlowAssemble");
   e.flow_rhs = event("FlowRhs");

@@ -11,7 +11,7 @@ struct LogStages {
 struct LogEvents {
   PetscLogEvent mesh_generate, mesh_extract, mesh_topology;
   PetscLogEvent mech_setup, mech_stable_step, mech_triangle_forces, mech_crack_forces, mech_boundary_forces,
-      mech_update, mech_energy, mech_contact;
+      mech_update, mech_energy, mech_contact, mech_quasistatic;
   PetscLogEvent flow_setup, flow_assemble, flow_rhs, flow_balance;
   PetscLogEvent io_fields, io_series, io_summary;
 };

@@ -1,7 +1,7 @@
 // Explicit FDEM mechanics, elastic stage: co-rotational CST triangles, penalty crack elements,
 // lumped masses, viscous damping C = mu I, central differences, a computed stable step.
 #pragma once
-#include <petscsys.h>
+#include <petscksp.h>
 
 #include <cstdint>
 #include <memory>
@@ -93,6 +93,17 @@ class ExplicitSolver {
   const MechOptions& options() const { return options_; }
   const FdemTopology& topology() const { return topology_; }
 
+  // Fluid pressure on the faces of crack elements: two values per listed element (Pa, at its a0/b0 and
+  // a1/b1 ends), varying linearly between; the explicit step and the quasi-static solve apply it.
+  // An empty list is no fluid load and costs nothing.
+  void set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures);
+  // Quasi-static equilibrium at the current loads by one implicit linear-elastic solve (KSP prefix
+  // mech_, default LU/MUMPS) on the same elements, small strain about the reference: intact crack
+  // elements are their penalty springs, open joints carry nothing, closed ones the normal penalty
+  // (active set). For states where nothing breaks. Sets the positions, zeroes the velocities.
+  // Returns the number of active-set passes.
+  int solve_quasistatic();
+
  private:
   struct Triangles {
     std::vector<double> dinv00, dinv01, dinv10, dinv11, area;
@@ -167,6 +178,11 @@ class ExplicitSolver {
   double gravity_work() const;
   double internal_forces_at_n(bool energy_step);
   double energy_floor() const;
+  void add_crack_pressure_forces(const double* x, const double* y, double* fx, double* fy, double* stored = nullptr) const;
+  double crack_pressure_power() const;  // sum f . v of the stored fluid forces
+  void add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const;
+  void assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const;
+  void quasistatic_load(std::vector<double>& load);
   void record_energies(double kinetic, double elastic, double vmax, double work_at_n, double dissipated_before,
                        double cross);
 
@@ -186,6 +202,18 @@ class ExplicitSolver {
   Constraints constraints_;
   MaterialConstants constants_;
   std::vector<double> damping_factor_;  // mu dt / (2 m) per node, only when damped
+  struct CrackPressure {
+    std::vector<int> crack;
+    std::vector<double> end;  // 2 per listed crack, Pa
+    std::vector<double> force;  // 8 per listed crack: the last applied (x, y) on a0, b0, a1, b1
+  } pressure_;
+  struct QuasiStatic {  // built on the first quasi-static solve
+    Mat matrix = nullptr;
+    KSP ksp = nullptr;
+    Vec solution = nullptr, rhs = nullptr;
+    ~QuasiStatic();
+  };
+  std::unique_ptr<QuasiStatic> quasistatic_;
   double penalty_normal_ = 0.0, penalty_tangential_ = 0.0, damping_ = 0.0;
   StableStep stable_;
   double dt_ = 0.0, time_ = 0.0;

@@ -1,0 +1,220 @@
+// Quasi-static equilibrium in one implicit linear-elastic solve (PETSc KSP, prefix mech_) on the same
+// FDEM elements: small-strain CST triangles, penalty springs for the intact crack elements, nothing
+// across an open joint (broken or pre-existing) and the penalty across a closed one (active set).
+// Loads: boundary tractions and pressures, gravity, in-situ stress and the fluid pressure on crack faces.
+#include <petscksp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mech/solver.hpp"
+
+namespace hydrofrac {
+
+void ExplicitSolver::set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures) {
+  if (end_pressures.size() != 2 * cracks.size())
+    throw Error("set_crack_pressure: two pressures per crack element are needed");
+  pressure_.crack = std::move(cracks);
+  pressure_.end = std::move(end_pressures);
+  pressure_.force.assign(8 * pressure_.crack.size(), 0.0);
+}
+
+// Consistent nodal forces of a pressure varying linearly along a face (seed 000 Eq. 7.24): with p0, p1
+// at the ends, L (2 p0 + p1) / 6 and L (p0 + 2 p1) / 6, pushing the two faces apart along the normal.
+void ExplicitSolver::add_crack_pressure_forces(const double* x, const double* y, double* fx, double* fy,
+                                               double* stored) const {
+  for (size_t k = 0; k < pressure_.crack.size(); ++k) {
+    const int c = pressure_.crack[k];
+    const int a0 = topology_.crack_a0[c], a1 = topology_.crack_a1[c], b0 = topology_.crack_b0[c], b1 = topology_.crack_b1[c];
+    const double tx = 0.5 * ((x[a1] + x[b1]) - (x[a0] + x[b0])), ty = 0.5 * ((y[a1] + y[b1]) - (y[a0] + y[b0]));
+    const double length = std::hypot(tx, ty), nx = ty / length, ny = -tx / length;  // from A towards B
+    const double p0 = pressure_.end[2 * k], p1 = pressure_.end[2 * k + 1];
+    const double f0 = length * (2.0 * p0 + p1) / 6.0, f1 = length * (p0 + 2.0 * p1) / 6.0;
+    fx[a0] -= f0 * nx, fy[a0] -= f0 * ny, fx[b0] += f0 * nx, fy[b0] += f0 * ny;
+    fx[a1] -= f1 * nx, fy[a1] -= f1 * ny, fx[b1] += f1 * nx, fy[b1] += f1 * ny;
+    if (stored) {
+      double* s = stored + 8 * k;
+      s[0] = -f0 * nx, s[1] = -f0 * ny, s[2] = f0 * nx, s[3] = f0 * ny;
+      s[4] = -f1 * nx, s[5] = -f1 * ny, s[6] = f1 * nx, s[7] = f1 * ny;
+    }
+  }
+}
+
+double ExplicitSolver::crack_pressure_power() const {
+  double power = 0.0;
+  for (size_t k = 0; k < pressure_.crack.size(); ++k) {
+    const int c = pressure_.crack[k];
+    const int node[4] = {topology_.crack_a0[c], topology_.crack_b0[c], topology_.crack_a1[c], topology_.crack_b1[c]};
+    const double* f = &pressure_.force[8 * k];
+    for (int j = 0; j < 4; ++j) power += f[2 * j] * nodes_.vx[node[j]] + f[2 * j + 1] * nodes_.vy[node[j]];
+  }
+  return power;
+}
+
+namespace {
+// Small-strain CST stiffness A B^T D B (plane strain), dofs (x0, y0, x1, y1, x2, y2).
+void triangle_stiffness(double d00, double d01, double d10, double d11, double area, double lambda, double shear,
+                        double k[6][6]) {
+  const double gx[3] = {-(d00 + d10), d00, d10}, gy[3] = {-(d01 + d11), d01, d11};
+  double b[3][6] = {};
+  for (int a = 0; a < 3; ++a) {
+    b[0][2 * a] = gx[a];
+    b[1][2 * a + 1] = gy[a];
+    b[2][2 * a] = gy[a];
+    b[2][2 * a + 1] = gx[a];
+  }
+  const double d[3][3] = {{lambda + 2 * shear, lambda, 0}, {lambda, lambda + 2 * shear, 0}, {0, 0, shear}};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      double sum = 0.0;
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q) sum += b[p][i] * d[p][q] * b[q][j];
+      k[i][j] = area * sum;
+    }
+}
+}  // namespace
+
+// One end pair (a, b) of a crack element: stiffness kn n n^T + kt t t^T on u_b - u_a.
+void ExplicitSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const {
+  const double tx = -ny, ty = nx;
+  const double k[2][2] = {{kn * nx * nx + kt * tx * tx, kn * nx * ny + kt * tx * ty},
+                          {kn * nx * ny + kt * tx * ty, kn * ny * ny + kt * ty * ty}};
+  const PetscInt rows[4] = {2 * a, 2 * a + 1, 2 * b, 2 * b + 1};
+  PetscScalar values[16];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) values[4 * i + j] = ((i < 2) == (j < 2) ? 1.0 : -1.0) * k[i % 2][j % 2];
+  HF_PETSC(MatSetValues(matrix, 4, rows, 4, rows, values, ADD_VALUES));
+}
+
+void ExplicitSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const {
+  HF_PETSC(MatZeroEntries(matrix));
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    const int m = tri_.material[t];
+    double k[6][6];
+    triangle_stiffness(tri_.dinv00[t], tri_.dinv01[t], tri_.dinv10[t], tri_.dinv11[t], tri_.area[t],
+                       constants_.lambda[m], constants_.shear[m], k);
+    PetscInt dofs[6];
+    for (int a = 0; a < 3; ++a) dofs[2 * a] = 2 * (3 * t + a), dofs[2 * a + 1] = 2 * (3 * t + a) + 1;
+    HF_PETSC(MatSetValues(matrix, 6, dofs, 6, dofs, &k[0][0], ADD_VALUES));
+  }
+  for (int c = 0; c < topology_.crack_count(); ++c) {
+    const bool joint = crack_state(c) == 2;
+    if (joint && !closed[c]) continue;  // an open joint carries nothing
+    const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
+    const double tx = nodes_.ref_x[a[1]] - nodes_.ref_x[a[0]], ty = nodes_.ref_y[a[1]] - nodes_.ref_y[a[0]];
+    const double length = std::hypot(tx, ty);
+    // Force per end = (pn/2) opening: the kernels' traction pn opening / L over half the length.
+    const double kn = 0.5 * penalty_normal_, kt = joint ? 0.0 : 0.5 * penalty_tangential_;
+    for (int end = 0; end < 2; ++end) add_spring(matrix, a[end], b[end], kn, kt, ty / length, -tx / length);
+  }
+  HF_PETSC(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+  HF_PETSC(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
+}
+
+// External loads at time t minus the internal force of the reference state (prestress), per dof.
+void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
+  const int n = topology_.node_count();
+  std::vector<double> save_x = nodes_.x, save_y = nodes_.y;
+  nodes_.x = nodes_.ref_x, nodes_.y = nodes_.ref_y;  // small strain: loads on the reference geometry
+  std::fill(nodes_.fx.begin(), nodes_.fx.end(), 0.0);
+  std::fill(nodes_.fy.begin(), nodes_.fy.end(), 0.0);
+  boundary_forces(time_);
+  if (options_.gravity_on)
+    for (int i = 0; i < n; ++i) {
+      nodes_.fx[i] += options_.gravity[0] / nodes_.inv_mass[i];
+      nodes_.fy[i] += options_.gravity[1] / nodes_.inv_mass[i];
+    }
+  add_crack_pressure_forces(nodes_.ref_x.data(), nodes_.ref_y.data(), nodes_.fx.data(), nodes_.fy.data());
+  std::vector<double> ix, iy;
+  internal_forces(true, true, ix, iy);  // the prestress (and in-situ crack traction) of the reference state
+  load.assign(2 * n, 0.0);
+  for (int i = 0; i < n; ++i) load[2 * i] = nodes_.fx[i] + ix[i], load[2 * i + 1] = nodes_.fy[i] + iy[i];
+  nodes_.x = std::move(save_x), nodes_.y = std::move(save_y);
+}
+
+int ExplicitSolver::solve_quasistatic() {
+  const int n = topology_.node_count(), dofs = 2 * n;
+  LogEventScope scope(events_.mech_quasistatic);
+  if (!quasistatic_) {
+    quasistatic_ = std::make_unique<QuasiStatic>();
+    HF_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, dofs, dofs, 14, nullptr, &quasistatic_->matrix));
+    HF_PETSC(MatSetOption(quasistatic_->matrix, MAT_SYMMETRIC, PETSC_TRUE));
+    HF_PETSC(KSPCreate(PETSC_COMM_SELF, &quasistatic_->ksp));
+    HF_PETSC(KSPSetOptionsPrefix(quasistatic_->ksp, "mech_"));
+    HF_PETSC(KSPSetType(quasistatic_->ksp, KSPPREONLY));
+    PC pc;
+    HF_PETSC(KSPGetPC(quasistatic_->ksp, &pc));
+    HF_PETSC(PCSetType(pc, PCLU));
+#if defined(PETSC_HAVE_MUMPS)
+    HF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+#endif
+    HF_PETSC(KSPSetFromOptions(quasistatic_->ksp));
+    HF_PETSC(MatCreateVecs(quasistatic_->matrix, &quasistatic_->solution, &quasistatic_->rhs));
+  }
+  QuasiStatic& q = *quasistatic_;
+  std::vector<double> load;
+  quasistatic_load(load);
+  // Prescribed components: every constrained node keeps its current displacement.
+  std::vector<PetscInt> held;
+  std::vector<double> held_value(dofs, 0.0);
+  for (size_t k = 0; k < constraints_.node.size(); ++k) {
+    const int i = constraints_.node[k];
+    if (constraints_.condition_x[k] >= 0) held.push_back(2 * i), held_value[2 * i] = nodes_.x[i] - nodes_.ref_x[i];
+    if (constraints_.condition_y[k] >= 0)
+      held.push_back(2 * i + 1), held_value[2 * i + 1] = nodes_.y[i] - nodes_.ref_y[i];
+  }
+  if (held.empty())
+    throw InputError("the quasi-static solve needs a displacement condition (fixed, fixed_x, fixed_y or velocity) "
+                     "on some boundary; a free body has no unique equilibrium");
+  std::vector<char> closed(topology_.crack_count(), 0);
+  int passes = 0;
+  for (bool changed = true; changed && passes < 20; ++passes) {
+    assemble_quasistatic(q.matrix, closed);
+    PetscScalar* b = nullptr;
+    HF_PETSC(VecGetArray(q.rhs, &b));
+    std::copy(load.begin(), load.end(), b);
+    HF_PETSC(VecRestoreArray(q.rhs, &b));
+    HF_PETSC(VecGetArray(q.solution, &b));
+    std::copy(held_value.begin(), held_value.end(), b);
+    HF_PETSC(VecRestoreArray(q.solution, &b));
+    HF_PETSC(MatZeroRowsColumns(q.matrix, static_cast<PetscInt>(held.size()), held.data(), penalty_normal_,
+                                q.solution, q.rhs));
+    HF_PETSC(KSPSetOperators(q.ksp, q.matrix, q.matrix));
+    HF_PETSC(KSPSolve(q.ksp, q.rhs, q.solution));
+    KSPConvergedReason reason;
+    HF_PETSC(KSPGetConvergedReason(q.ksp, &reason));
+    if (reason < 0)
+      throw InstabilityError("the quasi-static solve failed (" + std::string(KSPConvergedReasons[reason]) +
+                             "): a fragment may be held by nothing; try the dynamic mode or more boundary conditions");
+    const PetscScalar* u = nullptr;
+    HF_PETSC(VecGetArrayRead(q.solution, &u));
+    for (int i = 0; i < n; ++i) {
+      nodes_.x[i] = nodes_.ref_x[i] + u[2 * i], nodes_.y[i] = nodes_.ref_y[i] + u[2 * i + 1];
+      nodes_.vx[i] = nodes_.vy[i] = 0.0;
+      if (!std::isfinite(u[2 * i]) || !std::isfinite(u[2 * i + 1]))
+        throw InstabilityError("the quasi-static solve gave a non-finite displacement at FDEM node " + std::to_string(i) +
+                               "; a fragment may be held by nothing");
+    }
+    HF_PETSC(VecRestoreArrayRead(q.solution, &u));
+    changed = false;  // joints that interpenetrate close (penalty on), open ones in tension release
+    for (int c = 0; c < topology_.crack_count(); ++c) {
+      if (crack_state(c) != 2) continue;
+      double opening, slip;
+      crack_opening_slip(c, opening, slip);
+      const char now = opening < 0.0 ? 1 : 0;
+      if (now != closed[c]) closed[c] = now, changed = true;
+    }
+  }
+  return passes;
+}
+
+ExplicitSolver::QuasiStatic::~QuasiStatic() {
+  KSPDestroy(&ksp);
+  MatDestroy(&matrix);
+  VecDestroy(&solution);
+  VecDestroy(&rhs);
+}
+
+}  // namespace hydrofrac
