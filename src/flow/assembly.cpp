@@ -83,7 +83,7 @@ void FlowSolver::update_apertures(double t) {
       edge_open_time_[e] = step_start_;
     }
     aperture_[e] = std::max(raw, options_.min_aperture);  // never negative
-    aperture_rate_[e] = span > 0.0 ? (aperture_[e] - aperture_old_[e]) / span : 0.0;
+    aperture_rate_[e] = span > 0.0 ? (aperture_[e] - aperture_old_[e] - anticipated_[e]) / span : 0.0;
     changed |= aperture_[e] != assembled_aperture_[e];
   }
   if (changed || operator_dirty_) assemble_operator();
@@ -101,7 +101,8 @@ void FlowSolver::assemble_operator() {
   for (int e = 0; e < edges_.count(); ++e) {
     const double w = aperture_[e];
     edge_conductance[e] = w * w * w / (twelve_mu * edges_.length[e]);
-    const double storage = 0.5 * w * options_.fluid_compressibility * edges_.length[e];
+    const double storage =
+        0.5 * (w * options_.fluid_compressibility + (compliance_.empty() ? 0.0 : compliance_[e])) * edges_.length[e];
     for (int v : {edges_.vertex0[e], edges_.vertex1[e]}) {
       diagonal[dof_of_vertex_[v]] += edge_conductance[e];
       fracture_storage_[dof_of_vertex_[v]] += storage;

@@ -23,7 +23,7 @@ void FlowSolver::account_step(double t0, double t1) {
   }
   for (int e = 0; e < edges_.count(); ++e) {
     v.leaked += leakoff_sink_volume(e, t0, t1);
-    v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e]);
+    v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
   for (int d = 0; d < dof_count_; ++d) {
     if (dirichlet_source_[d] != -1) continue;
@@ -72,6 +72,10 @@ void FlowSolver::account_step(double t0, double t1) {
         leakoff_vertex_[d] += matrix_storage_[d] * (pressure_[d] - pressure_old_[d]) / dt;
         v.leaked += dt * leakoff_vertex_[d];
       }
+  }
+  for (int e = 0; e < edges_.count() && !compliance_.empty(); ++e) {
+    const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
+    anticipated_[e] = compliance_[e] * 0.5 * (pressure_[a] + pressure_[b] - pressure_old_[a] - pressure_old_[b]);
   }
   const double sink = options_.leakoff == Leakoff::Darcy ? 0.0 : v.leaked;
   const double residual = v.injected - v.fracture - v.matrix - sink - v.outflow;

@@ -51,6 +51,15 @@ void FlowSolver::set_aperture_source(const ApertureSource* source) {
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
 }
 
+void FlowSolver::set_fracture_compliance(std::vector<double> compliance) {
+  if (!compliance.empty() && compliance.size() != static_cast<size_t>(edges_.count()))
+    throw Error("set_fracture_compliance: one value per fracture edge is needed");
+  compliance_ = std::move(compliance);
+  if (compliance_.empty()) std::fill(anticipated_.begin(), anticipated_.end(), 0.0);
+  operator_dirty_ = true;
+  assemble_operator();
+}
+
 void FlowSolver::build_fractures() {
   std::vector<char> taken(mesh_.edge_count(), 0);
   for (const std::string& curve : options_.fracture_curves) {
@@ -76,6 +85,7 @@ void FlowSolver::build_fractures() {
   aperture_.assign(n, 0.0);
   aperture_old_.assign(n, 0.0);
   aperture_rate_.assign(n, 0.0);
+  anticipated_.assign(n, 0.0);
   edge_open_time_.assign(n, -1.0);
   cubic_pc_.assign(n, -1.0);
 }

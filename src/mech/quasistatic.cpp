@@ -100,13 +100,13 @@ void ExplicitSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& c
     HF_PETSC(MatSetValues(matrix, 6, dofs, 6, dofs, &k[0][0], ADD_VALUES));
   }
   for (int c = 0; c < topology_.crack_count(); ++c) {
-    const bool joint = crack_state(c) == 2;
-    if (joint && !closed[c]) continue;  // an open joint carries nothing
+    const bool joint = crack_state(c) == 2, open = joint && !closed[c];  // an open joint carries nothing
     const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
     const double tx = nodes_.ref_x[a[1]] - nodes_.ref_x[a[0]], ty = nodes_.ref_y[a[1]] - nodes_.ref_y[a[0]];
     const double length = std::hypot(tx, ty);
     // Force per end = (pn/2) opening: the kernels' traction pn opening / L over half the length.
-    const double kn = 0.5 * penalty_normal_, kt = joint ? 0.0 : 0.5 * penalty_tangential_;
+    // (Zeros are still added, so that the pattern stays the same when joints open and close.)
+    const double kn = open ? 0.0 : 0.5 * penalty_normal_, kt = joint ? 0.0 : 0.5 * penalty_tangential_;
     for (int end = 0; end < 2; ++end) add_spring(matrix, a[end], b[end], kn, kt, ty / length, -tx / length);
   }
   HF_PETSC(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));

@@ -55,6 +55,10 @@ class FlowSolver {
   FlowSolver& operator=(const FlowSolver&) = delete;
 
   void set_aperture_source(const ApertureSource* source);  // nullptr: the scene's -flow_aperture
+  // Fixed-stress-style stabilisation of a staggered coupling: an estimate of dw/dp per fracture edge
+  // (m/Pa) stored as fracture storage; the opening the mechanics later makes in response to that
+  // pressure change is then taken off the opening source, so no volume is counted twice. Empty: off.
+  void set_fracture_compliance(std::vector<double> compliance);
   void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
   void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
   bool finished() const;
@@ -138,6 +142,8 @@ class FlowSolver {
   std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
   std::vector<char> edge_open_;            // per fracture edge: the scene's aperture is > 0
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
+  std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
+  std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   double first_dt_ = 0.0;
   LogEvents events_{};

@@ -1,0 +1,62 @@
+// The staggered hydro-mechanical loop: each coupling step runs flow -> mechanics -> apertures.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+#include "hydrofrac/flow/solver.hpp"
+#include "hydrofrac/mech/solver.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace hydrofrac {
+
+struct CouplingOptions {
+  double dt = 0.0;                    // -couple_dt: coupling step, s
+  std::string mode = "quasistatic";   // -couple_mode: quasistatic (implicit solve) | dynamic (explicit sub-steps)
+  bool stabilise = true;              // -couple_stabilise: fixed-stress-style fracture storage
+  double stabilisation_factor = 1.0;  // -couple_stabilisation_factor: times the estimated dw/dp
+};
+
+CouplingOptions read_coupling_options(MPI_Comm comm);
+
+class CoupledLoop {
+ public:
+  // The flow's fracture edges must be crack elements of the mechanics' topology (embedded curves).
+  CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
+              CouplingOptions options);
+  void step();  // flow over [t, t + dt] with the current apertures, then the mechanics under that pressure
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  // dw/dp used by the stabilisation, m/Pa (0 when off).
+  double compliance() const { return compliance_; }
+
+ private:
+  class MechanicsApertures : public ApertureSource {
+   public:
+    MechanicsApertures(const ExplicitSolver& mechanics, const std::vector<int>& crack)
+        : mechanics_(mechanics), crack_(crack) {}
+    void apertures(double t, const FractureEdges& edges, double* w) const override;
+
+   private:
+    const ExplicitSolver& mechanics_;
+    const std::vector<int>& crack_;  // crack element of each fracture edge
+  };
+  void apply_pressure();
+  void update_compliance();
+  void advance_mechanics(double t_end);
+
+  ExplicitSolver& mechanics_;
+  FlowSolver& flow_;
+  const ContinuumMesh& mesh_;
+  const FdemTopology& topology_;
+  CouplingOptions options_;
+  std::vector<int> crack_of_edge_;
+  std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
+  MechanicsApertures apertures_;
+  double time_ = 0.0, compliance_ = 0.0;
+  long steps_ = 0;
+};
+
+}  // namespace hydrofrac

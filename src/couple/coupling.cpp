@@ -1,0 +1,108 @@
+#include "hydrofrac/couple/coupling.hpp"
+
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+
+namespace hydrofrac {
+
+namespace {
+PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t length) {
+  PetscBool stabilise = o.stabilise ? PETSC_TRUE : PETSC_FALSE;
+  PetscFunctionBeginUser;
+  PetscOptionsBegin(comm, "couple_", "Hydro-mechanical coupling (staggered)", "couple");
+  PetscCall(PetscOptionsReal("-dt", "Coupling step (s)", "", o.dt, &o.dt, nullptr));
+  PetscCall(PetscOptionsString("-mode", "Mechanics per coupling step: quasistatic | dynamic", "", mode, mode, length,
+                               nullptr));
+  PetscCall(PetscOptionsBool("-stabilise", "Fixed-stress-style fracture storage dw/dp", "", stabilise, &stabilise,
+                             nullptr));
+  PetscCall(PetscOptionsReal("-stabilisation_factor", "Factor on the estimated dw/dp (-)", "", o.stabilisation_factor,
+                             &o.stabilisation_factor, nullptr));
+  PetscOptionsEnd();
+  o.stabilise = stabilise;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+}  // namespace
+
+CouplingOptions read_coupling_options(MPI_Comm comm) {
+  CouplingOptions o;
+  char mode[64] = "quasistatic";
+  HF_PETSC(read_block(comm, o, mode, sizeof mode));
+  o.mode = mode;
+  require_positive("couple_dt", o.dt, "s");
+  if (o.mode != "quasistatic" && o.mode != "dynamic")
+    throw InputError("option -couple_mode = " + o.mode + ": allowed: quasistatic, dynamic");
+  require_positive("couple_stabilisation_factor", o.stabilisation_factor, "");
+  return o;
+}
+
+void CoupledLoop::MechanicsApertures::apertures(double, const FractureEdges& edges, double* w) const {
+  for (int e = 0; e < edges.count(); ++e) w[e] = mechanics_.crack_aperture(crack_[e]);
+}
+
+CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
+                         const FdemTopology& topology, CouplingOptions options)
+    : mechanics_(mechanics),
+      flow_(flow),
+      mesh_(mesh),
+      topology_(topology),
+      options_(options),
+      apertures_(mechanics, crack_of_edge_) {
+  std::vector<int> crack_of_mesh_edge(mesh.edge_count(), -1);
+  for (int c = 0; c < topology.crack_count(); ++c) crack_of_mesh_edge[topology.crack_edge[c]] = c;
+  const FractureEdges& edges = flow.fractures();
+  for (int e = 0; e < edges.count(); ++e) {
+    const int c = crack_of_mesh_edge[edges.mesh_edge[e]];
+    if (c < 0)
+      throw InputError("a flow fracture edge lies on the boundary, not on a crack element: couple only embedded curves");
+    crack_of_edge_.push_back(c);
+    a0_is_vertex0_.push_back(mesh.triangle_vertices[topology.crack_a0[c]] == edges.vertex0[e]);
+  }
+  flow_.set_aperture_source(&apertures_);
+  update_compliance();
+}
+
+// A uniform dw/dp for the wet fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
+// half the fracture length. Fixed-stress splits stay stable with any value above about half the true one.
+void CoupledLoop::update_compliance() {
+  if (!options_.stabilise) return;
+  const FractureEdges& edges = flow_.fractures();
+  double length = 0.0;
+  for (int e = 0; e < edges.count(); ++e) length += edges.length[e];
+  const Material& m = mechanics_.options().materials[0];
+  const double plane_strain_modulus = m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
+  compliance_ = options_.stabilisation_factor * M_PI * 0.5 * length / plane_strain_modulus;
+  flow_.set_fracture_compliance(std::vector<double>(edges.count(), compliance_));
+}
+
+void CoupledLoop::apply_pressure() {
+  const FractureEdges& edges = flow_.fractures();
+  std::vector<double> ends(2 * edges.count());
+  for (int e = 0; e < edges.count(); ++e) {
+    const double p0 = flow_.vertex_pressure(edges.vertex0[e]), p1 = flow_.vertex_pressure(edges.vertex1[e]);
+    ends[2 * e] = a0_is_vertex0_[e] ? p0 : p1;
+    ends[2 * e + 1] = a0_is_vertex0_[e] ? p1 : p0;
+  }
+  mechanics_.set_crack_pressure(crack_of_edge_, ends);
+}
+
+void CoupledLoop::advance_mechanics(double t_end) {
+  if (options_.mode == "quasistatic") {
+    mechanics_.solve_quasistatic();
+    return;
+  }
+  while (mechanics_.time() < t_end * (1.0 - 1e-12)) mechanics_.step();
+}
+
+void CoupledLoop::step() {
+  const double t_end = time_ + options_.dt;
+  flow_.set_stop_time(t_end);
+  while (flow_.time() < t_end * (1.0 - 1e-12)) flow_.step();
+  apply_pressure();
+  advance_mechanics(t_end);
+  time_ = t_end;
+  ++steps_;
+}
+
+}  // namespace hydrofrac
