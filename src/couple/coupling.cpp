@@ -76,6 +76,13 @@ void CoupledLoop::update_compliance() {
   flow_.set_fracture_compliance(std::vector<double>(edges.count(), compliance_));
 }
 
+double CoupledLoop::crack_volume() const {
+  const FractureEdges& edges = flow_.fractures();
+  double volume = 0.0;
+  for (int e = 0; e < edges.count(); ++e) volume += edges.length[e] * mechanics_.crack_aperture(crack_of_edge_[e]);
+  return volume;
+}
+
 void CoupledLoop::apply_pressure() {
   const FractureEdges& edges = flow_.fractures();
   std::vector<double> ends(2 * edges.count());

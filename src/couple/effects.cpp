@@ -48,9 +48,6 @@ Effects read_effects(MPI_Comm comm) {
   check_choice("effects_leakoff", e.leakoff, {"none", "uniform", "carter", "darcy"}, {});
   if (e.leakoff != "none" && e.fluid != "lubrication")
     throw InputError("option -effects_leakoff = " + e.leakoff + " needs -effects_fluid lubrication (it is " + e.fluid + ")");
-  if (e.fluid != "none" && e.mechanics != "none")
-    throw InputError("options -effects_mechanics = " + e.mechanics + " and -effects_fluid = " + e.fluid +
-                     ": the hydro-mechanical coupling is not in this version; run the flow with -effects_mechanics none");
   if (e.fluid == "none" && e.mechanics == "none")
     throw InputError("options -effects_mechanics = none and -effects_fluid = none: nothing to simulate");
   return e;

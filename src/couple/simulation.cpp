@@ -70,6 +70,10 @@ void Simulation::setup() {
     if (effects_.mechanics != "none")
       mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem", effects_.contact == "full");
     if (effects_.fluid == "lubrication") flow_options_ = read_flow_options(comm_, parse_leakoff(effects_.leakoff));
+    if (effects_.fluid == "lubrication" && effects_.mechanics != "none") {
+      couple_options_ = read_coupling_options(comm_);
+      flow_options_.dt = couple_options_.dt;  // one flow step per coupling step
+    }
     if (rank_ == 0) prepare_output_dir(run_.output_dir, "output_dir");
     mesh_ = load_mesh(mesh_options_);
     if (effects_.mechanics != "none") topology_ = build_fdem_topology(mesh_);
@@ -96,6 +100,9 @@ void Simulation::setup() {
     if (effects_.mechanics != "none")
       solver_ = std::make_unique<ExplicitSolver>(comm_, mesh_, topology_, std::move(mech_options_));
     if (effects_.fluid == "lubrication") flow_ = std::make_unique<FlowSolver>(comm_, mesh_, flow_options_, run_.time_end);
+    if (solver_ && flow_)
+      coupling_ = std::make_unique<CoupledLoop>(*solver_, *flow_, mesh_, topology_, couple_options_);
+    if (flow_) flow_->check_well_posed();
   }
   wall_setup_ = seconds(start);
   start = Clock::now();
@@ -133,6 +140,7 @@ void Simulation::setup_output() {
   for (const BoundaryCondition& bc : solver_->options().boundary_conditions)  // the load on each support, N/m
     if (bc.is_displacement())
       columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
+  if (coupling_) columns = coupled_series_columns();
   series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
 }
 
@@ -197,8 +205,13 @@ void Simulation::print_start() {
       PetscPrintf(comm_, "warning: the mesh is too coarse for the process zone: aim for 3-5 elements across %.4g m "
                   "(-mesh_size <= %.3g m)\n", long_crack, long_crack / 3.0);
   }
-  PetscPrintf(comm_, "penalty pn = %.4g Pa, damping mu = %.4g kg/(m s), %.0f steps to t_end = %.4g s\n",
-              solver_->penalty_normal(), solver_->damping(), std::ceil(run_.time_end / s.used), run_.time_end);
+  if (coupling_ && couple_options_.mode == "quasistatic")
+    PetscPrintf(comm_, "penalty pn = %.4g Pa; one implicit quasi-static solve per coupling step (KSP prefix mech_)\n",
+                solver_->penalty_normal());
+  else
+    PetscPrintf(comm_, "penalty pn = %.4g Pa, damping mu = %.4g kg/(m s), %.0f steps to t_end = %.4g s\n",
+                solver_->penalty_normal(), solver_->damping(), std::ceil(run_.time_end / s.used), run_.time_end);
+  if (flow_) print_flow_line();
 }
 
 void Simulation::write_frame() {
@@ -237,6 +250,24 @@ void Simulation::write_frame() {
   frame.node_fields = {std::move(displacement), std::move(velocity)};
   frame.triangle_fields = {std::move(stress)};
   frame.crack_fields = {std::move(state), std::move(damage), std::move(opening), std::move(slip), std::move(aperture)};
+  if (flow_) {  // the fluid pressure on the crack elements that carry flow (0 elsewhere: dry)
+    Field pressure{"fracture_pressure", 1, std::vector<double>(nc, 0.0)};
+    std::vector<int> crack_of_edge(mesh_.edge_count(), -1);
+    for (int c = 0; c < nc; ++c) crack_of_edge[topology_.crack_edge[c]] = c;
+    std::vector<double> edge_pressure;
+    flow_->fracture_pressure(edge_pressure);
+    const FractureEdges& edges = flow_->fractures();
+    for (int e = 0; e < edges.count(); ++e)
+      if (crack_of_edge[edges.mesh_edge[e]] >= 0) pressure.values[crack_of_edge[edges.mesh_edge[e]]] = edge_pressure[e];
+    frame.crack_fields.push_back(std::move(pressure));
+    bool everywhere = true;
+    for (int v = 0; v < mesh_.vertex_count() && everywhere; ++v) everywhere = flow_->in_solve(v);
+    if (everywhere) {  // on the FDEM nodes, through the vertex each node copies
+      Field node_pressure{"pressure", 1, std::vector<double>(n)};
+      for (int i = 0; i < n; ++i) node_pressure.values[i] = flow_->vertex_pressure(mesh_.triangle_vertices[i]);
+      frame.node_fields.push_back(std::move(node_pressure));
+    }
+  }
   fields_->write(frame);
   wall_output_ += seconds(start);
 }
@@ -260,8 +291,66 @@ void Simulation::write_series_row() {
 }
 
 void Simulation::run() {
-  if (solver_) run_mechanics();
+  if (coupling_) run_coupled();
+  else if (solver_) run_mechanics();
   else run_flow();
+}
+
+std::vector<std::string> Simulation::coupled_series_columns() const {
+  std::vector<std::string> columns = flow_series_columns();
+  columns.insert(columns.end(), {"crack_volume", "broken_count"});
+  if (couple_options_.mode == "dynamic")
+    columns.insert(columns.end(), {"kinetic_energy", "elastic_energy", "external_work", "energy_balance_error"});
+  return columns;
+}
+
+void Simulation::write_coupled_series_row() {
+  if (rank_ != 0) return;
+  LogStageScope stage(log_stages().output);
+  const FlowVolumes& v = flow_->volumes();
+  std::vector<double> row{coupling_->time(), static_cast<double>(coupling_->step_count()), flow_->last_dt()};
+  const int well = injection_vertex(flow_->options(), mesh_);
+  if (well >= 0) row.push_back(flow_->vertex_pressure(well));
+  row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
+                         static_cast<double>(flow_->linear_iterations())});
+  row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count())});
+  if (couple_options_.mode == "dynamic") {
+    const EnergyTerms& e = solver_->energies();
+    row.insert(row.end(), {e.kinetic, e.elastic, e.external_work, e.balance_error});
+  }
+  for (double value : row)
+    if (!std::isfinite(value))
+      throw InstabilityError("coupling step " + std::to_string(coupling_->step_count()) + ": a series value is not finite");
+  series_->row(row);
+}
+
+void Simulation::run_coupled() {
+  write_frame();
+  write_coupled_series_row();
+  Progress progress(comm_, run_.time_end, run_.progress_interval);
+  double next_frame = run_.fields_interval;
+  auto start = Clock::now();
+  while (coupling_->time() < run_.time_end * (1 - 1e-12) &&
+         !(run_.max_steps > 0 && coupling_->step_count() >= run_.max_steps)) {
+    {
+      LogStageScope stage(log_stages().flow);
+      if (couple_options_.mode == "dynamic") solver_->request_energy();
+      coupling_->step();
+    }
+    write_coupled_series_row();
+    if (run_.fields_interval > 0 && coupling_->time() >= next_frame && coupling_->time() < run_.time_end * (1 - 1e-12)) {
+      write_frame();
+      next_frame += run_.fields_interval * std::floor((coupling_->time() - next_frame) / run_.fields_interval + 1);
+    }
+    progress.update(coupling_->time(), coupling_->step_count());
+  }
+  wall_flow_ = seconds(start) - wall_output_;
+  write_frame();
+  progress.finish(coupling_->time(), coupling_->step_count());
+  write_summary("complete", "");
+  if (couple_options_.mode == "dynamic") print_end();
+  PetscPrintf(comm_, "coupling: %ld steps to t = %.4e s\n", coupling_->step_count(), coupling_->time());
+  print_flow_end();
 }
 
 void Simulation::run_mechanics() {
@@ -373,9 +462,19 @@ void Simulation::print_flow_start() {
   MPI_Comm_size(comm_, &size);
   PetscPrintf(comm_, "mesh %s: %d vertices, %d triangles, h in [%.3g, %.3g] m\n", mesh_.source.c_str(),
               mesh_.vertex_count(), mesh_.triangle_count(), mesh_.min_edge_length(), mesh_.mean_edge_length());
+  print_flow_line();
+}
+
+void Simulation::print_flow_line() {
+  int size = 1;
+  MPI_Comm_size(comm_, &size);
   PetscPrintf(comm_, "flow: %d pressure unknowns on %d rank(s), %d fracture edges, leak-off %s, t_end = %.4g s\n",
               flow_->unknowns(), size, flow_->fractures().count(), leakoff_name(flow_->options().leakoff),
               run_.time_end);
+  if (coupling_)
+    PetscPrintf(comm_, "coupling: staggered, step %.4g s, mechanics %s, stabilisation %s (dw/dp = %.4g m/Pa)\n",
+                couple_options_.dt, couple_options_.mode.c_str(), couple_options_.stabilise ? "on" : "off",
+                coupling_->compliance());
 }
 
 void Simulation::print_flow_end() {

@@ -204,14 +204,15 @@ void FlowSolver::find_floating_parts(const std::vector<double>& diagonal, const 
       for (int d : well_dofs_[w]) fed[find_root(parent, d)] = 1;
   for (int v : flux_vertex_) fed[find_root(parent, dof_of_vertex_[v])] = 1;
   const double regularising = dirichlet_scale_ * first_dt_;
+  closed_and_fed_.clear();
   for (int d = 0; d < dof_count_; ++d) {
     int root = find_root(parent, d);
     regularised_[d] = held[root] ? 0.0 : regularising;
-    if (!held[root] && fed[root]) {
+    if (!held[root] && fed[root] && closed_and_fed_.empty()) {
       int v = vertex_of_dof_[d];
-      throw InputError("fluid is injected into a closed region with no storage and no pressure condition (near (" +
-                       format_number(mesh_.vertex_x[v]) + ", " + format_number(mesh_.vertex_y[v]) +
-                       ") m): set -flow_fluid_compressibility, a matrix storage, or a pressure condition");
+      closed_and_fed_ = "fluid is injected into a closed region with no storage and no pressure condition (near (" +
+                        format_number(mesh_.vertex_x[v]) + ", " + format_number(mesh_.vertex_y[v]) +
+                        ") m): set -flow_fluid_compressibility, a matrix storage, or a pressure condition";
     }
   }
   (void)diagonal;

@@ -215,7 +215,7 @@ PetscErrorCode read_block(MPI_Comm comm, FlowOptions& o, RawFlowOptions& raw) {
     raw.region_storage_biot.emplace_back(storage, biot);
     raw.region_biot.push_back(biot_modulus);
   }
-  PetscCall(PetscOptionsString("-fractures", "Curves that carry cubic-law fracture flow, comma separated", "",
+  PetscCall(PetscOptionsString("-fractures", "Curves that carry cubic-law fracture flow, comma separated, or all (every interior edge)", "",
                                fractures, fractures, sizeof fractures, nullptr));
   PetscCall(PetscOptionsString("-aperture", "Hydraulic aperture w(x, y, t) of the fractures (m)", "", aperture,
                                aperture, sizeof aperture, nullptr));
@@ -328,7 +328,8 @@ int vertex_at(const ContinuumMesh& mesh, const double position[2], const std::st
 }  // namespace
 
 void resolve_flow_options(FlowOptions& o, const ContinuumMesh& mesh) {
-  for (const std::string& curve : o.fracture_curves) mesh.curve_group_index(curve, "flow_fractures");
+  for (const std::string& curve : o.fracture_curves)
+    if (!(curve == "all" && o.fracture_curves.size() == 1)) mesh.curve_group_index(curve, "flow_fractures");
   if (o.leakoff != Leakoff::Darcy && o.fracture_curves.empty())
     throw InputError("option -flow_fractures is empty and -effects_leakoff is " + std::string(leakoff_name(o.leakoff)) +
                      ": with no matrix flow there is nothing to solve; name fracture curves or use leakoff darcy");

@@ -62,9 +62,15 @@ void FlowSolver::set_fracture_compliance(std::vector<double> compliance) {
 
 void FlowSolver::build_fractures() {
   std::vector<char> taken(mesh_.edge_count(), 0);
+  // "all": every interior edge is a potential fracture (a crack element joins the flow when it opens).
+  std::vector<int> all_interior;
+  const bool all = options_.fracture_curves.size() == 1 && options_.fracture_curves[0] == "all";
+  for (int e = 0; e < mesh_.edge_count() && all; ++e)
+    if (!mesh_.is_boundary_edge(e)) all_interior.push_back(e);
   for (const std::string& curve : options_.fracture_curves) {
-    const CurveGroup& group = mesh_.curve_groups[mesh_.curve_group_index(curve, "flow_fractures")];
-    for (int e : group.edges) {
+    const std::vector<int>& group_edges =
+        all ? all_interior : mesh_.curve_groups[mesh_.curve_group_index(curve, "flow_fractures")].edges;
+    for (int e : group_edges) {
       if (taken[e]) continue;
       taken[e] = 1;
       int a = mesh_.edge_vertices[2 * e], b = mesh_.edge_vertices[2 * e + 1];
@@ -417,10 +423,15 @@ void FlowSolver::gather_pressure() {
   HF_PETSC(VecRestoreArrayRead(pressure_all_, &p));
 }
 
+void FlowSolver::check_well_posed() const {
+  if (!closed_and_fed_.empty()) throw InputError(closed_and_fed_);
+}
+
 bool FlowSolver::finished() const { return time_ >= t_end_ * (1.0 - 1e-12); }
 
 void FlowSolver::step() {
   if (finished()) return;
+  check_well_posed();
   PetscReal dt = 0.0;
   HF_PETSC(TSGetTimeStep(ts_, &dt));
   const double limit = stop_time_ > time_ * (1.0 + 1e-12) ? std::min(stop_time_, t_end_) : t_end_;

@@ -31,6 +31,8 @@ class CoupledLoop {
   long step_count() const { return steps_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off).
   double compliance() const { return compliance_; }
+  // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
+  double crack_volume() const;
 
  private:
   class MechanicsApertures : public ApertureSource {

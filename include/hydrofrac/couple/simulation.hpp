@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "hydrofrac/couple/coupling.hpp"
 #include "hydrofrac/couple/effects.hpp"
 #include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/io/output.hpp"
@@ -41,12 +42,16 @@ class Simulation {
   void setup_flow_output();
   void run_mechanics();
   void run_flow();
+  void run_coupled();
+  void write_coupled_series_row();
+  std::vector<std::string> coupled_series_columns() const;
   void write_frame();
   void write_flow_frame();
   void write_series_row();
   void write_flow_series_row();
   void print_flow_start();
   void print_flow_end();
+  void print_flow_line();
   std::vector<std::string> flow_series_columns() const;
   void write_summary(const std::string& status, const std::string& message);
   void print_start();
@@ -63,6 +68,8 @@ class Simulation {
   std::unique_ptr<ExplicitSolver> solver_;   // only with mechanics
   FlowOptions flow_options_;
   std::unique_ptr<FlowSolver> flow_;         // only with a fluid
+  CouplingOptions couple_options_;
+  std::unique_ptr<CoupledLoop> coupling_;    // only with mechanics and a fluid
   int rank_ = 0;
   std::unique_ptr<FieldWriter> fields_;
   std::unique_ptr<SeriesWriter> series_;

@@ -59,6 +59,9 @@ class FlowSolver {
   // (m/Pa) stored as fracture storage; the opening the mechanics later makes in response to that
   // pressure change is then taken off the opening source, so no volume is counted twice. Empty: off.
   void set_fracture_compliance(std::vector<double> compliance);
+  // Throws InputError when fluid is injected into a part with no storage and no pressure condition
+  // (checked again before every step; call it once the aperture source is in place).
+  void check_well_posed() const;
   void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
   void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
   bool finished() const;
@@ -146,6 +149,7 @@ class FlowSolver {
   std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   double first_dt_ = 0.0;
+  std::string closed_and_fed_;  // why the current operator is singular, or empty
   LogEvents events_{};
   double dirichlet_scale_ = 1.0;
 
