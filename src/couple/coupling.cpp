@@ -19,6 +19,10 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              nullptr));
   PetscCall(PetscOptionsReal("-stabilisation_factor", "Factor on the estimated dw/dp (-)", "", o.stabilisation_factor,
                              &o.stabilisation_factor, nullptr));
+  PetscCall(PetscOptionsInt("-iterations", "Fixed-point passes per coupling step, at most (quasistatic) (-)", "",
+                            o.iterations, &o.iterations, nullptr));
+  PetscCall(PetscOptionsReal("-tolerance", "Fixed-point tolerance: relative change of the pressure (-)", "",
+                             o.tolerance, &o.tolerance, nullptr));
   PetscOptionsEnd();
   o.stabilise = stabilise;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -34,6 +38,11 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
   if (o.mode != "quasistatic" && o.mode != "dynamic")
     throw InputError("option -couple_mode = " + o.mode + ": allowed: quasistatic, dynamic");
   require_positive("couple_stabilisation_factor", o.stabilisation_factor, "");
+  if (o.iterations < 1) throw InputError("option -couple_iterations = " + std::to_string(o.iterations) + " must be >= 1");
+  if (o.iterations > 1 && o.mode == "dynamic")
+    throw InputError("option -couple_iterations = " + std::to_string(o.iterations) +
+                     ": fixed-point passes need -couple_mode quasistatic (the explicit mechanics cannot step back)");
+  require_positive("couple_tolerance", o.tolerance, "");
   return o;
 }
 
@@ -92,6 +101,7 @@ void CoupledLoop::apply_pressure() {
     ends[2 * e + 1] = a0_is_vertex0_[e] ? p1 : p0;
   }
   mechanics_.set_crack_pressure(crack_of_edge_, ends);
+  flow_.mechanics_followed();
 }
 
 void CoupledLoop::advance_mechanics(double t_end) {
@@ -102,12 +112,32 @@ void CoupledLoop::advance_mechanics(double t_end) {
   while (mechanics_.time() < t_end * (1.0 - 1e-12)) mechanics_.step();
 }
 
+// Flow with the current apertures, then the mechanics under the new pressure; with -couple_iterations,
+// the flow step is repeated from the same start against the mechanics' answer until the pressure settles.
 void CoupledLoop::step() {
   const double t_end = time_ + options_.dt;
-  flow_.set_stop_time(t_end);
-  while (flow_.time() < t_end * (1.0 - 1e-12)) flow_.step();
-  apply_pressure();
-  advance_mechanics(t_end);
+  const bool iterate = options_.iterations > 1;
+  if (iterate) flow_.save_checkpoint();
+  std::vector<double> previous;
+  last_iterations_ = 0;
+  for (int pass = 0; pass < options_.iterations; ++pass) {
+    if (pass > 0) flow_.restore_checkpoint();
+    flow_.set_stop_time(t_end);
+    while (flow_.time() < t_end * (1.0 - 1e-12)) flow_.step();
+    apply_pressure();
+    advance_mechanics(t_end);
+    ++last_iterations_;
+    if (!iterate) break;
+    std::vector<double> now;
+    flow_.fracture_pressure(now);
+    double change = 0.0, scale = 0.0;
+    for (size_t e = 0; e < now.size(); ++e) {
+      scale = std::max(scale, std::abs(now[e]));
+      if (!previous.empty()) change = std::max(change, std::abs(now[e] - previous[e]));
+    }
+    if (!previous.empty() && change <= options_.tolerance * scale) break;
+    previous = std::move(now);
+  }
   time_ = t_end;
   ++steps_;
 }

@@ -72,6 +72,11 @@ void FlowSolver::update_apertures(double t) {
   aperture_source_->apertures(t, edges_, aperture_.data());
   const double span = t - step_start_;
   bool changed = false;
+  // The stored opening is w_m + dw/dp (p - p_m), (w_m, p_m) the mechanics' latest state: between the
+  // state at the step start and the latest one, the compliance already stored dw/dp (p_m1 - p_m0).
+  fetched_mechanics_pressure_ = mechanics_pressure_;
+  for (int e = 0; e < edges_.count(); ++e)
+    anticipated_[e] = compliance_.empty() ? 0.0 : compliance_[e] * (mechanics_pressure_[e] - start_mechanics_pressure_[e]);
   for (int e = 0; e < edges_.count(); ++e) {
     const double raw = aperture_[e];
     if (!std::isfinite(raw))

@@ -73,10 +73,6 @@ void FlowSolver::account_step(double t0, double t1) {
         v.leaked += dt * leakoff_vertex_[d];
       }
   }
-  for (int e = 0; e < edges_.count() && !compliance_.empty(); ++e) {
-    const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
-    anticipated_[e] = compliance_[e] * 0.5 * (pressure_[a] + pressure_[b] - pressure_old_[a] - pressure_old_[b]);
-  }
   const double sink = options_.leakoff == Leakoff::Darcy ? 0.0 : v.leaked;
   const double residual = v.injected - v.fracture - v.matrix - sink - v.outflow;
   const double scale = std::max({std::abs(v.injected), std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) +

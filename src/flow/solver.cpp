@@ -43,6 +43,7 @@ FlowSolver::~FlowSolver() {
   VecDestroy(&work_);
   VecDestroy(&pressure_all_);
   VecScatterDestroy(&to_all_);
+  VecDestroy(&checkpoint_.solution);
 }
 
 void FlowSolver::set_aperture_source(const ApertureSource* source) {
@@ -92,6 +93,9 @@ void FlowSolver::build_fractures() {
   aperture_old_.assign(n, 0.0);
   aperture_rate_.assign(n, 0.0);
   anticipated_.assign(n, 0.0);
+  mechanics_pressure_.assign(n, 0.0);
+  fetched_mechanics_pressure_.assign(n, 0.0);
+  start_mechanics_pressure_.assign(n, 0.0);
   edge_open_time_.assign(n, -1.0);
   cubic_pc_.assign(n, -1.0);
 }
@@ -423,6 +427,32 @@ void FlowSolver::gather_pressure() {
   HF_PETSC(VecRestoreArrayRead(pressure_all_, &p));
 }
 
+void FlowSolver::mechanics_followed() {
+  for (int e = 0; e < edges_.count(); ++e)
+    mechanics_pressure_[e] =
+        0.5 * (pressure_[dof_of_vertex_[edges_.vertex0[e]]] + pressure_[dof_of_vertex_[edges_.vertex1[e]]]);
+}
+
+void FlowSolver::save_checkpoint() {
+  Checkpoint& c = checkpoint_;
+  if (!c.solution) HF_PETSC(VecDuplicate(solution_, &c.solution));
+  HF_PETSC(VecCopy(solution_, c.solution));
+  c.time = time_, c.last_dt = last_dt_, c.step_start = step_start_, c.steps = steps_, c.volumes = volumes_;
+  c.pressure = pressure_, c.pressure_old = pressure_old_, c.aperture = aperture_, c.aperture_old = aperture_old_;
+  c.anticipated = anticipated_, c.open_time = edge_open_time_, c.open = edge_open_, c.fetched = fetched_mechanics_pressure_;
+}
+
+void FlowSolver::restore_checkpoint() {
+  const Checkpoint& c = checkpoint_;
+  if (!c.solution) throw Error("restore_checkpoint: no checkpoint was saved");
+  HF_PETSC(VecCopy(c.solution, solution_));
+  time_ = c.time, last_dt_ = c.last_dt, step_start_ = c.step_start, steps_ = c.steps, volumes_ = c.volumes;
+  pressure_ = c.pressure, pressure_old_ = c.pressure_old, aperture_ = c.aperture, aperture_old_ = c.aperture_old;
+  anticipated_ = c.anticipated, edge_open_time_ = c.open_time, edge_open_ = c.open, fetched_mechanics_pressure_ = c.fetched;
+  HF_PETSC(TSSetTime(ts_, time_));
+  HF_PETSC(TSSetStepNumber(ts_, steps_));
+}
+
 void FlowSolver::check_well_posed() const {
   if (!closed_and_fed_.empty()) throw InputError(closed_and_fed_);
 }
@@ -439,6 +469,7 @@ void FlowSolver::step() {
   step_start_ = time_;
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  start_mechanics_pressure_ = fetched_mechanics_pressure_;
   HF_PETSC(TSStep(ts_));
   SNES snes;
   SNESConvergedReason reason;

@@ -43,7 +43,7 @@ MechOptions mechanics_options(const ContinuumMesh& mesh) {
 
 FlowOptions flow_options(const ContinuumMesh& mesh, double dt) {
   FlowOptions o;
-  o.viscosity = 1e-8;  // uniform pressure along the crack
+  o.viscosity = 1e-8;  // nearly uniform pressure along the crack (the viscous drop is 1e-4 of p)
   o.fluid_compressibility = kFluidCompressibility;
   o.fracture_curves = {"crack"};
   o.aperture = Expression::parse("1e-5", "-flow_aperture");  // until the mechanics supplies it
@@ -78,15 +78,20 @@ double crack_compliance(const ContinuumMesh& mesh, const FdemTopology& topology)
 
 struct Injection {
   std::vector<double> pressure;  // at the well, after each coupling step
+  std::vector<double> mean;      // the length-weighted mean along the crack
   double balance = 0.0;
+  int passes = 0;  // most fixed-point passes in a step
 };
 
-Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt) {
+Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt,
+              int iterations = 1) {
   ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
   FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt), steps * dt);
   CouplingOptions c;
   c.dt = dt;
   c.stabilise = stabilise;
+  c.iterations = iterations;
+  c.tolerance = 1e-10;
   CoupledLoop loop(mechanics, flow, mesh, topology, c);
   int well = -1;
   for (const PointGroup& g : mesh.point_groups)
@@ -94,7 +99,14 @@ Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stab
   Injection r;
   for (int s = 0; s < steps; ++s) {
     loop.step();
+    r.passes = std::max(r.passes, loop.last_iterations());
     r.pressure.push_back(flow.vertex_pressure(well));
+    std::vector<double> edge;
+    flow.fracture_pressure(edge);
+    double sum = 0.0, length = 0.0;
+    for (int e = 0; e < flow.fractures().count(); ++e)
+      sum += edge[e] * flow.fractures().length[e], length += flow.fractures().length[e];
+    r.mean.push_back(sum / length);
     r.balance = std::max(r.balance, flow.volumes().balance_error);
     if (!std::isfinite(r.pressure.back()) || std::abs(r.pressure.back()) > 1e12) break;
   }
@@ -104,8 +116,9 @@ Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stab
 
 namespace {
 double expected_pressure(double compliance, double t) {
-  // Q t = C p + c_f p (C p + 2 a w_r): the opening plus the compression of the fluid in the crack.
-  const double a = kFluidCompressibility * compliance, b = compliance + kFluidCompressibility * 2.0 * kResidual;
+  // Q dt = dV + V c_f dp with V = C p + 2 a w_r: Q t = C p + c_f (C p^2 / 2 + 2 a w_r p), the opening plus
+  // the compression of the fluid the crack holds.
+  const double a = 0.5 * kFluidCompressibility * compliance, b = compliance + kFluidCompressibility * 2.0 * kResidual;
   return (-b + std::sqrt(b * b + 4 * a * kRate * t)) / (2 * a);
 }
 }  // namespace
@@ -142,6 +155,25 @@ TEST(CoupledInjection, StabilisedSplitFollowsTheCompliance) {
   const double order = std::log2(offsets[0] / offsets[1]);
   std::printf("lag offset falls with the coupling step: observed order %.2f (expected 1 +- 0.2)\n", order);
   EXPECT_NEAR(order, 1.0, 0.2);
+}
+
+TEST(CoupledInjection, FixedPointIterationsRemoveTheLag) {
+  ContinuumMesh mesh = crack_mesh();
+  FdemTopology topology = build_fdem_topology(mesh);
+  const double compliance = crack_compliance(mesh, topology);
+  const Injection r = run(mesh, topology, true, 5, 2.0, 30);
+  double worst = 0.0;
+  for (size_t s = 0; s < r.mean.size(); ++s) {  // the mean: the well also carries the small viscous drop
+    const double expected = expected_pressure(compliance, 2.0 * (s + 1));
+    worst = std::max(worst, std::abs(r.mean[s] / expected - 1));
+    std::printf("iterated, t = %4.1f s: mean crack pressure %.8e Pa (from the compliance %.8e), at the well %.8e\n",
+                2.0 * (s + 1), r.mean[s], expected, r.pressure[s]);
+  }
+  std::printf("fixed-point iterations (tolerance 1e-10, at most %d passes a step): worst pressure error %.2e at every "
+              "step, the first included (tolerance 1e-4); mass balance %.1e\n", r.passes, worst, r.balance);
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_LT(r.passes, 30);
+  EXPECT_LT(r.balance, 1e-9);
 }
 
 TEST(CoupledInjection, NaiveSplitOscillatesAndDiverges) {

@@ -17,6 +17,8 @@ struct CouplingOptions {
   std::string mode = "quasistatic";   // -couple_mode: quasistatic (implicit solve) | dynamic (explicit sub-steps)
   bool stabilise = true;              // -couple_stabilise: fixed-stress-style fracture storage
   double stabilisation_factor = 1.0;  // -couple_stabilisation_factor: times the estimated dw/dp
+  int iterations = 1;                 // -couple_iterations: fixed-point passes per step (quasistatic), at most
+  double tolerance = 1e-6;            // -couple_tolerance: stop when the pressure moves less (relative)
 };
 
 CouplingOptions read_coupling_options(MPI_Comm comm);
@@ -29,6 +31,7 @@ class CoupledLoop {
   void step();  // flow over [t, t + dt] with the current apertures, then the mechanics under that pressure
   double time() const { return time_; }
   long step_count() const { return steps_; }
+  int last_iterations() const { return last_iterations_; }  // fixed-point passes of the last step
   // dw/dp used by the stabilisation, m/Pa (0 when off).
   double compliance() const { return compliance_; }
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
@@ -59,6 +62,7 @@ class CoupledLoop {
   MechanicsApertures apertures_;
   double time_ = 0.0, compliance_ = 0.0;
   long steps_ = 0;
+  int last_iterations_ = 0;
 };
 
 }  // namespace hydrofrac

@@ -62,6 +62,11 @@ class FlowSolver {
   // Throws InputError when fluid is injected into a part with no storage and no pressure condition
   // (checked again before every step; call it once the aperture source is in place).
   void check_well_posed() const;
+  // For a coupling: the mechanics now answers the current fracture pressure (it was just applied).
+  void mechanics_followed();
+  // Fixed-point iterations of a coupling step: keep the state at the start, and go back to it.
+  void save_checkpoint();
+  void restore_checkpoint();
   void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
   void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
   bool finished() const;
@@ -147,6 +152,16 @@ class FlowSolver {
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
   std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
   std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
+  std::vector<double> mechanics_pressure_;  // per fracture edge: the pressure the mechanics' latest state answers
+  std::vector<double> fetched_mechanics_pressure_, start_mechanics_pressure_;  // ... of the apertures fetched, at the step start
+  struct Checkpoint {  // the state at the start of a step, for fixed-point iterations
+    Vec solution = nullptr;
+    double time = 0.0, last_dt = 0.0, step_start = 0.0;
+    long steps = 0;
+    FlowVolumes volumes;
+    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, open_time, fetched;
+    std::vector<char> open;
+  } checkpoint_;
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   double first_dt_ = 0.0;
   std::string closed_and_fed_;  // why the current operator is singular, or empty
