@@ -44,8 +44,14 @@ Effects read_effects(MPI_Comm comm) {
   e.leakoff = leakoff;
   check_choice("effects_contact", e.contact, {"joints", "full"}, {});
   check_choice("effects_mechanics", e.mechanics, {"none", "elastic", "fdem"}, {});
-  check_choice("effects_fluid", e.fluid, {"none", "lubrication"}, {"cavity"});
+  check_choice("effects_fluid", e.fluid, {"none", "lubrication", "cavity"}, {});
   check_choice("effects_leakoff", e.leakoff, {"none", "uniform", "carter", "darcy"}, {});
+  if (e.fluid == "cavity" && e.leakoff != "none")
+    throw InputError("options -effects_fluid = cavity and -effects_leakoff = " + e.leakoff +
+                     ": the cavity model holds an impermeable, inviscid fluid; leak-off needs -effects_fluid lubrication");
+  if (e.fluid == "cavity" && e.mechanics == "none")
+    throw InputError("option -effects_fluid = cavity needs mechanics (-effects_mechanics elastic or fdem): the cavity "
+                     "volume comes from the deformed rock");
   if (e.leakoff != "none" && e.fluid != "lubrication")
     throw InputError("option -effects_leakoff = " + e.leakoff + " needs -effects_fluid lubrication (it is " + e.fluid + ")");
   if (e.fluid == "none" && e.mechanics == "none")

@@ -70,6 +70,7 @@ void Simulation::setup() {
     if (effects_.mechanics != "none")
       mech_options_ = read_mech_options(comm_, effects_.mechanics == "fdem", effects_.contact == "full");
     if (effects_.fluid == "lubrication") flow_options_ = read_flow_options(comm_, parse_leakoff(effects_.leakoff));
+    if (effects_.fluid == "cavity") cavity_options_ = read_cavity_options(comm_);
     if (effects_.fluid == "lubrication" && effects_.mechanics != "none") {
       couple_options_ = read_coupling_options(comm_);
       flow_options_.dt = couple_options_.dt;  // one flow step per coupling step
@@ -103,6 +104,7 @@ void Simulation::setup() {
     if (solver_ && flow_)
       coupling_ = std::make_unique<CoupledLoop>(*solver_, *flow_, mesh_, topology_, couple_options_);
     if (flow_) flow_->check_well_posed();
+    if (effects_.fluid == "cavity") cavity_ = std::make_unique<CavityModel>(*solver_, mesh_, topology_, cavity_options_);
   }
   wall_setup_ = seconds(start);
   start = Clock::now();
@@ -140,6 +142,8 @@ void Simulation::setup_output() {
   for (const BoundaryCondition& bc : solver_->options().boundary_conditions)  // the load on each support, N/m
     if (bc.is_displacement())
       columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
+  if (cavity_)
+    columns.insert(columns.end(), {"cavity_pressure", "cavity_volume", "injected_mass", "wet_crack_count", "wet_length"});
   if (coupling_) columns = coupled_series_columns();
   series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
 }
@@ -287,6 +291,9 @@ void Simulation::write_series_row() {
       solver_->boundary_reaction(static_cast<int>(k), rx, ry);
       row.insert(row.end(), {rx, ry});
     }
+  if (cavity_)
+    row.insert(row.end(), {cavity_->pressure(), cavity_->volume(), cavity_->mass(),
+                           static_cast<double>(cavity_->wet_cracks()), cavity_->wet_length()});
   series_->row(row);
 }
 
@@ -367,6 +374,7 @@ void Simulation::run_mechanics() {
     {
       LogStageScope stage(stages.mechanics);
       if (solver_->time() + solver_->dt() >= run_.time_end * (1 - 1e-12)) solver_->request_energy();
+      if (cavity_) cavity_->update(solver_->dt());
       solver_->step();
     }
     if (solver_->energy_evaluated() && solver_->energies().time >= next_row - 1e-15) {

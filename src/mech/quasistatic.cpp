@@ -18,7 +18,13 @@ void ExplicitSolver::set_crack_pressure(std::vector<int> cracks, std::vector<dou
     throw Error("set_crack_pressure: two pressures per crack element are needed");
   pressure_.crack = std::move(cracks);
   pressure_.end = std::move(end_pressures);
-  pressure_.force.assign(8 * pressure_.crack.size(), 0.0);
+  pressure_.force.assign(8 * pressure_.crack.size() + 4 * pressure_.boundary.size(), 0.0);
+}
+
+void ExplicitSolver::set_boundary_pressure(std::vector<int> boundary_edges, double pressure) {
+  pressure_.boundary = std::move(boundary_edges);
+  pressure_.boundary_pressure = pressure;
+  pressure_.force.assign(8 * pressure_.crack.size() + 4 * pressure_.boundary.size(), 0.0);
 }
 
 // Consistent nodal forces of a pressure varying linearly along a face (seed 000 Eq. 7.24): with p0, p1
@@ -40,6 +46,16 @@ void ExplicitSolver::add_crack_pressure_forces(const double* x, const double* y,
       s[4] = -f1 * nx, s[5] = -f1 * ny, s[6] = f1 * nx, s[7] = f1 * ny;
     }
   }
+  const double half_p = 0.5 * pressure_.boundary_pressure;  // -p n |edge| / 2 on each node, n outward
+  for (size_t k = 0; k < pressure_.boundary.size(); ++k) {
+    const int b = pressure_.boundary[k], n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
+    const double fx_edge = -half_p * (y[n1] - y[n0]), fy_edge = half_p * (x[n1] - x[n0]);
+    fx[n0] += fx_edge, fy[n0] += fy_edge, fx[n1] += fx_edge, fy[n1] += fy_edge;
+    if (stored) {
+      double* s = stored + 8 * pressure_.crack.size() + 4 * k;
+      s[0] = s[2] = fx_edge, s[1] = s[3] = fy_edge;
+    }
+  }
 }
 
 double ExplicitSolver::crack_pressure_power() const {
@@ -49,6 +65,11 @@ double ExplicitSolver::crack_pressure_power() const {
     const int node[4] = {topology_.crack_a0[c], topology_.crack_b0[c], topology_.crack_a1[c], topology_.crack_b1[c]};
     const double* f = &pressure_.force[8 * k];
     for (int j = 0; j < 4; ++j) power += f[2 * j] * nodes_.vx[node[j]] + f[2 * j + 1] * nodes_.vy[node[j]];
+  }
+  for (size_t k = 0; k < pressure_.boundary.size(); ++k) {
+    const int b = pressure_.boundary[k], n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
+    const double* f = &pressure_.force[8 * pressure_.crack.size() + 4 * k];
+    power += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }
   return power;
 }

@@ -175,7 +175,7 @@ double ExplicitSolver::internal_forces_at_n(bool energy_step) {
       elastic += energy_step ? crack_forces<true>(x, y, fx, fy, true) : crack_forces<false>(x, y, fx, fy, true);
     }
   }
-  if (!pressure_.crack.empty()) add_crack_pressure_forces(x, y, fx, fy, pressure_.force.data());
+  if (!pressure_.empty()) add_crack_pressure_forces(x, y, fx, fy, pressure_.force.data());
   if (contact_) {
     LogEventScope scope(events_.mech_contact);
     for (int c : fracture_.newly_broken) {  // a0 -> a1 runs counter-clockwise in A, b1 -> b0 in B
@@ -237,7 +237,7 @@ void ExplicitSolver::step() {
   {
     LogEventScope scope(events_.mech_boundary_forces);
     power_before = boundary_forces(time_);
-    if (!pressure_.crack.empty()) power_before += crack_pressure_power();
+    if (!pressure_.empty()) power_before += crack_pressure_power();
     for (size_t k = 0; k < constraints_.node.size(); ++k) {
       constraints_.v_prev_x[k] = nodes_.vx[constraints_.node[k]];
       constraints_.v_prev_y[k] = nodes_.vy[constraints_.node[k]];
@@ -261,7 +261,7 @@ void ExplicitSolver::step() {
     const int n0 = loads_.node0[e], n1 = loads_.node1[e];
     power_after += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }
-  if (!pressure_.crack.empty()) power_after += crack_pressure_power();
+  if (!pressure_.empty()) power_after += crack_pressure_power();
   // Work consistent with E_n: through step n-1, plus the half of step n that precedes x_n.
   const double work_at_n = external_work_ + 0.5 * dt_ * (power_before + reaction_before);
   external_work_ += 0.5 * dt_ * (power_before + power_after + reaction_before + reaction_after);

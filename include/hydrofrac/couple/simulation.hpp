@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "hydrofrac/couple/cavity.hpp"
 #include "hydrofrac/couple/coupling.hpp"
 #include "hydrofrac/couple/effects.hpp"
 #include "hydrofrac/flow/solver.hpp"
@@ -70,6 +71,8 @@ class Simulation {
   std::unique_ptr<FlowSolver> flow_;         // only with a fluid
   CouplingOptions couple_options_;
   std::unique_ptr<CoupledLoop> coupling_;    // only with mechanics and a fluid
+  CavityOptions cavity_options_;
+  std::unique_ptr<CavityModel> cavity_;      // only with -effects_fluid cavity
   int rank_ = 0;
   std::unique_ptr<FieldWriter> fields_;
   std::unique_ptr<SeriesWriter> series_;

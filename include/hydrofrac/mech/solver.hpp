@@ -97,6 +97,8 @@ class ExplicitSolver {
   // a1/b1 ends), varying linearly between; the explicit step and the quasi-static solve apply it.
   // An empty list is no fluid load and costs nothing.
   void set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures);
+  // Fluid pressure on boundary edges (a borehole wall), Pa, following the current edge normal.
+  void set_boundary_pressure(std::vector<int> boundary_edges, double pressure);
   // Quasi-static equilibrium at the current loads by one implicit linear-elastic solve (KSP prefix
   // mech_, default LU/MUMPS) on the same elements, small strain about the reference: intact crack
   // elements are their penalty springs, open joints carry nothing, closed ones the normal penalty
@@ -205,7 +207,11 @@ class ExplicitSolver {
   struct CrackPressure {
     std::vector<int> crack;
     std::vector<double> end;  // 2 per listed crack, Pa
-    std::vector<double> force;  // 8 per listed crack: the last applied (x, y) on a0, b0, a1, b1
+    std::vector<int> boundary;  // boundary edges under the fluid pressure boundary_pressure
+    double boundary_pressure = 0.0;
+    // The last applied forces: 8 per listed crack ((x, y) on a0, b0, a1, b1), then 4 per boundary edge.
+    std::vector<double> force;
+    bool empty() const { return crack.empty() && boundary.empty(); }
   } pressure_;
   struct QuasiStatic {  // built on the first quasi-static solve
     Mat matrix = nullptr;

@@ -1,0 +1,53 @@
+// The Y-Geo cavity (pump) model, seed 000 Eq. 7.20-7.24: an impermeable, inviscid fluid fills the
+// borehole and every broken crack element connected to it; its pressure follows from the injected
+// mass and the cavity volume, p = p0 + Kf ln(m / (V rho0)), and acts on every wet edge.
+#pragma once
+#include <petscsys.h>
+
+#include <string>
+#include <vector>
+
+#include "hydrofrac/mech/solver.hpp"
+#include "hydrofrac/mesh/mesh.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+namespace hydrofrac {
+
+struct CavityOptions {
+  std::string borehole;            // -cavity_borehole: the physical curve of the borehole wall
+  double mass_rate = 0.0;          // -cavity_mass_rate: kg/s per unit thickness
+  double bulk_modulus = 2.2e9;     // -cavity_bulk_modulus: Kf, Pa
+  double density = 1000.0;         // -cavity_density: rho0 at p0, kg/m3
+  double initial_pressure = 0.0;   // -cavity_initial_pressure: p0, Pa (the borehole starts full at p0)
+};
+
+CavityOptions read_cavity_options(MPI_Comm comm);
+
+class CavityModel {
+ public:
+  CavityModel(ExplicitSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options);
+  // Before each mechanics step: grow the wet region, update mass, volume and pressure, load the wet edges.
+  void update(double dt);
+  double pressure() const { return pressure_; }
+  double volume() const { return volume_; }           // m2 per unit thickness
+  double mass() const { return mass_; }               // kg per unit thickness
+  int wet_cracks() const { return static_cast<int>(wet_.size()); }
+  double wet_length() const { return wet_length_; }   // m, broken elements filled by the fluid
+
+ private:
+  void grow_wet_region();
+  double current_volume() const;
+
+  ExplicitSolver& mechanics_;
+  const ContinuumMesh& mesh_;
+  const FdemTopology& topology_;
+  CavityOptions options_;
+  std::vector<int> wall_;           // boundary edges of the borehole
+  std::vector<char> wet_vertex_;    // continuum vertices the fluid reaches
+  std::vector<char> is_wet_;        // per crack element
+  std::vector<int> wet_;            // wet crack elements
+  long broken_seen_ = -1;
+  double mass_ = 0.0, volume_ = 0.0, pressure_ = 0.0, wet_length_ = 0.0;
+};
+
+}  // namespace hydrofrac
