@@ -143,7 +143,8 @@ void Simulation::setup_output() {
     if (bc.is_displacement())
       columns.insert(columns.end(), {"reaction_" + bc.boundary + "_x", "reaction_" + bc.boundary + "_y"});
   if (cavity_)
-    columns.insert(columns.end(), {"cavity_pressure", "cavity_volume", "injected_mass", "wet_crack_count", "wet_length"});
+    columns.insert(columns.end(), {"cavity_pressure", "cavity_volume", "injected_mass", "wet_crack_count", "wet_length",
+                                   "fluid_work"});
   if (coupling_) columns = coupled_series_columns();
   series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
 }
@@ -293,7 +294,7 @@ void Simulation::write_series_row() {
     }
   if (cavity_)
     row.insert(row.end(), {cavity_->pressure(), cavity_->volume(), cavity_->mass(),
-                           static_cast<double>(cavity_->wet_cracks()), cavity_->wet_length()});
+                           static_cast<double>(cavity_->wet_cracks()), cavity_->wet_length(), e.fluid_work});
   series_->row(row);
 }
 
@@ -307,7 +308,8 @@ std::vector<std::string> Simulation::coupled_series_columns() const {
   std::vector<std::string> columns = flow_series_columns();
   columns.insert(columns.end(), {"crack_volume", "broken_count"});
   if (couple_options_.mode == "dynamic")
-    columns.insert(columns.end(), {"kinetic_energy", "elastic_energy", "external_work", "energy_balance_error"});
+    columns.insert(columns.end(), {"kinetic_energy", "elastic_energy", "external_work", "fluid_work",
+                                   "energy_balance_error"});
   return columns;
 }
 
@@ -323,7 +325,7 @@ void Simulation::write_coupled_series_row() {
   row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count())});
   if (couple_options_.mode == "dynamic") {
     const EnergyTerms& e = solver_->energies();
-    row.insert(row.end(), {e.kinetic, e.elastic, e.external_work, e.balance_error});
+    row.insert(row.end(), {e.kinetic, e.elastic, e.external_work, e.fluid_work, e.balance_error});
   }
   for (double value : row)
     if (!std::isfinite(value))

@@ -233,11 +233,11 @@ void ExplicitSolver::step() {
   energy_requested_ = false;
   energy_evaluated_ = energy_step;
   const double elastic = internal_forces_at_n(energy_step);
-  double power_before;
+  double power_before, fluid_power_before = 0.0;
   {
     LogEventScope scope(events_.mech_boundary_forces);
     power_before = boundary_forces(time_);
-    if (!pressure_.empty()) power_before += crack_pressure_power();
+    if (!pressure_.empty()) fluid_power_before = crack_pressure_power(), power_before += fluid_power_before;
     for (size_t k = 0; k < constraints_.node.size(); ++k) {
       constraints_.v_prev_x[k] = nodes_.vx[constraints_.node[k]];
       constraints_.v_prev_y[k] = nodes_.vy[constraints_.node[k]];
@@ -261,13 +261,19 @@ void ExplicitSolver::step() {
     const int n0 = loads_.node0[e], n1 = loads_.node1[e];
     power_after += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }
-  if (!pressure_.empty()) power_after += crack_pressure_power();
+  double fluid_power_after = 0.0;
+  if (!pressure_.empty()) fluid_power_after = crack_pressure_power(), power_after += fluid_power_after;
+  const double fluid_work_at_n = fluid_work_ + 0.5 * dt_ * fluid_power_before;
+  fluid_work_ += 0.5 * dt_ * (fluid_power_before + fluid_power_after);
   // Work consistent with E_n: through step n-1, plus the half of step n that precedes x_n.
   const double work_at_n = external_work_ + 0.5 * dt_ * (power_before + reaction_before);
   external_work_ += 0.5 * dt_ * (power_before + power_after + reaction_before + reaction_after);
   const double dissipated_before = damping_dissipation_;
   damping_dissipation_ += dissipation;
-  if (energy_step) record_energies(kinetic, elastic, vmax, work_at_n, dissipated_before, cross);
+  if (energy_step) {
+    last_.fluid_work = fluid_work_at_n;
+    record_energies(kinetic, elastic, vmax, work_at_n, dissipated_before, cross);
+  }
   time_ += dt_;
   ++step_count_;
 }

@@ -164,6 +164,7 @@ TEST(Sneddon, ExplicitPressureWorkAndRelaxation) {
                 e.elastic, e.kinetic, e.damping_dissipation, e.balance_error);
     EXPECT_LT(std::abs(e.balance_error), 1e-3);
     EXPECT_GT(e.external_work, 0.0);
+    EXPECT_NEAR(e.fluid_work, e.external_work, 1e-12 * e.external_work);  // the fluid is the only load
     if (damped) {
       const double v = volume();
       std::printf("damped crack volume %.5e m2, quasi-static solve %.5e m2: difference %.3f %% (tolerance 1 %%)\n", v,

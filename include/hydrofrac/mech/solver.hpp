@@ -20,7 +20,8 @@ struct EnergyTerms {
   double time = 0.0;                 // s, the step at which they were evaluated
   double kinetic = 0.0;              // J/m (per unit thickness)
   double elastic = 0.0;              // triangles + crack-element penalty springs
-  double external_work = 0.0;        // boundary loads, prescribed velocities, gravity
+  double external_work = 0.0;        // boundary loads, prescribed velocities, gravity, fluid pressure
+  double fluid_work = 0.0;           // the part of external_work done by fluid pressure on crack faces and walls
   double damping_dissipation = 0.0;
   double fracture_dissipation = 0.0;  // energy released by crack softening and breakage
   double friction_dissipation = 0.0;  // energy dissipated by sliding joints
@@ -227,6 +228,7 @@ class ExplicitSolver {
   bool energy_requested_ = false, energy_evaluated_ = false;
   EnergyTerms last_;
   double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
+  double fluid_work_ = 0.0;
   double kinetic_plus_ = 0.0, external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0, initial_half_work_ = 0.0;
 };
 
