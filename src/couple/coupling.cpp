@@ -1,5 +1,6 @@
 #include "hydrofrac/couple/coupling.hpp"
 
+#include <chrono>
 #include <cmath>
 
 #include "hydrofrac/core/error.hpp"
@@ -121,11 +122,19 @@ void CoupledLoop::step() {
   std::vector<double> previous;
   last_iterations_ = 0;
   for (int pass = 0; pass < options_.iterations; ++pass) {
+    using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    const auto start = Clock::now();
     if (pass > 0) flow_.restore_checkpoint();
     flow_.set_stop_time(t_end);
     while (flow_.time() < t_end * (1.0 - 1e-12)) flow_.step();
+    const auto flowed = Clock::now();
     apply_pressure();
+    const auto exchanged = Clock::now();
     advance_mechanics(t_end);
+    const auto moved = Clock::now();
+    timings_.flow += seconds(start, flowed), timings_.exchange += seconds(flowed, exchanged);
+    timings_.mechanics += seconds(exchanged, moved);
     ++last_iterations_;
     if (!iterate) break;
     std::vector<double> now;

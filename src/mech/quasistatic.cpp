@@ -189,20 +189,37 @@ int ExplicitSolver::solve_quasistatic() {
   if (held.empty())
     throw InputError("the quasi-static solve needs a displacement condition (fixed, fixed_x, fixed_y or velocity) "
                      "on some boundary; a free body has no unique equilibrium");
-  std::vector<char> closed(topology_.crack_count(), 0);
+  // Start from the joint set of the last solve: in a coupled run it rarely changes, and then the
+  // factorisation is reused (when every held value is zero, the right-hand side needs no lift).
+  bool zero_held = true;
+  for (PetscInt d : held) zero_held = zero_held && held_value[d] == 0.0;
+  std::vector<char> closed = q.closed.size() == static_cast<size_t>(topology_.crack_count())
+                                 ? q.closed
+                                 : std::vector<char>(topology_.crack_count(), 0);
+  std::vector<char> joints(topology_.crack_count());
+  for (int c = 0; c < topology_.crack_count(); ++c) joints[c] = crack_state(c) == 2;
   int passes = 0;
   for (bool changed = true; changed && passes < 20; ++passes) {
-    assemble_quasistatic(q.matrix, closed);
+    const bool reuse = q.ready && zero_held && closed == q.closed && joints == q.joints;
     PetscScalar* b = nullptr;
     HF_PETSC(VecGetArray(q.rhs, &b));
     std::copy(load.begin(), load.end(), b);
+    if (reuse)
+      for (PetscInt d : held) b[d] = 0.0;
     HF_PETSC(VecRestoreArray(q.rhs, &b));
-    HF_PETSC(VecGetArray(q.solution, &b));
-    std::copy(held_value.begin(), held_value.end(), b);
-    HF_PETSC(VecRestoreArray(q.solution, &b));
-    HF_PETSC(MatZeroRowsColumns(q.matrix, static_cast<PetscInt>(held.size()), held.data(), penalty_normal_,
-                                q.solution, q.rhs));
-    HF_PETSC(KSPSetOperators(q.ksp, q.matrix, q.matrix));
+    if (!reuse) {
+      assemble_quasistatic(q.matrix, closed);
+      HF_PETSC(VecGetArray(q.solution, &b));
+      std::copy(held_value.begin(), held_value.end(), b);
+      HF_PETSC(VecRestoreArray(q.solution, &b));
+      HF_PETSC(MatZeroRowsColumns(q.matrix, static_cast<PetscInt>(held.size()), held.data(), penalty_normal_,
+                                  q.solution, q.rhs));
+      HF_PETSC(KSPSetOperators(q.ksp, q.matrix, q.matrix));
+      q.closed = closed;
+      q.joints = joints;
+      q.ready = true;
+      ++q.factorisations;
+    }
     HF_PETSC(KSPSolve(q.ksp, q.rhs, q.solution));
     KSPConvergedReason reason;
     HF_PETSC(KSPGetConvergedReason(q.ksp, &reason));

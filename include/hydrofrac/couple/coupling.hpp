@@ -32,6 +32,10 @@ class CoupledLoop {
   double time() const { return time_; }
   long step_count() const { return steps_; }
   int last_iterations() const { return last_iterations_; }  // fixed-point passes of the last step
+  struct Timings {  // wall seconds spent so far
+    double flow = 0.0, mechanics = 0.0, exchange = 0.0;
+  };
+  const Timings& timings() const { return timings_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off).
   double compliance() const { return compliance_; }
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
@@ -63,6 +67,7 @@ class CoupledLoop {
   double time_ = 0.0, compliance_ = 0.0;
   long steps_ = 0;
   int last_iterations_ = 0;
+  Timings timings_;
 };
 
 }  // namespace hydrofrac

@@ -218,6 +218,9 @@ class ExplicitSolver {
     Mat matrix = nullptr;
     KSP ksp = nullptr;
     Vec solution = nullptr, rhs = nullptr;
+    std::vector<char> closed, joints;  // the closed and the broken elements the factored matrix was built with
+    bool ready = false;        // the matrix (with its held rows) is factored and still valid
+    long factorisations = 0;
     ~QuasiStatic();
   };
   std::unique_ptr<QuasiStatic> quasistatic_;
