@@ -73,17 +73,25 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
   update_compliance();
 }
 
-// A uniform dw/dp for the wet fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
-// half the fracture length. Fixed-stress splits stay stable with any value above about half the true one.
+// A uniform dw/dp for the open fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
+// half the length of the broken (open) edges; intact edges get none. Fixed-stress splits stay stable
+// with any value above about half the true one. Updated when the fracture grows.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise) return;
   const FractureEdges& edges = flow_.fractures();
   double length = 0.0;
-  for (int e = 0; e < edges.count(); ++e) length += edges.length[e];
+  int open = 0;
+  for (int e = 0; e < edges.count(); ++e)
+    if (mechanics_.crack_state(crack_of_edge_[e]) == 2) length += edges.length[e], ++open;
+  if (open == open_edges_ && !compliance_by_edge_.empty()) return;
+  open_edges_ = open;
   const Material& m = mechanics_.options().materials[0];
   const double plane_strain_modulus = m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
   compliance_ = options_.stabilisation_factor * M_PI * 0.5 * length / plane_strain_modulus;
-  flow_.set_fracture_compliance(std::vector<double>(edges.count(), compliance_));
+  compliance_by_edge_.assign(edges.count(), 0.0);
+  for (int e = 0; e < edges.count(); ++e)
+    if (mechanics_.crack_state(crack_of_edge_[e]) == 2) compliance_by_edge_[e] = compliance_;
+  flow_.set_fracture_compliance(compliance_by_edge_);
 }
 
 double CoupledLoop::crack_volume() const {
@@ -121,6 +129,7 @@ void CoupledLoop::step() {
   if (iterate) flow_.save_checkpoint();
   std::vector<double> previous;
   last_iterations_ = 0;
+  update_compliance();
   for (int pass = 0; pass < options_.iterations; ++pass) {
     using Clock = std::chrono::steady_clock;
     auto seconds = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };

@@ -65,6 +65,8 @@ class CoupledLoop {
   std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
   MechanicsApertures apertures_;
   double time_ = 0.0, compliance_ = 0.0;
+  std::vector<double> compliance_by_edge_;
+  int open_edges_ = -1;
   long steps_ = 0;
   int last_iterations_ = 0;
   Timings timings_;
