@@ -24,6 +24,16 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                             o.iterations, &o.iterations, nullptr));
   PetscCall(PetscOptionsReal("-tolerance", "Fixed-point tolerance: relative change of the pressure (-)", "",
                              o.tolerance, &o.tolerance, nullptr));
+  PetscBool adapt = o.adapt ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-adapt", "Adapt the coupling step to the pressure change and crack growth", "", adapt,
+                             &adapt, nullptr));
+  o.adapt = adapt;
+  PetscCall(PetscOptionsReal("-pressure_change", "Adaptive step: target relative pressure change per step (-)", "",
+                             o.pressure_change, &o.pressure_change, nullptr));
+  PetscCall(PetscOptionsReal("-dt_min", "Adaptive step: smallest coupling step (s); 0 = dt/1000", "", o.dt_min,
+                             &o.dt_min, nullptr));
+  PetscCall(PetscOptionsReal("-dt_max", "Adaptive step: largest coupling step (s); 0 = 1000 dt", "", o.dt_max,
+                             &o.dt_max, nullptr));
   PetscOptionsEnd();
   o.stabilise = stabilise;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -44,6 +54,14 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
     throw InputError("option -couple_iterations = " + std::to_string(o.iterations) +
                      ": fixed-point passes need -couple_mode quasistatic (the explicit mechanics cannot step back)");
   require_positive("couple_tolerance", o.tolerance, "");
+  require_range("couple_pressure_change", o.pressure_change, 0.0, 1.0, false, true, "");
+  require_nonnegative("couple_dt_min", o.dt_min, "s");
+  require_nonnegative("couple_dt_max", o.dt_max, "s");
+  if (o.dt_min == 0.0) o.dt_min = o.dt / 1000.0;
+  if (o.dt_max == 0.0) o.dt_max = o.dt * 1000.0;
+  if (o.dt_min > o.dt || o.dt > o.dt_max)
+    throw InputError("options -couple_dt_min <= -couple_dt <= -couple_dt_max do not hold (" + format_number(o.dt_min) +
+                     ", " + format_number(o.dt) + ", " + format_number(o.dt_max) + " s)");
   return o;
 }
 
@@ -70,6 +88,9 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
     a0_is_vertex0_.push_back(mesh.triangle_vertices[topology.crack_a0[c]] == edges.vertex0[e]);
   }
   flow_.set_aperture_source(&apertures_);
+  dt_ = options_.dt;
+  if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
+  if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
   update_compliance();
 }
 
@@ -123,8 +144,28 @@ void CoupledLoop::advance_mechanics(double t_end) {
 
 // Flow with the current apertures, then the mechanics under the new pressure; with -couple_iterations,
 // the flow step is repeated from the same start against the mechanics' answer until the pressure settles.
+// The next step keeps the largest relative change of the fracture pressure near the target, and
+// halves when elements broke during the step (the fracture is growing).
+void CoupledLoop::adapt_step(const std::vector<double>& before, long broken_before) {
+  if (!options_.adapt) return;
+  std::vector<double> now;
+  flow_.fracture_pressure(now);
+  double change = 0.0, scale = 0.0;
+  for (size_t e = 0; e < now.size(); ++e) scale = std::max(scale, std::abs(now[e]));
+  for (size_t e = 0; e < now.size() && !before.empty(); ++e) change = std::max(change, std::abs(now[e] - before[e]));
+  const double relative = scale > 0.0 ? change / scale : 0.0;
+  double factor = relative > 0.0 ? options_.pressure_change / relative : 2.0;
+  factor = std::min(2.0, std::max(0.5, factor));  // at most doubling or halving per step
+  if (mechanics_.broken_count() > broken_before) factor = std::min(factor, 0.5);
+  dt_ = std::min(options_.dt_max, std::max(options_.dt_min, dt_ * factor));
+}
+
 void CoupledLoop::step() {
-  const double t_end = time_ + options_.dt;
+  const double t_end = std::min(time_ + dt_, end_time_);
+  std::vector<double> before;
+  if (options_.adapt) flow_.fracture_pressure(before);
+  const long broken_before = mechanics_.broken_count();
+  flow_.set_time_step(t_end - time_);
   const bool iterate = options_.iterations > 1;
   if (iterate) flow_.save_checkpoint();
   std::vector<double> previous;
@@ -136,7 +177,7 @@ void CoupledLoop::step() {
     const auto start = Clock::now();
     if (pass > 0) flow_.restore_checkpoint();
     flow_.set_stop_time(t_end);
-    while (flow_.time() < t_end * (1.0 - 1e-12)) flow_.step();
+    while (flow_.time() < t_end * (1.0 - 1e-12) && !flow_.finished()) flow_.step();
     const auto flowed = Clock::now();
     apply_pressure();
     const auto exchanged = Clock::now();
@@ -158,6 +199,7 @@ void CoupledLoop::step() {
   }
   time_ = t_end;
   ++steps_;
+  adapt_step(before, broken_before);
 }
 
 }  // namespace hydrofrac

@@ -103,6 +103,7 @@ void Simulation::setup() {
     if (effects_.fluid == "lubrication") flow_ = std::make_unique<FlowSolver>(comm_, mesh_, flow_options_, run_.time_end);
     if (solver_ && flow_)
       coupling_ = std::make_unique<CoupledLoop>(*solver_, *flow_, mesh_, topology_, couple_options_);
+    if (coupling_) coupling_->set_end_time(run_.time_end);
     if (flow_) flow_->check_well_posed();
     if (effects_.fluid == "cavity") cavity_ = std::make_unique<CavityModel>(*solver_, mesh_, topology_, cavity_options_);
   }

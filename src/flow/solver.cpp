@@ -427,6 +427,8 @@ void FlowSolver::gather_pressure() {
   HF_PETSC(VecRestoreArrayRead(pressure_all_, &p));
 }
 
+void FlowSolver::set_time_step(double dt) { HF_PETSC(TSSetTimeStep(ts_, dt)); }
+
 void FlowSolver::mechanics_followed() {
   for (int e = 0; e < edges_.count(); ++e)
     mechanics_pressure_[e] =

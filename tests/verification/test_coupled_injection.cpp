@@ -79,12 +79,13 @@ double crack_compliance(const ContinuumMesh& mesh, const FdemTopology& topology)
 struct Injection {
   std::vector<double> pressure;  // at the well, after each coupling step
   std::vector<double> mean;      // the length-weighted mean along the crack
+  std::vector<double> times;     // at the end of each coupling step
   double balance = 0.0;
   int passes = 0;  // most fixed-point passes in a step
 };
 
 Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt,
-              int iterations = 1) {
+              int iterations = 1, bool adapt = false) {
   ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
   FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt), steps * dt);
   CouplingOptions c;
@@ -92,13 +93,16 @@ Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stab
   c.stabilise = stabilise;
   c.iterations = iterations;
   c.tolerance = 1e-10;
+  c.adapt = adapt;
   CoupledLoop loop(mechanics, flow, mesh, topology, c);
+  loop.set_end_time(steps * dt);
   int well = -1;
   for (const PointGroup& g : mesh.point_groups)
     if (g.name == "well") well = g.vertices.front();
   Injection r;
-  for (int s = 0; s < steps; ++s) {
+  for (int s = 0; s < steps && loop.time() < steps * dt * (1 - 1e-12); ++s) {
     loop.step();
+    r.times.push_back(loop.time());
     r.passes = std::max(r.passes, loop.last_iterations());
     r.pressure.push_back(flow.vertex_pressure(well));
     std::vector<double> edge;
@@ -173,6 +177,23 @@ TEST(CoupledInjection, FixedPointIterationsRemoveTheLag) {
               "step, the first included (tolerance 1e-4); mass balance %.1e\n", r.passes, worst, r.balance);
   EXPECT_LT(worst, 1e-4);
   EXPECT_LT(r.passes, 30);
+  EXPECT_LT(r.balance, 1e-9);
+}
+
+TEST(CoupledInjection, AdaptiveCouplingStep) {
+  // From a small first step (0.05 s) the step grows while the pressure changes slowly, to 10 s.
+  ContinuumMesh mesh = crack_mesh();
+  FdemTopology topology = build_fdem_topology(mesh);
+  const double compliance = crack_compliance(mesh, topology);
+  const Injection r = run(mesh, topology, true, 200, 0.05, 1, true);
+  const double t = r.times.back(), error = r.mean.back() / expected_pressure(compliance, t) - 1;
+  std::printf("adaptive coupling step (target 5 %% pressure change): %zu steps to t = %.4g s (fixed 0.05 s steps: 200), "
+              "last step %.3g s; mean pressure error %+.3e (tolerance 1e-2); mass balance %.1e\n", r.times.size(), t,
+              r.times.back() - r.times[r.times.size() - 2], error, r.balance);
+  EXPECT_NEAR(t, 10.0, 1e-9);
+  EXPECT_LT(r.times.size(), 200u);                                          // fewer than fixed steps
+  EXPECT_GT(r.times.back() - r.times[r.times.size() - 2], 4.0 * 0.05);  // the step grew (dp/p ~ dt/t)
+  EXPECT_LT(std::abs(error), 1e-2);
   EXPECT_LT(r.balance, 1e-9);
 }
 

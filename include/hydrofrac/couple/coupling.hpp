@@ -19,6 +19,9 @@ struct CouplingOptions {
   double stabilisation_factor = 1.0;  // -couple_stabilisation_factor: times the estimated dw/dp
   int iterations = 1;                 // -couple_iterations: fixed-point passes per step (quasistatic), at most
   double tolerance = 1e-6;            // -couple_tolerance: stop when the pressure moves less (relative)
+  bool adapt = false;                 // -couple_adapt: the step follows the pressure change and crack growth
+  double pressure_change = 0.05;      // -couple_pressure_change: target relative change per step (adaptive)
+  double dt_min = 0.0, dt_max = 0.0;  // -couple_dt_min, -couple_dt_max: bounds of the adaptive step, s
 };
 
 CouplingOptions read_coupling_options(MPI_Comm comm);
@@ -38,6 +41,8 @@ class CoupledLoop {
   const Timings& timings() const { return timings_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off).
   double compliance() const { return compliance_; }
+  double dt() const { return dt_; }  // the next coupling step, s
+  void set_end_time(double t) { end_time_ = t; }  // no step goes past it
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
   double crack_volume() const;
 
@@ -64,7 +69,8 @@ class CoupledLoop {
   std::vector<int> crack_of_edge_;
   std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
   MechanicsApertures apertures_;
-  double time_ = 0.0, compliance_ = 0.0;
+  double time_ = 0.0, compliance_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
+  void adapt_step(const std::vector<double>& before, long broken_before);
   std::vector<double> compliance_by_edge_;
   int open_edges_ = -1;
   long steps_ = 0;

@@ -69,6 +69,7 @@ class FlowSolver {
   void restore_checkpoint();
   void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
   void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
+  void set_time_step(double dt);                     // the next TS step, s
   bool finished() const;
   double time() const { return time_; }
   double last_dt() const { return last_dt_; }
