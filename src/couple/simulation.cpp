@@ -1,6 +1,8 @@
 #include "hydrofrac/couple/simulation.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/log.hpp"
@@ -28,6 +30,8 @@ PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, char* dir, size_t le
                              o.progress_interval, &o.progress_interval, nullptr));
   PetscCall(PetscOptionsBool("-error_on_unused_options", "Stop when an option is given that no module uses", "",
                              o.error_on_unused, &o.error_on_unused, nullptr));
+  PetscCall(PetscOptionsBool("-output_plots", "PNG plots of pressure, fracture length and the fracture map at the end",
+                             "", o.plots, &o.plots, nullptr));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -361,6 +365,7 @@ void Simulation::run_coupled() {
   if (couple_options_.mode == "dynamic") print_end();
   PetscPrintf(comm_, "coupling: %ld steps to t = %.4e s\n", coupling_->step_count(), coupling_->time());
   print_flow_end();
+  write_plots();
 }
 
 void Simulation::run_mechanics() {
@@ -395,6 +400,7 @@ void Simulation::run_mechanics() {
   progress.finish(solver_->time(), solver_->step_count());
   write_summary("complete", "");
   print_end();
+  write_plots();
 }
 
 void Simulation::run_flow() {
@@ -423,6 +429,7 @@ void Simulation::run_flow() {
   progress.finish(flow_->time(), flow_->step_count());
   write_summary("complete", "");
   print_flow_end();
+  write_plots();
 }
 
 void Simulation::write_flow_frame() {
@@ -499,6 +506,16 @@ void Simulation::print_flow_end() {
               v.balance_error);
   PetscPrintf(comm_, "results in %s: fields.xmf (open in ParaView), fields.h5, series.csv, summary.json\n",
               run_.output_dir.c_str());
+}
+
+// Drawn by matplotlib (Debian's python3) from the files the run wrote; a missing plotter is a warning.
+void Simulation::write_plots() {
+  if (!run_.plots || rank_ != 0) return;
+  fields_.reset();  // closes fields.h5, which HDF5 locks while it is open
+  const std::string command = std::string(HYDROFRAC_PYTHON) + " " + HYDROFRAC_PLOT_SCRIPT + " '" + run_.output_dir + "'";
+  std::fflush(stdout);
+  if (std::system(command.c_str()) != 0)
+    PetscPrintf(comm_, "warning: the plots were not drawn (%s failed); the results are complete\n", command.c_str());
 }
 
 void Simulation::fail(const std::string& message) {

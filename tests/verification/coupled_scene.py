@@ -4,6 +4,7 @@ positive, the flow's mass balance holds at every coupling step, the crack volume
 opened differs from what the flow stored only by the split's one-step lag (which halves with the
 coupling step), and the fields carry the fluid pressure on the crack elements."""
 import csv
+import os
 import subprocess
 import sys
 import tempfile
@@ -50,5 +51,9 @@ with h5py.File(f"{out}/fields.h5", "r") as f:
     last = sorted(k for k in f if k.startswith("frame_"))[-1]
     fracture = f[last]["fracture_pressure"][:]
 check(fracture.max() > 0, f"fracture_pressure on the crack grid, up to {fracture.max():.4e} Pa")
+for png in ("pressure.png", "fracture_map.png"):
+    path = f"{out}/{png}"
+    ok = os.path.exists(path) and open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    check(ok, f"{png} drawn with the run ({os.path.getsize(path) if os.path.exists(path) else 0} bytes)")
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")

@@ -26,6 +26,7 @@ struct RunOptions {
   double series_interval = 0.0;      // -output_series_interval, s; 0 = every guard interval
   double progress_interval = 2.0;    // -output_progress_interval, wall s; 0 = off
   PetscBool error_on_unused = PETSC_FALSE;  // -error_on_unused_options
+  PetscBool plots = PETSC_TRUE;      // -output_plots: PNG plots (matplotlib) at the end of a run
 };
 
 RunOptions read_run_options(MPI_Comm comm, const std::string& scene);
@@ -53,6 +54,7 @@ class Simulation {
   void print_flow_start();
   void print_flow_end();
   void print_flow_line();
+  void write_plots();
   std::vector<std::string> flow_series_columns() const;
   void write_summary(const std::string& status, const std::string& message);
   void print_start();
