@@ -297,6 +297,7 @@ void Simulation::write_series_row() {
       solver_->boundary_reaction(static_cast<int>(k), rx, ry);
       row.insert(row.end(), {rx, ry});
     }
+  if (cavity_) note_pressure(e.time, cavity_->pressure());
   if (cavity_)
     row.insert(row.end(), {cavity_->pressure(), cavity_->volume(), cavity_->mass(),
                            static_cast<double>(cavity_->wet_cracks()), cavity_->wet_length(), e.fluid_work});
@@ -324,7 +325,7 @@ void Simulation::write_coupled_series_row() {
   const FlowVolumes& v = flow_->volumes();
   std::vector<double> row{coupling_->time(), static_cast<double>(coupling_->step_count()), flow_->last_dt()};
   const int well = injection_vertex(flow_->options(), mesh_);
-  if (well >= 0) row.push_back(flow_->vertex_pressure(well));
+  if (well >= 0) row.push_back(flow_->vertex_pressure(well)), note_pressure(coupling_->time(), flow_->vertex_pressure(well));
   row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
                          static_cast<double>(flow_->linear_iterations())});
   row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count())});
@@ -365,6 +366,7 @@ void Simulation::run_coupled() {
   if (couple_options_.mode == "dynamic") print_end();
   PetscPrintf(comm_, "coupling: %ld steps to t = %.4e s\n", coupling_->step_count(), coupling_->time());
   print_flow_end();
+  print_peak();
   write_plots();
 }
 
@@ -400,6 +402,7 @@ void Simulation::run_mechanics() {
   progress.finish(solver_->time(), solver_->step_count());
   write_summary("complete", "");
   print_end();
+  print_peak();
   write_plots();
 }
 
@@ -429,6 +432,7 @@ void Simulation::run_flow() {
   progress.finish(flow_->time(), flow_->step_count());
   write_summary("complete", "");
   print_flow_end();
+  print_peak();
   write_plots();
 }
 
@@ -463,7 +467,7 @@ void Simulation::write_flow_series_row() {
   const FlowVolumes& v = flow_->volumes();
   std::vector<double> row{flow_->time(), static_cast<double>(flow_->step_count()), flow_->last_dt()};
   const int well = injection_vertex(flow_->options(), mesh_);
-  if (well >= 0) row.push_back(flow_->vertex_pressure(well));
+  if (well >= 0) row.push_back(flow_->vertex_pressure(well)), note_pressure(flow_->time(), flow_->vertex_pressure(well));
   row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
                          static_cast<double>(flow_->linear_iterations())});
   for (double value : row)
@@ -518,6 +522,17 @@ void Simulation::write_plots() {
     PetscPrintf(comm_, "warning: the plots were not drawn (%s failed); the results are complete\n", command.c_str());
 }
 
+void Simulation::note_pressure(double time, double pressure) {
+  if (!has_peak_ || pressure > peak_pressure_) peak_pressure_ = pressure, peak_time_ = time;
+  has_peak_ = true;
+}
+
+void Simulation::print_peak() {
+  if (has_peak_)
+    PetscPrintf(comm_, "peak %s pressure: %.4g MPa at t = %.4g s%s\n", cavity_ ? "cavity" : "injection",
+                peak_pressure_ / 1e6, peak_time_, solver_ && solver_->broken_count() > 0 ? " (breakdown)" : "");
+}
+
 void Simulation::fail(const std::string& message) {
   if (output_ready_) write_summary("failed", message);
 }
@@ -565,6 +580,7 @@ void Simulation::write_summary(const std::string& status, const std::string& mes
         .add("leaked_volume_m2", v.leaked).add("outflow_volume_m2", v.outflow).add("mass_balance_error", v.balance_error);
     summary.add_raw("flow", flow.str(2));
   }
+  if (has_peak_) summary.add("peak_pressure_Pa", peak_pressure_).add("peak_pressure_time_s", peak_time_);
   summary.add_raw("wall_time", wall.str(2));
   write_file_atomically(run_.output_dir + "/summary.json", summary.str() + "\n");
 }

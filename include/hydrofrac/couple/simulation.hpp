@@ -80,6 +80,10 @@ class Simulation {
   std::unique_ptr<SeriesWriter> series_;
   double wall_mesh_ = 0, wall_setup_ = 0, wall_mech_ = 0, wall_flow_ = 0, wall_output_ = 0;
   bool output_ready_ = false;
+  double peak_pressure_ = 0.0, peak_time_ = 0.0;  // largest injection or cavity pressure so far
+  bool has_peak_ = false;
+  void note_pressure(double time, double pressure);
+  void print_peak();
 };
 
 }  // namespace hydrofrac
