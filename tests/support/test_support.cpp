@@ -1,6 +1,9 @@
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
+
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -54,6 +57,35 @@ void enable_fracture(MechOptions& options, const Strength& s) {
   m.fracture_energy_mode2 = s.mode2;
   options.fracturing = true;
   options.softening.prepare();
+}
+
+double probe_pressure(const ContinuumMesh& mesh, const FlowSolver& flow, double x, double y) {
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const int* v = &mesh.triangle_vertices[3 * t];
+    const double x0 = mesh.vertex_x[v[0]], y0 = mesh.vertex_y[v[0]], x1 = mesh.vertex_x[v[1]], y1 = mesh.vertex_y[v[1]];
+    const double x2 = mesh.vertex_x[v[2]], y2 = mesh.vertex_y[v[2]];
+    const double area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    const double l1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / area;
+    const double l2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / area;
+    const double l0 = 1.0 - l1 - l2;
+    if (l0 >= -1e-12 && l1 >= -1e-12 && l2 >= -1e-12)
+      return l0 * flow.vertex_pressure(v[0]) + l1 * flow.vertex_pressure(v[1]) + l2 * flow.vertex_pressure(v[2]);
+  }
+  ADD_FAILURE() << "probe (" << x << ", " << y << ") lies outside the mesh";
+  return 0.0;
+}
+
+double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks) {
+  const FdemTopology& topology = solver.topology();
+  const NodeState& nodes = solver.nodes();
+  double volume = 0.0;
+  for (int c : cracks) {
+    double opening, slip;
+    solver.crack_opening_slip(c, opening, slip);
+    const int a0 = topology.crack_a0[c], a1 = topology.crack_a1[c];
+    volume += opening * std::hypot(nodes.ref_x[a1] - nodes.ref_x[a0], nodes.ref_y[a1] - nodes.ref_y[a0]);
+  }
+  return volume;
 }
 
 void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text) {

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/mech/options.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -24,6 +25,13 @@ struct Strength {
   double tensile, cohesion, friction_angle, residual_friction_angle, mode1, mode2;  // Pa, Pa, deg, deg, J/m2, J/m2
 };
 void enable_fracture(MechOptions& options, const Strength& strength);
+
+// The P1 pressure of a flow solution at a point (linear in the triangle that holds it); a point outside
+// the mesh is a test failure.
+double probe_pressure(const ContinuumMesh& mesh, const FlowSolver& flow, double x, double y);
+
+// Sum of opening x reference length over the listed crack elements, m2 per unit thickness.
+double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks);
 
 // Adds -mech_bc_<boundary> "<text>".
 void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text);

@@ -65,15 +65,7 @@ double crack_compliance(const ContinuumMesh& mesh, const FdemTopology& topology)
     if (topology.crack_preexisting[c]) cracks.push_back(c);
   solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), 1e6));
   solver.solve_quasistatic();
-  double volume = 0.0;
-  for (int c : cracks) {
-    double opening, slip;
-    solver.crack_opening_slip(c, opening, slip);
-    const int a0 = topology.crack_a0[c], a1 = topology.crack_a1[c];
-    volume += opening * std::hypot(solver.nodes().ref_x[a1] - solver.nodes().ref_x[a0],
-                                   solver.nodes().ref_y[a1] - solver.nodes().ref_y[a0]);
-  }
-  return volume / 1e6;
+  return test::crack_volume(solver, cracks) / 1e6;
 }
 
 struct Injection {

@@ -32,21 +32,6 @@ void add_pressure_bc(FlowOptions& o, const std::string& curve, const std::string
 }
 
 // The P1 pressure at a point (linear interpolation in the triangle that holds it).
-double probe(const ContinuumMesh& mesh, const FlowSolver& flow, double x, double y) {
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    const int* v = &mesh.triangle_vertices[3 * t];
-    const double x0 = mesh.vertex_x[v[0]], y0 = mesh.vertex_y[v[0]], x1 = mesh.vertex_x[v[1]], y1 = mesh.vertex_y[v[1]];
-    const double x2 = mesh.vertex_x[v[2]], y2 = mesh.vertex_y[v[2]];
-    const double area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-    const double l1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / area;
-    const double l2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / area;
-    const double l0 = 1.0 - l1 - l2, tolerance = -1e-12;
-    if (l0 >= tolerance && l1 >= tolerance && l2 >= tolerance)
-      return l0 * flow.vertex_pressure(v[0]) + l1 * flow.vertex_pressure(v[1]) + l2 * flow.vertex_pressure(v[2]);
-  }
-  ADD_FAILURE() << "probe (" << x << ", " << y << ") lies outside the mesh";
-  return 0.0;
-}
 
 // A structured W x H rectangle of nx x n cells (nx = n unless given), each split into two triangles.
 ContinuumMesh unit_square(int n, double width = 1.0, double height = 1.0, int nx = 0) {
@@ -115,7 +100,7 @@ TEST(Diffusion, TerzaghiConsolidationSeries) {
   } series[] = {{0.1, 0.949305, 0.735651}, {0.5, 0.370777, 0.262188}, {1.0, 0.107977, 0.076351}};
   for (const auto& s : series) {
     while (flow.time() < s.time - 1e-9) flow.step();
-    const double base = probe(mesh, flow, 0.05, 0.0), middle = probe(mesh, flow, 0.05, 0.5);
+    const double base = test::probe_pressure(mesh, flow, 0.05, 0.0), middle = test::probe_pressure(mesh, flow, 0.05, 0.5);
     const double error = std::max(std::abs(base - s.base), std::abs(middle - s.middle));
     std::printf("Terzaghi T = %.1f: p(0)/p0 = %.6f (series %.6f), p(h/2)/p0 = %.6f (series %.6f); error %.2e of p0 "
                 "(tolerance 1e-2); mass balance %.1e\n", s.time, base, s.base, middle, s.middle, error,
@@ -255,7 +240,7 @@ TEST(Diffusion, TheisLineSource) {
     for (double r : {5.0, 10.0, 20.0, 50.0, 100.0}) {
       if (r * r / (4.0 * t) > 2.5) continue;  // ahead of the diffusion front the pressure is round-off
       double mean = 0.0;
-      for (int k = 0; k < 8; ++k) mean += probe(mesh, flow, r * std::cos(k * M_PI / 4 + 0.1), r * std::sin(k * M_PI / 4 + 0.1)) / 8;
+      for (int k = 0; k < 8; ++k) mean += test::probe_pressure(mesh, flow, r * std::cos(k * M_PI / 4 + 0.1), r * std::sin(k * M_PI / 4 + 0.1)) / 8;
       const double exact = rate / (4.0 * M_PI * k_over_mu) * exponential_integral(r * r / (4.0 * t));
       const double error = std::abs(mean - exact) / exact;
       worst = std::max(worst, error);

@@ -35,21 +35,6 @@ ContinuumMesh half_space() {
   return test::mesh_from_geo(geo, 100.0, "half_space");
 }
 
-double probe(const ContinuumMesh& mesh, const FlowSolver& flow, double x, double y) {
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    const int* v = &mesh.triangle_vertices[3 * t];
-    const double x0 = mesh.vertex_x[v[0]], y0 = mesh.vertex_y[v[0]], x1 = mesh.vertex_x[v[1]], y1 = mesh.vertex_y[v[1]];
-    const double x2 = mesh.vertex_x[v[2]], y2 = mesh.vertex_y[v[2]];
-    const double area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-    const double l1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / area;
-    const double l2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / area;
-    const double l0 = 1.0 - l1 - l2;
-    if (l0 >= -1e-12 && l1 >= -1e-12 && l2 >= -1e-12)
-      return l0 * flow.vertex_pressure(v[0]) + l1 * flow.vertex_pressure(v[1]) + l2 * flow.vertex_pressure(v[2]);
-  }
-  ADD_FAILURE() << "probe outside the mesh";
-  return 0.0;
-}
 }  // namespace
 
 TEST(GhassemiMatrix, DiffusionFromAFractureHeldAtItsPressure) {
@@ -77,7 +62,7 @@ TEST(GhassemiMatrix, DiffusionFromAFractureHeldAtItsPressure) {
     for (double x : {250.0, 500.0, 750.0})
       for (double y : {0.5 * front, front, 2.0 * front, 4.0 * front}) {
         const double exact = fracture_pressure(x, m) * std::erfc(y / (2.0 * front));
-        worst_pressure = std::max(worst_pressure, std::abs(probe(mesh, flow, x, y) - exact) / p_max);
+        worst_pressure = std::max(worst_pressure, std::abs(test::probe_pressure(mesh, flow, x, y) - exact) / p_max);
       }
     std::vector<double> inflow;
     flow.vertex_inflow(inflow);

@@ -131,28 +131,11 @@ TEST(Sneddon, ExplicitPressureWorkAndRelaxation) {
     for (int c = 0; c < topology.crack_count(); ++c)
       if (topology.crack_preexisting[c]) cracks.push_back(c);
     solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
-    auto volume = [&] {
-      double v = 0.0;
-      for (int c : cracks) {
-        double opening, slip;
-        solver.crack_opening_slip(c, opening, slip);
-        const int a0 = topology.crack_a0[c], a1 = topology.crack_a1[c];
-        v += opening * std::hypot(solver.nodes().ref_x[a1] - solver.nodes().ref_x[a0],
-                                  solver.nodes().ref_y[a1] - solver.nodes().ref_y[a0]);
-      }
-      return v;
-    };
     if (damped) {
       ExplicitSolver reference(PETSC_COMM_WORLD, mesh, topology, o);
       reference.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
       reference.solve_quasistatic();
-      for (int c : cracks) {
-        double opening, slip;
-        reference.crack_opening_slip(c, opening, slip);
-        const int a0 = topology.crack_a0[c], a1 = topology.crack_a1[c];
-        quasistatic_volume += opening * std::hypot(reference.nodes().ref_x[a1] - reference.nodes().ref_x[a0],
-                                                   reference.nodes().ref_y[a1] - reference.nodes().ref_y[a0]);
-      }
+      quasistatic_volume = test::crack_volume(reference, cracks);
     }
     const int steps = damped ? 40000 : 4000;
     for (int s = 0; s < steps; ++s) solver.step();
@@ -166,7 +149,7 @@ TEST(Sneddon, ExplicitPressureWorkAndRelaxation) {
     EXPECT_GT(e.external_work, 0.0);
     EXPECT_NEAR(e.fluid_work, e.external_work, 1e-12 * e.external_work);  // the fluid is the only load
     if (damped) {
-      const double v = volume();
+      const double v = test::crack_volume(solver, cracks);
       std::printf("damped crack volume %.5e m2, quasi-static solve %.5e m2: difference %.3f %% (tolerance 1 %%)\n", v,
                   quasistatic_volume, 100 * (v / quasistatic_volume - 1));
       EXPECT_NEAR(v / quasistatic_volume, 1.0, 0.01);
