@@ -54,6 +54,20 @@ RunOptions read_run_options(MPI_Comm comm, const std::string& scene) {
   return o;
 }
 
+namespace {
+// The vertex where the first rate well injects, or -1.
+int injection_vertex(const FlowOptions& options, const ContinuumMesh& mesh) {
+  for (const FlowWell& well : options.wells)
+    if (well.kind == FlowWell::Kind::Rate) {
+      std::vector<int> vertices;
+      std::vector<double> shares;
+      well_vertices(well, mesh, vertices, shares);
+      return vertices.front();
+    }
+  return -1;
+}
+}  // namespace
+
 Simulation::Simulation(MPI_Comm comm, const std::string& scene) : comm_(comm), scene_(scene) {}
 Simulation::~Simulation() = default;
 
@@ -109,6 +123,7 @@ void Simulation::setup() {
       coupling_ = std::make_unique<CoupledLoop>(*solver_, *flow_, mesh_, topology_, couple_options_);
     if (coupling_) coupling_->set_end_time(run_.time_end);
     if (flow_) flow_->check_well_posed();
+    if (flow_) injection_vertex_ = injection_vertex(flow_->options(), mesh_);
     if (effects_.fluid == "cavity") cavity_ = std::make_unique<CavityModel>(*solver_, mesh_, topology_, cavity_options_);
   }
   wall_setup_ = seconds(start);
@@ -154,23 +169,10 @@ void Simulation::setup_output() {
   series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
 }
 
-namespace {
-// The vertex where the first rate well injects, or -1.
-int injection_vertex(const FlowOptions& options, const ContinuumMesh& mesh) {
-  for (const FlowWell& well : options.wells)
-    if (well.kind == FlowWell::Kind::Rate) {
-      std::vector<int> vertices;
-      std::vector<double> shares;
-      well_vertices(well, mesh, vertices, shares);
-      return vertices.front();
-    }
-  return -1;
-}
-}  // namespace
 
 std::vector<std::string> Simulation::flow_series_columns() const {
   std::vector<std::string> columns{"time", "step", "dt"};
-  if (injection_vertex(flow_->options(), mesh_) >= 0) columns.push_back("injection_pressure");
+  if (injection_vertex_ >= 0) columns.push_back("injection_pressure");
   columns.insert(columns.end(), {"injected_volume", "fracture_volume", "matrix_volume", "leaked_volume",
                                  "outflow_volume", "mass_balance_error", "linear_iterations"});
   return columns;
@@ -322,12 +324,7 @@ std::vector<std::string> Simulation::coupled_series_columns() const {
 void Simulation::write_coupled_series_row() {
   if (rank_ != 0) return;
   LogStageScope stage(log_stages().output);
-  const FlowVolumes& v = flow_->volumes();
-  std::vector<double> row{coupling_->time(), static_cast<double>(coupling_->step_count()), flow_->last_dt()};
-  const int well = injection_vertex(flow_->options(), mesh_);
-  if (well >= 0) row.push_back(flow_->vertex_pressure(well)), note_pressure(coupling_->time(), flow_->vertex_pressure(well));
-  row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
-                         static_cast<double>(flow_->linear_iterations())});
+  std::vector<double> row = flow_row(coupling_->time(), coupling_->step_count());
   row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count())});
   if (couple_options_.mode == "dynamic") {
     const EnergyTerms& e = solver_->energies();
@@ -461,15 +458,23 @@ void Simulation::write_flow_frame() {
   wall_output_ += seconds(start);
 }
 
+// The flow's part of a series row (the columns of flow_series_columns); notes the injection pressure.
+std::vector<double> Simulation::flow_row(double time, long step) {
+  const FlowVolumes& v = flow_->volumes();
+  std::vector<double> row{time, static_cast<double>(step), flow_->last_dt()};
+  if (injection_vertex_ >= 0) {
+    row.push_back(flow_->vertex_pressure(injection_vertex_));
+    note_pressure(time, row.back());
+  }
+  row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
+                         static_cast<double>(flow_->linear_iterations())});
+  return row;
+}
+
 void Simulation::write_flow_series_row() {
   if (rank_ != 0) return;
   LogStageScope stage(log_stages().output);
-  const FlowVolumes& v = flow_->volumes();
-  std::vector<double> row{flow_->time(), static_cast<double>(flow_->step_count()), flow_->last_dt()};
-  const int well = injection_vertex(flow_->options(), mesh_);
-  if (well >= 0) row.push_back(flow_->vertex_pressure(well)), note_pressure(flow_->time(), flow_->vertex_pressure(well));
-  row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
-                         static_cast<double>(flow_->linear_iterations())});
+  const std::vector<double> row = flow_row(flow_->time(), flow_->step_count());
   for (double value : row)
     if (!std::isfinite(value))
       throw InstabilityError("flow step " + std::to_string(flow_->step_count()) + ": a series value is not finite");
@@ -480,8 +485,6 @@ void Simulation::print_flow_start() {
   PetscPrintf(comm_, "hydrofrac %s: scene %s\n", HYDROFRAC_VERSION, scene_.empty() ? "(options only)" : scene_.c_str());
   PetscPrintf(comm_, "effects:\n");
   for (const auto& [effect, option] : effects_.listing()) PetscPrintf(comm_, "  %-24s (%s)\n", effect.c_str(), option.c_str());
-  int size = 1;
-  MPI_Comm_size(comm_, &size);
   PetscPrintf(comm_, "mesh %s: %d vertices, %d triangles, h in [%.3g, %.3g] m\n", mesh_.source.c_str(),
               mesh_.vertex_count(), mesh_.triangle_count(), mesh_.min_edge_length(), mesh_.mean_edge_length());
   print_flow_line();

@@ -172,7 +172,7 @@ void FlowSolver::assemble_operator() {
     if (is_dirichlet(d)) HF_PETSC(MatSetValue(operator_, d, d, dirichlet_scale_, ADD_VALUES));
   HF_PETSC(MatAssemblyBegin(operator_, MAT_FINAL_ASSEMBLY));
   HF_PETSC(MatAssemblyEnd(operator_, MAT_FINAL_ASSEMBLY));
-  find_floating_parts(diagonal, edge_conductance);
+  find_floating_parts(edge_conductance);
 
   PetscScalar* storage = nullptr;
   HF_PETSC(VecGetArray(storage_, &storage));
@@ -185,7 +185,7 @@ void FlowSolver::assemble_operator() {
 
 // A connected set of unknowns with no storage and no pressure condition has no defined pressure: hold
 // it with a small storage (its pressure then stays put), or stop when fluid is injected into it.
-void FlowSolver::find_floating_parts(const std::vector<double>& diagonal, const std::vector<double>& edge_conductance) {
+void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance) {
   std::vector<int> parent(dof_count_);
   std::iota(parent.begin(), parent.end(), 0);
   auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
@@ -220,7 +220,6 @@ void FlowSolver::find_floating_parts(const std::vector<double>& diagonal, const 
                         ") m): set -flow_fluid_compressibility, a matrix storage, or a pressure condition";
     }
   }
-  (void)diagonal;
 }
 
 double FlowSolver::leakoff_sink_volume(int e, double t0, double t1) const {

@@ -75,6 +75,13 @@ double probe_pressure(const ContinuumMesh& mesh, const FlowSolver& flow, double 
   return 0.0;
 }
 
+std::vector<int> preexisting_cracks(const FdemTopology& topology) {
+  std::vector<int> cracks;
+  for (int c = 0; c < topology.crack_count(); ++c)
+    if (topology.crack_preexisting[c]) cracks.push_back(c);
+  return cracks;
+}
+
 double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks) {
   const FdemTopology& topology = solver.topology();
   const NodeState& nodes = solver.nodes();

@@ -30,6 +30,9 @@ void enable_fracture(MechOptions& options, const Strength& strength);
 // the mesh is a test failure.
 double probe_pressure(const ContinuumMesh& mesh, const FlowSolver& flow, double x, double y);
 
+// The crack elements on embedded physical curves (pre-existing fractures), in order.
+std::vector<int> preexisting_cracks(const FdemTopology& topology);
+
 // Sum of opening x reference length over the listed crack elements, m2 per unit thickness.
 double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks);
 

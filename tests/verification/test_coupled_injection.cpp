@@ -60,9 +60,7 @@ FlowOptions flow_options(const ContinuumMesh& mesh, double dt) {
 // Crack volume per unit pressure of the same FDEM model, by one quasi-static solve: m2/Pa.
 double crack_compliance(const ContinuumMesh& mesh, const FdemTopology& topology) {
   ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
-  std::vector<int> cracks;
-  for (int c = 0; c < topology.crack_count(); ++c)
-    if (topology.crack_preexisting[c]) cracks.push_back(c);
+  const std::vector<int> cracks = test::preexisting_cracks(topology);
   solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), 1e6));
   solver.solve_quasistatic();
   return test::crack_volume(solver, cracks) / 1e6;

@@ -51,9 +51,7 @@ SneddonResult solve(double h, double penalty_factor) {
   test::add_bc(o, mesh, "outer", "fixed");
   resolve_mech_options(o, mesh);
   ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
-  std::vector<int> cracks;
-  for (int c = 0; c < topology.crack_count(); ++c)
-    if (topology.crack_preexisting[c]) cracks.push_back(c);
+  const std::vector<int> cracks = test::preexisting_cracks(topology);
   solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
   solver.solve_quasistatic();
   const NodeState& nodes = solver.nodes();
@@ -127,9 +125,7 @@ TEST(Sneddon, ExplicitPressureWorkAndRelaxation) {
     if (damped) o.damping_critical = 0.02;
     resolve_mech_options(o, mesh);
     ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
-    std::vector<int> cracks;
-    for (int c = 0; c < topology.crack_count(); ++c)
-      if (topology.crack_preexisting[c]) cracks.push_back(c);
+    const std::vector<int> cracks = test::preexisting_cracks(topology);
     solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
     if (damped) {
       ExplicitSolver reference(PETSC_COMM_WORLD, mesh, topology, o);

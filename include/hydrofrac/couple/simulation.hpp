@@ -56,6 +56,8 @@ class Simulation {
   void print_flow_line();
   void write_plots();
   std::vector<std::string> flow_series_columns() const;
+  std::vector<double> flow_row(double time, long step);
+  int injection_vertex_ = -1;  // where the first rate well injects, or -1
   void write_summary(const std::string& status, const std::string& message);
   void print_start();
   void print_end();

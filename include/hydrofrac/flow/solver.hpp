@@ -106,7 +106,7 @@ class FlowSolver {
   void create_time_stepper();
   void update_apertures(double t);
   void assemble_operator();
-  void find_floating_parts(const std::vector<double>& diagonal, const std::vector<double>& edge_conductance);
+  void find_floating_parts(const std::vector<double>& edge_conductance);
   void assemble_rhs(double t, Vec rhs);
   void compute_sources(double t0, double t1);  // fills sources_ with step averages over [t0, t1]
   void gather_pressure();
