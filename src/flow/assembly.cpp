@@ -72,17 +72,27 @@ void FlowSolver::update_apertures(double t) {
   aperture_source_->apertures(t, edges_, aperture_.data());
   const double span = t - step_start_;
   bool changed = false;
-  // The stored opening is w_m + dw/dp (p - p_m), (w_m, p_m) the mechanics' latest state: between the
-  // state at the step start and the latest one, the compliance already stored dw/dp (p_m1 - p_m0).
+  // The stored opening is w_m + b (p - p_m), (w_m, p_m) the mechanics' state at a fetch and b = dw/dp
+  // then. At the step-start pressure p_s, going from the last fetch (w0, p0, b0) to this one (w1, p1, b1)
+  // books w1 - w0 + b1 (p_s - p1) - b0 (p_s - p0) as new opening: b changes as the fracture grows, and
+  // a new edge had none.
   fetched_mechanics_pressure_ = mechanics_pressure_;
-  for (int e = 0; e < edges_.count(); ++e)
-    anticipated_[e] = compliance_.empty() ? 0.0 : compliance_[e] * (mechanics_pressure_[e] - start_mechanics_pressure_[e]);
+  for (int e = 0; e < edges_.count(); ++e) {
+    const double start = pressure_.empty() ? 0.0
+                                           : 0.5 * (pressure_[dof_of_vertex_[edges_.vertex0[e]]] +
+                                                    pressure_[dof_of_vertex_[edges_.vertex1[e]]]);
+    const double now = compliance_.empty() ? 0.0 : compliance_[e];
+    const double before = fetched_compliance_.empty() ? 0.0 : fetched_compliance_[e];
+    anticipated_[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
+  }
+  fetched_compliance_ = compliance_;
   for (int e = 0; e < edges_.count(); ++e) {
     const double raw = aperture_[e];
     if (!std::isfinite(raw))
       throw InputError("the aperture (-flow_aperture = \"" + options_.aperture.text() + "\") is not finite at (" +
                        format_number(edges_.mid_x[e]) + ", " + format_number(edges_.mid_y[e]) + ") m, t = " +
                        format_number(t) + " s");
+    edge_open_now_[e] = raw > 0.0;
     if (raw > 0.0 && !edge_open_[e]) {
       edge_open_[e] = 1;
       edge_open_time_[e] = step_start_;
@@ -220,6 +230,31 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
                         ") m): set -flow_fluid_compressibility, a matrix storage, or a pressure condition";
     }
   }
+}
+
+void FlowSolver::wet_edges(std::vector<char>& wet) const {
+  std::vector<int> parent(dof_count_);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
+  for (int e = 0; e < edges_.count(); ++e)
+    if (edge_open_now_[e]) unite(dof_of_vertex_[edges_.vertex0[e]], dof_of_vertex_[edges_.vertex1[e]]);
+  if (options_.leakoff == Leakoff::Darcy)
+    for (int t = 0; t < mesh_.triangle_count(); ++t) {
+      const MatrixProperties& m = options_.properties_of(t);
+      if (m.permeability[0] <= 0.0 && m.permeability[1] <= 0.0) continue;
+      const int* v = &mesh_.triangle_vertices[3 * t];
+      unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[1]]);
+      unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[2]]);
+    }
+  std::vector<char> fed(dof_count_, 0);
+  for (int d = 0; d < dof_count_; ++d)
+    if (dirichlet_source_[d] != -1) fed[find_root(parent, d)] = 1;
+  for (const std::vector<int>& dofs : well_dofs_)
+    for (int d : dofs) fed[find_root(parent, d)] = 1;
+  for (int v : flux_vertex_) fed[find_root(parent, dof_of_vertex_[v])] = 1;
+  wet.assign(edges_.count(), 0);
+  for (int e = 0; e < edges_.count(); ++e)
+    wet[e] = edge_open_now_[e] && fed[find_root(parent, dof_of_vertex_[edges_.vertex0[e]])];
 }
 
 double FlowSolver::leakoff_sink_volume(int e, double t0, double t1) const {

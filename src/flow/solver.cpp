@@ -303,6 +303,7 @@ void FlowSolver::create_petsc_objects() {
   leakoff_vertex_.assign(dof_count_, 0.0);
   dirichlet_inflow_.assign(dof_count_, 0.0);
   edge_open_.assign(edges_.count(), 0);
+  edge_open_now_.assign(edges_.count(), 0);
   assembled_aperture_.assign(edges_.count(), -1.0);
   build_matrix_terms();
   update_apertures(0.0);
@@ -441,7 +442,8 @@ void FlowSolver::save_checkpoint() {
   HF_PETSC(VecCopy(solution_, c.solution));
   c.time = time_, c.last_dt = last_dt_, c.step_start = step_start_, c.steps = steps_, c.volumes = volumes_;
   c.pressure = pressure_, c.pressure_old = pressure_old_, c.aperture = aperture_, c.aperture_old = aperture_old_;
-  c.anticipated = anticipated_, c.open_time = edge_open_time_, c.open = edge_open_, c.fetched = fetched_mechanics_pressure_;
+  c.anticipated = anticipated_, c.open_time = edge_open_time_, c.open = edge_open_, c.open_now = edge_open_now_,
+  c.fetched_compliance = fetched_compliance_, c.fetched = fetched_mechanics_pressure_;
 }
 
 void FlowSolver::restore_checkpoint() {
@@ -450,7 +452,8 @@ void FlowSolver::restore_checkpoint() {
   HF_PETSC(VecCopy(c.solution, solution_));
   time_ = c.time, last_dt_ = c.last_dt, step_start_ = c.step_start, steps_ = c.steps, volumes_ = c.volumes;
   pressure_ = c.pressure, pressure_old_ = c.pressure_old, aperture_ = c.aperture, aperture_old_ = c.aperture_old;
-  anticipated_ = c.anticipated, edge_open_time_ = c.open_time, edge_open_ = c.open, fetched_mechanics_pressure_ = c.fetched;
+  anticipated_ = c.anticipated, edge_open_time_ = c.open_time, edge_open_ = c.open, edge_open_now_ = c.open_now,
+  fetched_compliance_ = c.fetched_compliance, fetched_mechanics_pressure_ = c.fetched;
   HF_PETSC(TSSetTime(ts_, time_));
   HF_PETSC(TSSetStepNumber(ts_, steps_));
 }

@@ -85,6 +85,10 @@ class FlowSolver {
   void leakoff_rate(std::vector<double>& rate) const;       // per fracture edge, both faces (m/s = m2/s per m)
   void vertex_inflow(std::vector<double>& inflow) const;    // per vertex: what pressure conditions inject (m2/s)
   const FractureEdges& fractures() const { return edges_; }
+  // Per fracture edge: open now (the source's aperture > 0) and joined through open edges (or through
+  // the permeable matrix, with darcy leak-off) to a well, a flux or a pressure condition. An open edge
+  // that is not wet is dry: fluid has not reached it (fluid lag).
+  void wet_edges(std::vector<char>& wet) const;
   const std::vector<double>& aperture() const { return aperture_; }
   const FlowVolumes& volumes() const { return volumes_; }
   const FlowOptions& options() const { return options_; }
@@ -149,9 +153,11 @@ class FlowSolver {
   std::vector<double> sources_;            // per dof, scratch: every source but the Dirichlet lift
   std::vector<double> leakoff_vertex_;     // per dof: flow from the fracture into the matrix (m2/s), darcy
   std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
-  std::vector<char> edge_open_;            // per fracture edge: the scene's aperture is > 0
+  std::vector<char> edge_open_;            // per fracture edge: the scene's aperture has been > 0
+  std::vector<char> edge_open_now_;        // per fracture edge: ... and is > 0 at the last fetch
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
   std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
+  std::vector<double> fetched_compliance_;  // per fracture edge: compliance_ at the last aperture fetch
   std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
   std::vector<double> mechanics_pressure_;  // per fracture edge: the pressure the mechanics' latest state answers
   std::vector<double> fetched_mechanics_pressure_, start_mechanics_pressure_;  // ... of the apertures fetched, at the step start
@@ -161,7 +167,8 @@ class FlowSolver {
     long steps = 0;
     FlowVolumes volumes;
     std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, open_time, fetched;
-    std::vector<char> open;
+    std::vector<char> open, open_now;
+    std::vector<double> fetched_compliance;
   } checkpoint_;
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   double first_dt_ = 0.0;
