@@ -122,16 +122,37 @@ double CoupledLoop::crack_volume() const {
   return volume;
 }
 
+// The fluid loads only the wet crack elements: open and joined to the fluid's source. A broken element
+// ahead of the fluid front is dry (fluid lag), and an intact one carries no fracture pressure.
 void CoupledLoop::apply_pressure() {
   const FractureEdges& edges = flow_.fractures();
-  std::vector<double> ends(2 * edges.count());
+  flow_.wet_edges(wet_);
+  std::vector<int> cracks;
+  std::vector<double> ends;
+  wet_length_ = 0.0;
   for (int e = 0; e < edges.count(); ++e) {
+    if (!wet_[e]) continue;
     const double p0 = flow_.vertex_pressure(edges.vertex0[e]), p1 = flow_.vertex_pressure(edges.vertex1[e]);
-    ends[2 * e] = a0_is_vertex0_[e] ? p0 : p1;
-    ends[2 * e + 1] = a0_is_vertex0_[e] ? p1 : p0;
+    cracks.push_back(crack_of_edge_[e]);
+    ends.push_back(a0_is_vertex0_[e] ? p0 : p1);
+    ends.push_back(a0_is_vertex0_[e] ? p1 : p0);
+    wet_length_ += edges.length[e];
   }
-  mechanics_.set_crack_pressure(crack_of_edge_, ends);
+  mechanics_.set_crack_pressure(std::move(cracks), std::move(ends));
   flow_.mechanics_followed();
+}
+
+double CoupledLoop::vertex_opening(int vertex) const {
+  const FractureEdges& edges = flow_.fractures();
+  double sum = 0.0;
+  int count = 0;
+  for (int e = 0; e < edges.count(); ++e)
+    if (edges.vertex0[e] == vertex || edges.vertex1[e] == vertex) {
+      double opening, slip;
+      mechanics_.crack_opening_slip(crack_of_edge_[e], opening, slip);
+      sum += std::max(opening, 0.0), ++count;
+    }
+  return count ? sum / count : 0.0;
 }
 
 void CoupledLoop::advance_mechanics(double t_end) {

@@ -314,7 +314,8 @@ void Simulation::run() {
 
 std::vector<std::string> Simulation::coupled_series_columns() const {
   std::vector<std::string> columns = flow_series_columns();
-  columns.insert(columns.end(), {"crack_volume", "broken_count"});
+  columns.insert(columns.end(), {"crack_volume", "broken_count", "broken_length", "fracture_length"});
+  if (injection_vertex_ >= 0) columns.push_back("well_opening");
   if (couple_options_.mode == "dynamic")
     columns.insert(columns.end(), {"kinetic_energy", "elastic_energy", "external_work", "fluid_work",
                                    "energy_balance_error"});
@@ -325,7 +326,10 @@ void Simulation::write_coupled_series_row() {
   if (rank_ != 0) return;
   LogStageScope stage(log_stages().output);
   std::vector<double> row = flow_row(coupling_->time(), coupling_->step_count());
-  row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count())});
+  const double broken = solver_->broken_length(0) + solver_->broken_length(1) + solver_->broken_length(2);
+  row.insert(row.end(), {coupling_->crack_volume(), static_cast<double>(solver_->broken_count()), broken,
+                         coupling_->wet_length()});
+  if (injection_vertex_ >= 0) row.push_back(coupling_->vertex_opening(injection_vertex_));
   if (couple_options_.mode == "dynamic") {
     const EnergyTerms& e = solver_->energies();
     row.insert(row.end(), {e.kinetic, e.elastic, e.external_work, e.fluid_work, e.balance_error});

@@ -45,6 +45,10 @@ class CoupledLoop {
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
   double crack_volume() const;
+  // Length of the wet fracture edges (open and joined to the fluid's source) at the last exchange, m.
+  double wet_length() const { return wet_length_; }
+  // Mean opening of the fracture edges that meet at a vertex (the well), m.
+  double vertex_opening(int vertex) const;
 
  private:
   class MechanicsApertures : public ApertureSource {
@@ -72,6 +76,8 @@ class CoupledLoop {
   double time_ = 0.0, compliance_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
   void adapt_step(const std::vector<double>& before, long broken_before);
   std::vector<double> compliance_by_edge_;
+  std::vector<char> wet_;
+  double wet_length_ = 0.0;
   int open_edges_ = -1;
   long steps_ = 0;
   int last_iterations_ = 0;
