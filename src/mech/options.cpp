@@ -306,6 +306,11 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                              unstable, &unstable, nullptr));
   PetscCall(PetscOptionsReal("-dt_max", "Upper bound on the time step (s); 0 = none", "", o.dt_max, &o.dt_max,
                              nullptr));
+  PetscCall(PetscOptionsReal("-mass_scaling", "Mass scaling for quasi-static runs: all masses times this (-), >= 1",
+                             "", o.mass_scaling, &o.mass_scaling, nullptr));
+  PetscCall(PetscOptionsReal("-mass_scaling_dt",
+                             "Selective mass scaling: each triangle heavy enough for this stable step (s); 0 = off", "",
+                             o.mass_scaling_dt, &o.mass_scaling_dt, nullptr));
   PetscCall(PetscOptionsInt("-lanczos_iterations", "Lanczos iterations for the highest frequency (-)", "",
                             o.lanczos_iterations, &o.lanczos_iterations, nullptr));
   PetscCall(PetscOptionsInt("-guard_interval", "Steps between NaN/energy checks (-)", "", o.guard_interval,
@@ -430,6 +435,10 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full)
                      " is out of range: it must lie in (0, 1]; above 1 the explicit step is unstable "
                      "(add -mech_dt_allow_unstable only to study that)");
   require_nonnegative("mech_dt_max", o.dt_max, "s");
+  if (!(o.mass_scaling >= 1.0) || !std::isfinite(o.mass_scaling))
+    throw InputError("option -mech_mass_scaling = " + format_number(o.mass_scaling) +
+                     ": must be >= 1 (a factor on the masses)");
+  require_nonnegative("mech_mass_scaling_dt", o.mass_scaling_dt, "s");
   if (o.lanczos_iterations < 5 || o.lanczos_iterations > 1000)
     throw InputError("option -mech_lanczos_iterations = " + std::to_string(o.lanczos_iterations) +
                      " is out of range: it must lie in [5, 1000]");

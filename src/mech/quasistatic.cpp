@@ -144,8 +144,8 @@ void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
   boundary_forces(time_);
   if (options_.gravity_on)
     for (int i = 0; i < n; ++i) {
-      nodes_.fx[i] += options_.gravity[0] / nodes_.inv_mass[i];
-      nodes_.fy[i] += options_.gravity[1] / nodes_.inv_mass[i];
+      nodes_.fx[i] += options_.gravity[0] * node_weight_mass(i);
+      nodes_.fy[i] += options_.gravity[1] * node_weight_mass(i);
     }
   add_crack_pressure_forces(nodes_.ref_x.data(), nodes_.ref_y.data(), nodes_.fx.data(), nodes_.fy.data());
   std::vector<double> ix, iy;

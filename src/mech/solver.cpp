@@ -28,6 +28,7 @@ ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const F
   if (options_.fracturing) setup_fracture();
   setup_loads();
   setup_constraints();
+  scale_masses();
   compute_stable_step();
   setup_damping();
   if (options_.contact_full) {
@@ -320,6 +321,39 @@ void ExplicitSolver::setup_constraints() {
   constraints_.v_prev_y.assign(constraints_.node.size(), 0.0);
   constraints_.reaction_x.assign(bcs.size(), 0.0);
   constraints_.reaction_y.assign(bcs.size(), 0.0);
+}
+
+// Mass scaling for quasi-static runs: uniform (-mech_mass_scaling), then selective: each triangle whose
+// own stable step (CST h/c_p, or its penalty spring 2 sqrt(m/pn)) is below -mech_mass_scaling_dt gets
+// the mass that reaches it. Both estimates grow as sqrt(m). Gravity keeps the true masses.
+void ExplicitSolver::scale_masses() {
+  if (options_.mass_scaling == 1.0 && options_.mass_scaling_dt <= 0.0) return;
+  const int n_node = topology_.node_count();
+  true_mass_.resize(n_node);
+  double true_total = 0.0, scaled_total = 0.0;
+  for (int i = 0; i < n_node; ++i) true_mass_[i] = 1.0 / nodes_.inv_mass[i], true_total += true_mass_[i];
+  const double target = options_.mass_scaling_dt;
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    const int i = 3 * t;
+    double factor = options_.mass_scaling;
+    if (target > 0.0) {
+      double longest = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const int a = i + k, b = i + (k + 1) % 3;
+        longest = std::max(longest, std::hypot(nodes_.ref_x[b] - nodes_.ref_x[a], nodes_.ref_y[b] - nodes_.ref_y[a]));
+      }
+      const double mass = factor * true_mass_[i];
+      const double cfl = 2.0 * tri_.area[t] / longest / options_.materials[tri_.material[t]].p_wave_speed() *
+                         std::sqrt(factor);
+      const double spring = 2.0 * std::sqrt(mass / std::max(penalty_normal_, penalty_tangential_));
+      const double own = std::min(cfl, spring);
+      if (own < target) factor *= (target / own) * (target / own);
+    }
+    for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / (factor * true_mass_[i + k]);
+    scaled_total += 3.0 * factor * true_mass_[i];
+  }
+  added_mass_fraction_ = scaled_total / true_total - 1.0;
+  if (!options_.gravity_on) true_mass_.clear(), true_mass_.shrink_to_fit();
 }
 
 void ExplicitSolver::setup_damping() {

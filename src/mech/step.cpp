@@ -142,7 +142,7 @@ double ExplicitSolver::gravity_work() const {
   double work = 0.0;
   for (int i = 0; i < topology_.node_count(); ++i)
     work += (options_.gravity[0] * (nodes_.x[i] - nodes_.ref_x[i]) +
-             options_.gravity[1] * (nodes_.y[i] - nodes_.ref_y[i])) / nodes_.inv_mass[i];
+             options_.gravity[1] * (nodes_.y[i] - nodes_.ref_y[i])) * node_weight_mass(i);
   return work;
 }
 
@@ -155,8 +155,8 @@ double ExplicitSolver::internal_forces_at_n(bool energy_step) {
     LogEventScope scope(events_.mech_triangle_forces);
     if (options_.gravity_on) {
       for (int i = 0; i < topology_.node_count(); ++i) {
-        fx[i] = options_.gravity[0] / nodes_.inv_mass[i];
-        fy[i] = options_.gravity[1] / nodes_.inv_mass[i];
+        fx[i] = options_.gravity[0] * node_weight_mass(i);
+        fy[i] = options_.gravity[1] * node_weight_mass(i);
       }
     } else {
       std::fill(nodes_.fx.begin(), nodes_.fx.end(), 0.0);

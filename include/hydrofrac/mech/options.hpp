@@ -79,6 +79,9 @@ struct MechOptions {
   double dt_safety = 0.9;           // fraction of the computed stable step, <= 1
   bool dt_allow_unstable = false;   // permits dt_safety > 1 (for stability studies only)
   double dt_max = 0.0;              // s; 0 = no cap. Can only lower the step.
+  // Mass (density) scaling for quasi-static runs: inertia only, gravity keeps the true mass.
+  double mass_scaling = 1.0;        // -mech_mass_scaling: every node's mass times this (>= 1)
+  double mass_scaling_dt = 0.0;     // -mech_mass_scaling_dt: raise each triangle's mass to reach this step (s)
   int lanczos_iterations = 60;
   int guard_interval = 20;          // steps between energy/NaN checks
   double gravity[2] = {0.0, 0.0};   // m/s2

@@ -57,6 +57,8 @@ class ExplicitSolver {
   const StableStep& stable_step() const { return stable_; }
   double damping() const { return damping_; }
   double penalty_normal() const { return penalty_normal_; }
+  // Mass added by -mech_mass_scaling(_dt), as a fraction of the true mass (0 without scaling).
+  double added_mass_fraction() const { return added_mass_fraction_; }
 
   // Energies at the last step that evaluated them: every guard interval, and after request_energy().
   const EnergyTerms& energies() const { return last_; }
@@ -163,6 +165,8 @@ class ExplicitSolver {
   void setup_loads();
   void setup_constraints();
   void setup_damping();
+  void scale_masses();
+  double node_weight_mass(int i) const { return true_mass_.empty() ? 1.0 / nodes_.inv_mass[i] : true_mass_[i]; }
   void compute_stable_step();
   double lanczos_highest_eigenvalue();
 
@@ -226,6 +230,8 @@ class ExplicitSolver {
   std::unique_ptr<QuasiStatic> quasistatic_;
   double penalty_normal_ = 0.0, penalty_tangential_ = 0.0, damping_ = 0.0;
   StableStep stable_;
+  std::vector<double> true_mass_;  // node masses before mass scaling (for gravity), only when scaled
+  double added_mass_fraction_ = 0.0;
   double dt_ = 0.0, time_ = 0.0;
   long step_count_ = 0;
   bool energy_requested_ = false, energy_evaluated_ = false;
