@@ -34,6 +34,16 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              &o.dt_min, nullptr));
   PetscCall(PetscOptionsReal("-dt_max", "Adaptive step: largest coupling step (s); 0 = 1000 dt", "", o.dt_max,
                              &o.dt_max, nullptr));
+  PetscBool wet = o.wet_on_break ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-wet_on_break",
+                             "Dynamic mode: a crack element that breaks next to the fluid carries its pressure at once "
+                             "(else from the next coupling step)", "", wet, &wet, nullptr));
+  o.wet_on_break = wet;
+  PetscBool follow = o.substep_pressure ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-substep_pressure",
+                             "Dynamic mode: within the explicit sub-steps the pressure follows the crack volume "
+                             "(stiffness of the stabilisation's dw/dp)", "", follow, &follow, nullptr));
+  o.substep_pressure = follow;
   PetscOptionsEnd();
   o.stabilise = stabilise;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -127,19 +137,85 @@ double CoupledLoop::crack_volume() const {
 void CoupledLoop::apply_pressure() {
   const FractureEdges& edges = flow_.fractures();
   flow_.wet_edges(wet_);
-  std::vector<int> cracks;
-  std::vector<double> ends;
+  loaded_cracks_.clear(), loaded_ends_.clear();
+  wet_vertex_.assign(mesh_.vertex_count(), 0);
+  front_pressure_.resize(mesh_.vertex_count());
   wet_length_ = 0.0;
   for (int e = 0; e < edges.count(); ++e) {
     if (!wet_[e]) continue;
-    const double p0 = flow_.vertex_pressure(edges.vertex0[e]), p1 = flow_.vertex_pressure(edges.vertex1[e]);
-    cracks.push_back(crack_of_edge_[e]);
-    ends.push_back(a0_is_vertex0_[e] ? p0 : p1);
-    ends.push_back(a0_is_vertex0_[e] ? p1 : p0);
+    const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
+    const double p0 = flow_.vertex_pressure(v0), p1 = flow_.vertex_pressure(v1);
+    loaded_cracks_.push_back(crack_of_edge_[e]);
+    loaded_ends_.push_back(a0_is_vertex0_[e] ? p0 : p1);
+    loaded_ends_.push_back(a0_is_vertex0_[e] ? p1 : p0);
+    wet_vertex_[v0] = wet_vertex_[v1] = 1;
+    front_pressure_[v0] = p0, front_pressure_[v1] = p1;
     wet_length_ += edges.length[e];
   }
-  mechanics_.set_crack_pressure(std::move(cracks), std::move(ends));
+  mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
+  broken_seen_ = mechanics_.broken_count();
+  // What the flow expects the mechanics to open: b (p - p_m) on each wet edge, p_m the pressure it answered.
+  if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
+  volume_start_ = wet_volume();
+  volume_expected_ = volume_start_;
+  substep_compliance_ = 0.0;
+  for (int e = 0; e < edges.count(); ++e) {
+    const double p = wet_[e] ? 0.5 * (flow_.vertex_pressure(edges.vertex0[e]) + flow_.vertex_pressure(edges.vertex1[e])) : 0.0;
+    if (wet_[e] && !compliance_by_edge_.empty()) {
+      volume_expected_ += compliance_by_edge_[e] * edges.length[e] * (p - applied_pressure_[e]);
+      substep_compliance_ += compliance_by_edge_[e] * edges.length[e];
+    }
+    applied_pressure_[e] = p;
+  }
   flow_.mechanics_followed();
+}
+
+double CoupledLoop::wet_volume() const {
+  double volume = 0.0;
+  for (size_t k = 0; k < loaded_cracks_.size(); ++k)
+    volume += mechanics_.crack_aperture(loaded_cracks_[k]) * mechanics_.crack_length(loaded_cracks_[k]);
+  return volume;
+}
+
+// The explicit sub-steps hold the fluid volume: a crack that opens (or grows) more than the flow expected
+// loses pressure at once, one that lags gains it, with the stiffness 1/B the flow assumed. Without it, a
+// pressure held for a whole coupling step drives an unstable crack as far as it can run.
+void CoupledLoop::correct_substep_pressure(double t0, double t1) {
+  if (substep_compliance_ <= 0.0 || loaded_cracks_.empty()) return;
+  const double fraction = std::min(1.0, (mechanics_.time() - t0) / (t1 - t0));
+  const double expected = volume_start_ + fraction * (volume_expected_ - volume_start_);
+  const double correction = (expected - wet_volume()) / substep_compliance_;
+  substep_ends_.resize(loaded_ends_.size());
+  for (size_t k = 0; k < loaded_ends_.size(); ++k) substep_ends_[k] = loaded_ends_[k] + correction;
+  mechanics_.update_crack_pressure(substep_ends_);
+}
+
+// Within the explicit sub-steps: an element that breaks next to a wet one fills at once (a fluid much
+// faster than the tip), at the pressure of the vertex they share; the flow books its volume at the next
+// step. Without this, the tip stays dry for up to one coupling step.
+void CoupledLoop::wet_new_breaks() {
+  if (mechanics_.broken_count() == broken_seen_) return;
+  broken_seen_ = mechanics_.broken_count();
+  const FractureEdges& edges = flow_.fractures();
+  bool grew = true, changed = false;
+  while (grew) {
+    grew = false;
+    for (int e = 0; e < edges.count(); ++e) {
+      const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
+      if (wet_[e] || !(wet_vertex_[v0] || wet_vertex_[v1]) || mechanics_.crack_aperture(crack_of_edge_[e]) <= 0.0)
+        continue;
+      const double p = wet_vertex_[v0] ? front_pressure_[v0] : front_pressure_[v1];
+      wet_[e] = 1, grew = changed = true;
+      for (int v : {v0, v1})
+        if (!wet_vertex_[v]) wet_vertex_[v] = 1, front_pressure_[v] = p;
+      loaded_cracks_.push_back(crack_of_edge_[e]);
+      loaded_ends_.insert(loaded_ends_.end(), {front_pressure_[a0_is_vertex0_[e] ? v0 : v1],
+                                               front_pressure_[a0_is_vertex0_[e] ? v1 : v0]});
+      wet_length_ += edges.length[e];
+      applied_pressure_[e] = p;
+    }
+  }
+  if (changed) mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
 }
 
 double CoupledLoop::vertex_opening(int vertex) const {
@@ -160,7 +236,12 @@ void CoupledLoop::advance_mechanics(double t_end) {
     mechanics_.solve_quasistatic();
     return;
   }
-  while (mechanics_.time() < t_end * (1.0 - 1e-12)) mechanics_.step();
+  const double t0 = mechanics_.time();
+  while (mechanics_.time() < t_end * (1.0 - 1e-12)) {
+    mechanics_.step();
+    if (options_.wet_on_break) wet_new_breaks();
+    if (options_.substep_pressure) correct_substep_pressure(t0, t_end);
+  }
 }
 
 // Flow with the current apertures, then the mechanics under the new pressure; with -couple_iterations,

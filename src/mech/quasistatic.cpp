@@ -21,6 +21,12 @@ void ExplicitSolver::set_crack_pressure(std::vector<int> cracks, std::vector<dou
   pressure_.force.assign(8 * pressure_.crack.size() + 4 * pressure_.boundary.size(), 0.0);
 }
 
+void ExplicitSolver::update_crack_pressure(const std::vector<double>& end_pressures) {
+  if (end_pressures.size() != pressure_.end.size())
+    throw Error("update_crack_pressure: the list of loaded crack elements changed");
+  std::copy(end_pressures.begin(), end_pressures.end(), pressure_.end.begin());
+}
+
 void ExplicitSolver::set_boundary_pressure(std::vector<int> boundary_edges, double pressure) {
   pressure_.boundary = std::move(boundary_edges);
   pressure_.boundary_pressure = pressure;

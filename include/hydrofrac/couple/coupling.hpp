@@ -22,6 +22,8 @@ struct CouplingOptions {
   bool adapt = false;                 // -couple_adapt: the step follows the pressure change and crack growth
   double pressure_change = 0.05;      // -couple_pressure_change: target relative change per step (adaptive)
   double dt_min = 0.0, dt_max = 0.0;  // -couple_dt_min, -couple_dt_max: bounds of the adaptive step, s
+  bool substep_pressure = true;       // -couple_substep_pressure: the pressure follows the volume in the sub-steps
+  bool wet_on_break = true;           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
 };
 
 CouplingOptions read_coupling_options(MPI_Comm comm);
@@ -64,6 +66,9 @@ class CoupledLoop {
   void apply_pressure();
   void update_compliance();
   void advance_mechanics(double t_end);
+  void wet_new_breaks();
+  double wet_volume() const;
+  void correct_substep_pressure(double t0, double t1);
 
   ExplicitSolver& mechanics_;
   FlowSolver& flow_;
@@ -78,6 +83,16 @@ class CoupledLoop {
   std::vector<double> compliance_by_edge_;
   std::vector<char> wet_;
   double wet_length_ = 0.0;
+  // The load passed to the mechanics, and the pressure at the vertices of the wet edges (per mesh vertex).
+  std::vector<int> loaded_cracks_;
+  std::vector<double> loaded_ends_, front_pressure_;
+  std::vector<char> wet_vertex_;
+  long broken_seen_ = 0;
+  // Within the explicit sub-steps the pressure follows the volume: p = p_flow + (V_expected - V) / B,
+  // V_expected going from the volume at the exchange to the one the flow anticipated, B = sum b L.
+  std::vector<double> substep_ends_;
+  std::vector<double> applied_pressure_;  // per fracture edge: mean pressure the mechanics answers
+  double volume_start_ = 0.0, volume_expected_ = 0.0, substep_compliance_ = 0.0;
   int open_edges_ = -1;
   long steps_ = 0;
   int last_iterations_ = 0;

@@ -84,6 +84,7 @@ class ExplicitSolver {
   // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m.
   long broken_count() const { return fracture_.broken_count; }
   double broken_length(int mode) const { return fracture_.broken_length[mode]; }
+  double crack_length(int c) const { return crack_.length[c]; }  // reference length, m
   bool fracturing() const { return options_.fracturing; }
   const ContactTotals* contact() const { return contact_ ? &last_contact_ : nullptr; }
   // Process-zone sizes of seed 000 Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
@@ -100,6 +101,8 @@ class ExplicitSolver {
   // a1/b1 ends), varying linearly between; the explicit step and the quasi-static solve apply it.
   // An empty list is no fluid load and costs nothing.
   void set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures);
+  // New end pressures for the same list of elements (cheap: within explicit sub-steps).
+  void update_crack_pressure(const std::vector<double>& end_pressures);
   // Fluid pressure on boundary edges (a borehole wall), Pa, following the current edge normal.
   void set_boundary_pressure(std::vector<int> boundary_edges, double pressure);
   // Quasi-static equilibrium at the current loads by one implicit linear-elastic solve (KSP prefix
