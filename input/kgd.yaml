@@ -3,8 +3,8 @@
 # K_Ic = sqrt(E' G) = 1.73e5 Pa m^0.5 (ft = 1 MPa, l_ch = E' G / ft^2 = 3 cm). Closed form (K vertex):
 # l = 0.9324 (E' Q0 t / K')^(2/3), w0 = 0.6828 (K'^2 Q0 t / E'^2)^(1/3), K' = 4 sqrt(2/pi) K_Ic.
 # Explicit FDEM sub-cycled in each coupling step, with selective mass scaling and light damping.
-# Measured at t = 0.04 s (h = 1 cm): l = 0.67 m (K vertex 0.78 m), w0 +16 %, p +43 %: the cohesive
-# path resists as K = 1.3 K_Ic at l / l_ch = 22 (see the README); about 25 s on one core.
+# Measured at t = 0.03-0.04 s (h = 1 cm, l / l_ch = 22-26): l within 3 %, w0 within 4 % of the K
+# vertex (tests/verification/kgd_toughness.py); about 25 s on one core.
 mesh:
   file: kgd.geo
   size: 0.5                     # m far from the path
@@ -28,7 +28,9 @@ mech:
   curve_path_fracture_energy_mode1: 2.81 # J/m2
   curve_path_fracture_energy_mode2: 28.1 # J/m2
   residual_aperture: 1e-7       # m
+  aperture_on_yield: true       # the fluid fills the process zone too (no lag)
   mass_scaling_dt: 1e-6         # s: quasi-static propagation (inertia only)
+  dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
   damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:
     outer: fixed

@@ -36,9 +36,9 @@ set_tests_properties(verification.flow_mpi PROPERTIES LABELS verification TIMEOU
 add_test(NAME verification.coupled_scene COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/coupled_scene.py
          $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/pressurised_crack.yaml)
 set_tests_properties(verification.coupled_scene PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.kgd_propagation COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_propagation.py
+add_test(NAME verification.kgd_toughness COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.py
          $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
-set_tests_properties(verification.kgd_propagation PROPERTIES LABELS verification TIMEOUT 600)
+set_tests_properties(verification.kgd_toughness PROPERTIES LABELS verification TIMEOUT 600)
 add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE}
          -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
 set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)
