@@ -48,6 +48,9 @@ set_tests_properties(verification.default_scene PROPERTIES
 add_test(NAME stability.unstable_run COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/unstable_run.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 600)
+add_test(NAME stability.coupled_split_failure COMMAND ${DEBIAN_PYTHON}
+         ${CMAKE_CURRENT_SOURCE_DIR}/stability/coupled_split_failure.py $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
+set_tests_properties(stability.coupled_split_failure PROPERTIES LABELS stability TIMEOUT 300)
 add_test(NAME input.version COMMAND $<TARGET_FILE:hydrofrac> --version)
 set_tests_properties(input.version PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME input.help COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)

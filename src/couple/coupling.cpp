@@ -44,6 +44,9 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              "Dynamic mode: within the explicit sub-steps the pressure follows the crack volume "
                              "(stiffness of the stabilisation's dw/dp)", "", follow, &follow, nullptr));
   o.substep_pressure = follow;
+  PetscCall(PetscOptionsReal("-max_volume_mismatch",
+                             "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
+                             "", o.max_volume_mismatch, &o.max_volume_mismatch, nullptr));
   PetscOptionsEnd();
   o.stabilise = stabilise;
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -66,6 +69,7 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
   require_positive("couple_tolerance", o.tolerance, "");
   require_range("couple_pressure_change", o.pressure_change, 0.0, 1.0, false, true, "");
   require_nonnegative("couple_dt_min", o.dt_min, "s");
+  require_nonnegative("couple_max_volume_mismatch", o.max_volume_mismatch, "");
   require_nonnegative("couple_dt_max", o.dt_max, "s");
   if (o.dt_min == 0.0) o.dt_min = o.dt / 1000.0;
   if (o.dt_max == 0.0) o.dt_max = o.dt * 1000.0;
@@ -102,6 +106,7 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
   if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
   update_compliance();
+  initial_volume_ = crack_volume();
 }
 
 // A uniform dw/dp for the open fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
@@ -301,7 +306,27 @@ void CoupledLoop::step() {
   }
   time_ = t_end;
   ++steps_;
+  check_volumes();
   adapt_step(before, broken_before);
+}
+
+// The fluid the fractures hold and the crack volume the mechanics opened differ only by the split's lag;
+// when they part by more than -couple_max_volume_mismatch the split has failed (the fluid would be in
+// deep tension, or the crack far fuller than the fluid in it), and the run stops with a hint.
+void CoupledLoop::check_volumes() const {
+  if (options_.max_volume_mismatch <= 0.0 || steps_ < 3) return;
+  const double held = initial_volume_ + flow_.volumes().fracture, opened = crack_volume();
+  if (held == 0.0 && opened == 0.0) return;
+  // Relative to the smaller of the two; fluid the fractures hold cannot be negative.
+  const double mismatch = held > 0.0 ? std::abs(opened - held) / std::min(held, std::max(opened, 1e-300)) : INFINITY;
+  if (mismatch > options_.max_volume_mismatch || !std::isfinite(opened))
+    throw InstabilityError(
+        "coupling step " + std::to_string(steps_) + " at t = " + format_number(time_) + " s: the crack volume the " +
+        "mechanics opened (" + format_number(opened) + " m2) and the fluid the fractures hold (" +
+        format_number(held) + " m2) " +
+        (held > 0.0 ? "differ by " + format_number(100.0 * mismatch) + " %" : "(negative: leak-off took more than there was)") +
+        ": the staggered split failed; try a smaller -couple_dt, a larger -mech_damping_critical, "
+        "-couple_substep_pressure, or a gentler start of the injection");
 }
 
 }  // namespace hydrofrac

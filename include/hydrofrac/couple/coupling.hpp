@@ -22,6 +22,8 @@ struct CouplingOptions {
   bool adapt = false;                 // -couple_adapt: the step follows the pressure change and crack growth
   double pressure_change = 0.05;      // -couple_pressure_change: target relative change per step (adaptive)
   double dt_min = 0.0, dt_max = 0.0;  // -couple_dt_min, -couple_dt_max: bounds of the adaptive step, s
+  double max_volume_mismatch = 1.0;   // -couple_max_volume_mismatch: stop when solid and fluid volumes part more
+                                      // (relative to the smaller)
   bool substep_pressure = true;       // -couple_substep_pressure: the pressure follows the volume in the sub-steps
   bool wet_on_break = true;           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
 };
@@ -69,6 +71,7 @@ class CoupledLoop {
   void wet_new_breaks();
   double wet_volume() const;
   void correct_substep_pressure(double t0, double t1);
+  void check_volumes() const;
 
   ExplicitSolver& mechanics_;
   FlowSolver& flow_;
@@ -88,6 +91,7 @@ class CoupledLoop {
   std::vector<double> loaded_ends_, front_pressure_;
   std::vector<char> wet_vertex_;
   long broken_seen_ = 0;
+  double initial_volume_ = 0.0;  // crack volume at the start, m2
   // Within the explicit sub-steps the pressure follows the volume: p = p_flow + (V_expected - V) / B,
   // V_expected going from the volume at the exchange to the one the flow anticipated, B = sum b L.
   std::vector<double> substep_ends_;
