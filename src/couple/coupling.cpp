@@ -324,7 +324,7 @@ void CoupledLoop::check_volumes() const {
         "coupling step " + std::to_string(steps_) + " at t = " + format_number(time_) + " s: the crack volume the " +
         "mechanics opened (" + format_number(opened) + " m2) and the fluid the fractures hold (" +
         format_number(held) + " m2) " +
-        (held > 0.0 ? "differ by " + format_number(100.0 * mismatch) + " %" : "(negative: leak-off took more than there was)") +
+        (held > 0.0 ? "differ by " + format_number(100.0 * mismatch) + " %" : "(negative)") +
         ": the staggered split failed; try a smaller -couple_dt, a larger -mech_damping_critical, "
         "-couple_substep_pressure, or a gentler start of the injection");
 }

@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
+#include "hydrofrac/core/error.hpp"
 #include "hydrofrac/couple/coupling.hpp"
 #include "test_support.hpp"
 
@@ -75,7 +77,7 @@ struct Injection {
 };
 
 Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt,
-              int iterations = 1, bool adapt = false) {
+              int iterations = 1, bool adapt = false, bool guard = false) {
   ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
   FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt), steps * dt);
   CouplingOptions c;
@@ -84,6 +86,7 @@ Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stab
   c.iterations = iterations;
   c.tolerance = 1e-10;
   c.adapt = adapt;
+  c.max_volume_mismatch = guard ? 1.0 : 0.0;  // off: the tests look at the split itself
   CoupledLoop loop(mechanics, flow, mesh, topology, c);
   loop.set_end_time(steps * dt);
   int well = -1;
@@ -204,4 +207,12 @@ TEST(CoupledInjection, NaiveSplitOscillatesAndDiverges) {
               sign_changes, worst_ratio);
   EXPECT_GE(sign_changes, 1);
   EXPECT_GT(worst_ratio, 100.0);
+  // With the volume guard on (the default), the run stops at the step where solid and fluid part.
+  try {
+    run(mesh, topology, false, 10, 1.0, 1, false, true);
+    ADD_FAILURE() << "the volume guard let the diverging split run on";
+  } catch (const InstabilityError& e) {
+    std::printf("with the guard: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("coupling step"), std::string::npos);
+  }
 }
