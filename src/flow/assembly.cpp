@@ -270,10 +270,25 @@ double FlowSolver::leakoff_sink_volume(int e, double t0, double t1) const {
   return 0.0;
 }
 
+// Uniform and Carter leak-off are sinks that do not ask whether there is fluid to take (a fracture
+// exposed at t = 0 leaks at a rate that starts infinite): over a step they take at most what is pumped
+// in, plus what a deformable fracture holds at the step start, shared in proportion. The factor on
+// every sink.
+double FlowSolver::leakoff_limit(double t0, double t1) const {
+  if (options_.leakoff != Leakoff::Uniform && options_.leakoff != Leakoff::Carter) return 1.0;
+  // A prescribed aperture cannot give fluid up; a deformable (coupled) fracture can close onto its fluid.
+  const bool deformable = aperture_source_ != scene_aperture_.get();
+  double sinks = 0.0, available = deformable ? fracture_fluid_start_ + volumes_.fracture : 0.0;
+  for (int e = 0; e < edges_.count(); ++e) sinks += leakoff_sink_volume(e, t0, t1);
+  for (const FlowWell& well : options_.wells)
+    if (well.kind == FlowWell::Kind::Rate) available += well.volume(t0, t1);
+  return sinks > available && sinks > 0.0 ? std::max(0.0, available) / sinks : 1.0;
+}
+
 // Step averages over [t0, t1] of the wells, flux conditions, sinks, opening rate and gravity, per unknown.
 void FlowSolver::compute_sources(double t0, double t1) {
   std::copy(gravity_source_.begin(), gravity_source_.end(), sources_.begin());
-  const double span = t1 - t0;
+  const double span = t1 - t0, limit = leakoff_limit(t0, t1);
   for (size_t w = 0; w < options_.wells.size(); ++w) {
     const FlowWell& well = options_.wells[w];
     if (well.kind != FlowWell::Kind::Rate) continue;
@@ -290,7 +305,7 @@ void FlowSolver::compute_sources(double t0, double t1) {
     const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
     double sink = 0.0;
     if (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter)
-      sink = span > 0.0 ? leakoff_sink_volume(e, t0, t1) / span
+      sink = span > 0.0 ? limit * leakoff_sink_volume(e, t0, t1) / span
                         : (edge_open_[e] && options_.leakoff == Leakoff::Uniform
                                ? edges_.faces[e] * edges_.length[e] * options_.leakoff_rate
                                : 0.0);

@@ -21,8 +21,9 @@ void FlowSolver::account_step(double t0, double t1) {
     v.injected += dt * flux_weight_[k] *
                   options_.boundaries[flux_condition_[k]].value(mesh_.vertex_x[vertex], mesh_.vertex_y[vertex], t1);
   }
+  const double limit = leakoff_limit(t0, t1);
   for (int e = 0; e < edges_.count(); ++e) {
-    v.leaked += leakoff_sink_volume(e, t0, t1);
+    v.leaked += limit * leakoff_sink_volume(e, t0, t1);
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
   for (int d = 0; d < dof_count_; ++d) {

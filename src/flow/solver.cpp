@@ -50,6 +50,8 @@ void FlowSolver::set_aperture_source(const ApertureSource* source) {
   aperture_source_ = source ? source : scene_aperture_.get();
   update_apertures(time_);
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  fracture_fluid_start_ = 0.0;  // the fluid the fractures hold when the bookkeeping starts
+  for (int e = 0; e < edges_.count(); ++e) fracture_fluid_start_ += edges_.length[e] * aperture_[e];
 }
 
 void FlowSolver::set_fracture_compliance(std::vector<double> compliance) {

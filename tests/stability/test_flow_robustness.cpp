@@ -135,3 +135,36 @@ TEST(FlowRobustness, UnknownsWithNoStorageAndNoConductivity) {
   EXPECT_LT(drift, 1e-6);
   EXPECT_LT(flow.volumes().balance_error, 1e-8);
 }
+
+TEST(FlowRobustness, CarterLeakoffCannotTakeMoreThanThereIs) {
+  // A 35 m fracture of 0.1 mm exposed at t = 0 in impermeable rock, with C_L so large that the Carter
+  // sink over the first step (2 faces x 35 m x 2 C_L sqrt(dt)) is ten times the fluid it holds plus
+  // what the well pumps in. Its aperture is prescribed (it cannot close onto its fluid), so the sink
+  // takes at most what is pumped in, and the pressure stays finite instead of falling without bound.
+  ContinuumMesh mesh = block();
+  FlowOptions o = base_options(mesh, 1e-4, 0.0, 0.0);
+  o.leakoff = Leakoff::Carter;
+  o.boundaries.clear();
+  const double stored = 35.0 * 1e-4, pumped = 1e-5 * o.dt;
+  o.carter_coefficient = 10.0 * (stored + pumped) / (2.0 * 35.0 * 2.0 * std::sqrt(o.dt));
+  resolve_flow_options(o, mesh);
+  FlowSolver flow(PETSC_COMM_WORLD, mesh, o, 5 * o.dt);
+  double lowest = INFINITY, balance = 0.0;
+  bool finite = true;
+  while (!flow.finished()) {
+    flow.step();
+    const FlowVolumes& v = flow.volumes();
+    lowest = std::min(lowest, stored + v.fracture);
+    balance = std::max(balance, v.balance_error);
+    for (int e = 0; e < flow.fractures().count(); ++e)
+      finite = finite && std::isfinite(flow.vertex_pressure(flow.fractures().vertex0[e]));
+  }
+  const FlowVolumes& v = flow.volumes();
+  std::printf("Carter sink 10x the fluid available: fracture holds at least %.3e m2 (started with %.3e); leaked %.4e m2 "
+              "of %.4e stored + %.4e pumped (at most the pumped); mass balance %.2e (tolerance 1e-8)\n",
+              lowest, stored, v.leaked, stored, v.injected, balance);
+  EXPECT_TRUE(finite);
+  EXPECT_GE(lowest, -1e-9 * stored);
+  EXPECT_LE(v.leaked, v.injected * (1.0 + 1e-9));
+  EXPECT_LT(balance, 1e-8);
+}

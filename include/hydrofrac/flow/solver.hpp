@@ -116,6 +116,7 @@ class FlowSolver {
   void gather_pressure();
   void account_step(double t_old, double t_new);
   double leakoff_sink_volume(int edge, double t0, double t1) const;  // both faces, m2
+  double leakoff_limit(double t0, double t1) const;                  // factor on the sinks, <= 1
   double dirichlet_value(int dof, double t) const;
 
   MPI_Comm comm_;
@@ -172,6 +173,7 @@ class FlowSolver {
   } checkpoint_;
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   double first_dt_ = 0.0;
+  double fracture_fluid_start_ = 0.0;  // m2, at the aperture source's first fetch
   std::string closed_and_fed_;  // why the current operator is singular, or empty
   LogEvents events_{};
   double dirichlet_scale_ = 1.0;
