@@ -44,6 +44,8 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              "Dynamic mode: within the explicit sub-steps the pressure follows the crack volume "
                              "(stiffness of the stabilisation's dw/dp)", "", follow, &follow, nullptr));
   o.substep_pressure = follow;
+  PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in (0, 1] (-effects_poroelastic on)", "",
+                             o.biot, &o.biot, nullptr));
   PetscCall(PetscOptionsReal("-max_volume_mismatch",
                              "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
                              "", o.max_volume_mismatch, &o.max_volume_mismatch, nullptr));
@@ -70,6 +72,7 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
   require_range("couple_pressure_change", o.pressure_change, 0.0, 1.0, false, true, "");
   require_nonnegative("couple_dt_min", o.dt_min, "s");
   require_nonnegative("couple_max_volume_mismatch", o.max_volume_mismatch, "");
+  require_range("couple_biot_coefficient", o.biot, 0.0, 1.0, false, true, "");
   require_nonnegative("couple_dt_max", o.dt_max, "s");
   if (o.dt_min == 0.0) o.dt_min = o.dt / 1000.0;
   if (o.dt_max == 0.0) o.dt_max = o.dt * 1000.0;
@@ -107,6 +110,15 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
   update_compliance();
   initial_volume_ = crack_volume();
+  if (options_.poroelastic) {
+    if (!flow_.has_matrix_flow())
+      throw InputError("poroelastic coupling needs the matrix flow: -effects_leakoff darcy");
+    const Material& m = mechanics_.options().materials[0];
+    const double drained_bulk = m.lame_lambda() + 2.0 * m.shear_modulus() / 3.0;
+    flow_.set_poroelastic(options_.biot, drained_bulk);
+    initial_pore_pressure_.resize(mesh_.vertex_count());
+    for (int v = 0; v < mesh_.vertex_count(); ++v) initial_pore_pressure_[v] = flow_.vertex_pressure(v);
+  }
 }
 
 // A uniform dw/dp for the open fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
@@ -158,6 +170,11 @@ void CoupledLoop::apply_pressure() {
     wet_length_ += edges.length[e];
   }
   mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
+  if (options_.poroelastic) {  // the change from the in-situ pore pressure loads the rock
+    std::vector<double> change(mesh_.vertex_count());
+    for (int v = 0; v < mesh_.vertex_count(); ++v) change[v] = flow_.vertex_pressure(v) - initial_pore_pressure_[v];
+    mechanics_.set_pore_pressure(change, options_.biot);
+  }
   broken_seen_ = mechanics_.broken_count();
   // What the flow expects the mechanics to open: b (p - p_m) on each wet edge, p_m the pressure it answered.
   if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
@@ -239,6 +256,7 @@ double CoupledLoop::vertex_opening(int vertex) const {
 void CoupledLoop::advance_mechanics(double t_end) {
   if (options_.mode == "quasistatic") {
     mechanics_.solve_quasistatic();
+    pass_strain();
     return;
   }
   const double t0 = mechanics_.time();
@@ -247,6 +265,14 @@ void CoupledLoop::advance_mechanics(double t_end) {
     if (options_.wet_on_break) wet_new_breaks();
     if (options_.substep_pressure) correct_substep_pressure(t0, t_end);
   }
+  pass_strain();
+}
+
+void CoupledLoop::pass_strain() {
+  if (!options_.poroelastic) return;
+  std::vector<double> strain;
+  mechanics_.volumetric_strain(strain);
+  flow_.set_volumetric_strain(strain);
 }
 
 // Flow with the current apertures, then the mechanics under the new pressure; with -couple_iterations,
@@ -284,7 +310,13 @@ void CoupledLoop::step() {
     const auto start = Clock::now();
     if (pass > 0) flow_.restore_checkpoint();
     flow_.set_stop_time(t_end);
-    while (flow_.time() < t_end * (1.0 - 1e-12) && !flow_.finished()) flow_.step();
+    while (flow_.time() < t_end * (1.0 - 1e-12) && !flow_.finished()) {
+      const double before_step = flow_.time();
+      flow_.step();
+      if (!(flow_.time() > before_step))
+        throw Error("coupling step " + std::to_string(steps_ + 1) + ": the flow did not advance from t = " +
+                    format_number(before_step) + " s");
+    }
     const auto flowed = Clock::now();
     apply_pressure();
     const auto exchanged = Clock::now();
@@ -296,6 +328,8 @@ void CoupledLoop::step() {
     if (!iterate) break;
     std::vector<double> now;
     flow_.fracture_pressure(now);
+    if (options_.poroelastic)  // the matrix pressure settles too
+      for (int v = 0; v < mesh_.vertex_count(); ++v) now.push_back(flow_.vertex_pressure(v));
     double change = 0.0, scale = 0.0;
     for (size_t e = 0; e < now.size(); ++e) {
       scale = std::max(scale, std::abs(now[e]));

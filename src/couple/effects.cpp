@@ -5,7 +5,8 @@
 namespace hydrofrac {
 
 namespace {
-PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* contact, char* leakoff, size_t length) {
+PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* contact, char* leakoff, char* poro,
+                          size_t length) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "effects_", "Effects: simulate only what the scene calls for", "couple");
   PetscCall(PetscOptionsString("-mechanics", "Solid mechanics: none | elastic (intact crack elements) | fdem (softening, breakage, joints)",
@@ -14,6 +15,9 @@ PetscErrorCode read_block(MPI_Comm comm, char* mechanics, char* fluid, char* con
                                fluid, length, nullptr));
   PetscCall(PetscOptionsString("-leakoff", "Leak-off: none | uniform (qL0) | carter (C_L/sqrt(t - t0)) | darcy (matrix flow)",
                                "", leakoff, leakoff, length, nullptr));
+  PetscCall(PetscOptionsString("-poroelastic",
+                               "Poroelastic: off | on (matrix pore pressure on the rock through Biot's alpha, and the "
+                               "rock's volumetric strain in the matrix storage)", "", poro, poro, length, nullptr));
   PetscCall(PetscOptionsString("-contact", "Contact: joints (crack elements only) | full (also between fragments)", "",
                                contact, contact, length, nullptr));
   PetscOptionsEnd();
@@ -35,13 +39,19 @@ void check_choice(const char* option, const std::string& value, const std::vecto
 }  // namespace
 
 Effects read_effects(MPI_Comm comm) {
-  char mechanics[64] = "elastic", fluid[64] = "none", contact[64] = "joints", leakoff[64] = "none";
-  HF_PETSC(read_block(comm, mechanics, fluid, contact, leakoff, sizeof mechanics));
+  char mechanics[64] = "elastic", fluid[64] = "none", contact[64] = "joints", leakoff[64] = "none", poro[64] = "off";
+  HF_PETSC(read_block(comm, mechanics, fluid, contact, leakoff, poro, sizeof mechanics));
   Effects e;
   e.mechanics = mechanics;
   e.fluid = fluid;
   e.contact = contact;
   e.leakoff = leakoff;
+  e.poroelastic = poro;
+  check_choice("effects_poroelastic", e.poroelastic, {"off", "on"}, {});
+  if (e.poroelastic == "on" && (e.mechanics == "none" || e.fluid != "lubrication" || e.leakoff != "darcy"))
+    throw InputError("option -effects_poroelastic = on needs mechanics, -effects_fluid lubrication and "
+                     "-effects_leakoff darcy (the matrix flow); here mechanics " + e.mechanics + ", fluid " + e.fluid +
+                     ", leakoff " + e.leakoff);
   check_choice("effects_contact", e.contact, {"joints", "full"}, {});
   check_choice("effects_mechanics", e.mechanics, {"none", "elastic", "fdem"}, {});
   check_choice("effects_fluid", e.fluid, {"none", "lubrication", "cavity"}, {});
@@ -65,6 +75,7 @@ std::vector<std::pair<std::string, std::string>> Effects::listing() const {
   list.emplace_back("fluid: " + fluid, "-effects_fluid");
   if (fluid != "none") list.emplace_back("leakoff: " + leakoff + (leakoff == "darcy" ? " (matrix Darcy flow)" : ""), "-effects_leakoff");
   if (mechanics != "none") list.emplace_back("contact: " + contact, "-effects_contact");
+  if (poroelastic == "on") list.emplace_back("poroelastic: on (Biot)", "-effects_poroelastic");
   if (gravity) list.emplace_back("gravity: on", "-mech_gravity");
   if (insitu_stress) list.emplace_back("in-situ stress: on", "-mech_insitu_stress");
   return list;

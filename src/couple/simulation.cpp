@@ -91,6 +91,7 @@ void Simulation::setup() {
     if (effects_.fluid == "cavity") cavity_options_ = read_cavity_options(comm_);
     if (effects_.fluid == "lubrication" && effects_.mechanics != "none") {
       couple_options_ = read_coupling_options(comm_);
+      couple_options_.poroelastic = effects_.poroelastic == "on";
       flow_options_.dt = couple_options_.dt;  // one flow step per coupling step
     }
     if (rank_ == 0) prepare_output_dir(run_.output_dir, "output_dir");

@@ -45,6 +45,30 @@ int find_root(std::vector<int>& parent, int i) {
 }
 }  // namespace
 
+void FlowSolver::set_poroelastic(double biot, double drained_bulk_modulus) {
+  if (options_.leakoff != Leakoff::Darcy) throw Error("set_poroelastic: needs the darcy matrix flow");
+  biot_ = biot;
+  poro_storage_.assign(dof_count_, 0.0);
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const double share = triangle_geometry(mesh_, t).area / 3.0 * biot * biot / drained_bulk_modulus;
+    for (int a = 0; a < 3; ++a) poro_storage_[dof_of_vertex_[mesh_.triangle_vertices[3 * t + a]]] += share;
+  }
+  for (auto* v : {&strain_given_, &strain_fetched_, &strain_old_, &strain_rate_, &poro_anticipated_})
+    v->assign(dof_count_, 0.0);
+  poro_mechanics_pressure_ = pressure_, poro_fetched_pressure_ = pressure_, poro_start_pressure_ = pressure_;
+  operator_dirty_ = true;
+  assemble_operator();
+}
+
+void FlowSolver::set_volumetric_strain(const std::vector<double>& strain) {
+  if (poro_storage_.empty()) return;
+  std::fill(strain_given_.begin(), strain_given_.end(), 0.0);
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const double share = biot_ * strain[t] * triangle_geometry(mesh_, t).area / 3.0;
+    for (int a = 0; a < 3; ++a) strain_given_[dof_of_vertex_[mesh_.triangle_vertices[3 * t + a]]] += share;
+  }
+}
+
 void FlowSolver::build_matrix_terms() {
   if (options_.leakoff != Leakoff::Darcy) return;
   const double gx = options_.gravity[0] * options_.fluid_density, gy = options_.gravity[1] * options_.fluid_density;
@@ -86,6 +110,15 @@ void FlowSolver::update_apertures(double t) {
     anticipated_[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
   }
   fetched_compliance_ = compliance_;
+  // The same for the matrix (poroelastic), per vertex, with a constant alpha^2/K_dr.
+  if (!poro_storage_.empty()) {
+    for (int d = 0; d < dof_count_; ++d) {
+      poro_anticipated_[d] = poro_storage_[d] * (poro_mechanics_pressure_[d] - poro_start_pressure_[d]);
+      strain_rate_[d] = span > 0.0 ? (strain_given_[d] - strain_old_[d] - poro_anticipated_[d]) / span : 0.0;
+    }
+    strain_fetched_ = strain_given_;
+    poro_fetched_pressure_ = poro_mechanics_pressure_;
+  }
   for (int e = 0; e < edges_.count(); ++e) {
     const double raw = aperture_[e];
     if (!std::isfinite(raw))
@@ -187,7 +220,9 @@ void FlowSolver::assemble_operator() {
   PetscScalar* storage = nullptr;
   HF_PETSC(VecGetArray(storage_, &storage));
   for (int d = first_; d < last_; ++d)
-    storage[d - first_] = is_dirichlet(d) ? 0.0 : matrix_storage_[d] + fracture_storage_[d] + regularised_[d];
+    storage[d - first_] = is_dirichlet(d) ? 0.0
+                                          : matrix_storage_[d] + fracture_storage_[d] + regularised_[d] +
+                                                (poro_storage_.empty() ? 0.0 : poro_storage_[d]);
   HF_PETSC(VecRestoreArray(storage_, &storage));
   assembled_aperture_ = aperture_;
   operator_dirty_ = false;
@@ -212,7 +247,8 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
   std::vector<char> held(dof_count_, 0), fed(dof_count_, 0);
   for (int d = 0; d < dof_count_; ++d) {
     int root = find_root(parent, d);
-    if (dirichlet_source_[d] != -1 || matrix_storage_[d] + fracture_storage_[d] > 0.0) held[root] = 1;
+    const double poro = poro_storage_.empty() ? 0.0 : poro_storage_[d];
+    if (dirichlet_source_[d] != -1 || matrix_storage_[d] + fracture_storage_[d] + poro > 0.0) held[root] = 1;
   }
   for (size_t w = 0; w < well_dofs_.size(); ++w)
     if (options_.wells[w].kind == FlowWell::Kind::Rate)
@@ -300,6 +336,7 @@ void FlowSolver::compute_sources(double t0, double t1) {
     sources_[dof_of_vertex_[v]] +=
         options_.boundaries[flux_condition_[k]].value(mesh_.vertex_x[v], mesh_.vertex_y[v], t1) * flux_weight_[k];
   }
+  for (size_t d = 0; d < strain_rate_.size(); ++d) sources_[d] -= strain_rate_[d];
   const double rho = options_.fluid_density, twelve_mu = 12.0 * options_.viscosity;
   for (int e = 0; e < edges_.count(); ++e) {
     const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];

@@ -27,10 +27,14 @@ void FlowSolver::account_step(double t0, double t1) {
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
   for (int d = 0; d < dof_count_; ++d) {
+    // alpha eps_v (poroelastic): what the strain made, everywhere (at a held vertex it leaves as outflow),
+    // plus what the fixed-stress storage anticipated
+    if (!poro_storage_.empty()) v.matrix += strain_fetched_[d] - strain_old_[d] - poro_anticipated_[d];
     if (dirichlet_source_[d] != -1) continue;
     const double change = pressure_[d] - pressure_old_[d];
     v.fracture += fracture_storage_[d] * change;
     v.matrix += matrix_storage_[d] * change;
+    if (!poro_storage_.empty()) v.matrix += poro_storage_[d] * change;
   }
   // What leaves through a held vertex: its sources minus the conduction into it.
   std::fill(dirichlet_inflow_.begin(), dirichlet_inflow_.end(), 0.0);
@@ -71,6 +75,9 @@ void FlowSolver::account_step(double t0, double t1) {
     for (int d = 0; d < dof_count_; ++d)
       if (fracture_dof[d]) {
         leakoff_vertex_[d] += matrix_storage_[d] * (pressure_[d] - pressure_old_[d]) / dt;
+        if (!poro_storage_.empty())
+          leakoff_vertex_[d] += (strain_fetched_[d] - strain_old_[d] - poro_anticipated_[d] +
+                                 poro_storage_[d] * (pressure_[d] - pressure_old_[d])) / dt;
         v.leaked += dt * leakoff_vertex_[d];
       }
   }

@@ -433,6 +433,7 @@ void FlowSolver::gather_pressure() {
 void FlowSolver::set_time_step(double dt) { HF_PETSC(TSSetTimeStep(ts_, dt)); }
 
 void FlowSolver::mechanics_followed() {
+  if (!poro_storage_.empty()) poro_mechanics_pressure_ = pressure_;
   for (int e = 0; e < edges_.count(); ++e)
     mechanics_pressure_[e] =
         0.5 * (pressure_[dof_of_vertex_[edges_.vertex0[e]]] + pressure_[dof_of_vertex_[edges_.vertex1[e]]]);
@@ -442,10 +443,14 @@ void FlowSolver::save_checkpoint() {
   Checkpoint& c = checkpoint_;
   if (!c.solution) HF_PETSC(VecDuplicate(solution_, &c.solution));
   HF_PETSC(VecCopy(solution_, c.solution));
+  PetscReal ts_dt = 0.0;
+  HF_PETSC(TSGetTimeStep(ts_, &ts_dt));
+  c.ts_dt = ts_dt;
   c.time = time_, c.last_dt = last_dt_, c.step_start = step_start_, c.steps = steps_, c.volumes = volumes_;
   c.pressure = pressure_, c.pressure_old = pressure_old_, c.aperture = aperture_, c.aperture_old = aperture_old_;
   c.anticipated = anticipated_, c.open_time = edge_open_time_, c.open = edge_open_, c.open_now = edge_open_now_,
   c.fetched_compliance = fetched_compliance_, c.fetched = fetched_mechanics_pressure_;
+  c.strain_fetched = strain_fetched_, c.poro_fetched_pressure = poro_fetched_pressure_;
 }
 
 void FlowSolver::restore_checkpoint() {
@@ -456,8 +461,11 @@ void FlowSolver::restore_checkpoint() {
   pressure_ = c.pressure, pressure_old_ = c.pressure_old, aperture_ = c.aperture, aperture_old_ = c.aperture_old;
   anticipated_ = c.anticipated, edge_open_time_ = c.open_time, edge_open_ = c.open, edge_open_now_ = c.open_now,
   fetched_compliance_ = c.fetched_compliance, fetched_mechanics_pressure_ = c.fetched;
+  strain_fetched_ = c.strain_fetched, poro_fetched_pressure_ = c.poro_fetched_pressure;
   HF_PETSC(TSSetTime(ts_, time_));
   HF_PETSC(TSSetStepNumber(ts_, steps_));
+  HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));  // it may have reached its end time before
+  HF_PETSC(TSSetTimeStep(ts_, c.ts_dt));  // not the clipped last step of the pass that went before
 }
 
 void FlowSolver::check_well_posed() const {
@@ -477,6 +485,7 @@ void FlowSolver::step() {
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
   start_mechanics_pressure_ = fetched_mechanics_pressure_;
+  if (!poro_storage_.empty()) strain_old_ = strain_fetched_, poro_start_pressure_ = poro_fetched_pressure_;
   HF_PETSC(TSStep(ts_));
   SNES snes;
   SNESConvergedReason reason;

@@ -27,6 +27,38 @@ void ExplicitSolver::update_crack_pressure(const std::vector<double>& end_pressu
   std::copy(end_pressures.begin(), end_pressures.end(), pressure_.end.begin());
 }
 
+void ExplicitSolver::set_pore_pressure(const std::vector<double>& vertex_pressure, double biot) {
+  if (vertex_pressure.empty()) {
+    pressure_.pore_force.clear();
+    return;
+  }
+  pressure_.pore_force.assign(2 * topology_.node_count(), 0.0);
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    const int i = 3 * t;
+    const double p = (vertex_pressure[topology_.node_vertex[i]] + vertex_pressure[topology_.node_vertex[i + 1]] +
+                      vertex_pressure[topology_.node_vertex[i + 2]]) / 3.0;
+    const double scale = biot * p * tri_.area[t];
+    const double gx[3] = {-(tri_.dinv00[t] + tri_.dinv10[t]), tri_.dinv00[t], tri_.dinv10[t]};
+    const double gy[3] = {-(tri_.dinv01[t] + tri_.dinv11[t]), tri_.dinv01[t], tri_.dinv11[t]};
+    for (int k = 0; k < 3; ++k) {
+      pressure_.pore_force[2 * (i + k)] = scale * gx[k];
+      pressure_.pore_force[2 * (i + k) + 1] = scale * gy[k];
+    }
+  }
+}
+
+void ExplicitSolver::volumetric_strain(std::vector<double>& strain) const {
+  strain.resize(topology_.triangle_count);
+  for (int t = 0; t < topology_.triangle_count; ++t) {
+    const int i = 3 * t;
+    double ux[3], uy[3];
+    for (int k = 0; k < 3; ++k) ux[k] = nodes_.x[i + k] - nodes_.ref_x[i + k], uy[k] = nodes_.y[i + k] - nodes_.ref_y[i + k];
+    const double dudx = tri_.dinv00[t] * (ux[1] - ux[0]) + tri_.dinv10[t] * (ux[2] - ux[0]);
+    const double dvdy = tri_.dinv01[t] * (uy[1] - uy[0]) + tri_.dinv11[t] * (uy[2] - uy[0]);
+    strain[t] = dudx + dvdy;
+  }
+}
+
 void ExplicitSolver::set_boundary_pressure(std::vector<int> boundary_edges, double pressure) {
   pressure_.boundary = std::move(boundary_edges);
   pressure_.boundary_pressure = pressure;
@@ -52,6 +84,8 @@ void ExplicitSolver::add_crack_pressure_forces(const double* x, const double* y,
       s[4] = -f1 * nx, s[5] = -f1 * ny, s[6] = f1 * nx, s[7] = f1 * ny;
     }
   }
+  for (size_t i = 0; i < pressure_.pore_force.size() / 2; ++i)
+    fx[i] += pressure_.pore_force[2 * i], fy[i] += pressure_.pore_force[2 * i + 1];
   const double half_p = 0.5 * pressure_.boundary_pressure;  // -p n |edge| / 2 on each node, n outward
   for (size_t k = 0; k < pressure_.boundary.size(); ++k) {
     const int b = pressure_.boundary[k], n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
@@ -72,6 +106,8 @@ double ExplicitSolver::crack_pressure_power() const {
     const double* f = &pressure_.force[8 * k];
     for (int j = 0; j < 4; ++j) power += f[2 * j] * nodes_.vx[node[j]] + f[2 * j + 1] * nodes_.vy[node[j]];
   }
+  for (size_t i = 0; i < pressure_.pore_force.size() / 2; ++i)
+    power += pressure_.pore_force[2 * i] * nodes_.vx[i] + pressure_.pore_force[2 * i + 1] * nodes_.vy[i];
   for (size_t k = 0; k < pressure_.boundary.size(); ++k) {
     const int b = pressure_.boundary[k], n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
     const double* f = &pressure_.force[8 * pressure_.crack.size() + 4 * k];

@@ -39,6 +39,8 @@ cases = [
     ("strength on a boundary curve", ["-mech_curve_rim_tensile_strength", "1e6"], ["-mech_curve_rim_", "boundary"]),
     ("unknown pair material", ["-mech_pair_quartz_mica_cohesion", "1e6"], ["-mech_pair_quartz_mica_cohesion"]),
     ("leak-off without a fluid", ["-effects_leakoff", "darcy"], ["-effects_leakoff", "lubrication"]),
+    ("poroelastic without the matrix flow", ["-effects_poroelastic", "on"], ["-effects_poroelastic", "darcy"]),
+    ("unknown poroelastic choice", ["-effects_poroelastic", "yes"], ["-effects_poroelastic", "yes", "off, on"]),
 ]
 darcy = ["-effects_leakoff", "darcy", "-flow_leakoff_rate", "0"]
 flow_cases = [
@@ -47,6 +49,9 @@ flow_cases = [
     ("unknown leak-off", ["-effects_leakoff", "magic"], ["-effects_leakoff", "magic", "unknown"]),
     ("coupling without a step", ["-effects_mechanics", "elastic", "-mech_youngs_modulus", "1e10",
                                  "-mech_poisson_ratio", "0.25", "-mech_density", "2700"], ["-couple_dt", "> 0"]),
+    ("Biot coefficient above 1", ["-effects_mechanics", "elastic", "-mech_youngs_modulus", "1e10",
+                                  "-mech_poisson_ratio", "0.25", "-mech_density", "2700", "-couple_dt", "1",
+                                  "-couple_biot_coefficient", "1.5"], ["-couple_biot_coefficient", "1.5"]),
     ("unknown coupling mode", ["-effects_mechanics", "elastic", "-mech_youngs_modulus", "1e10", "-mech_poisson_ratio",
                                "0.25", "-mech_density", "2700", "-couple_dt", "1", "-couple_mode", "implicit"],
      ["-couple_mode", "implicit", "quasistatic, dynamic"]),

@@ -25,7 +25,9 @@ struct CouplingOptions {
   double max_volume_mismatch = 1.0;   // -couple_max_volume_mismatch: stop when solid and fluid volumes part more
                                       // (relative to the smaller)
   bool substep_pressure = true;       // -couple_substep_pressure: the pressure follows the volume in the sub-steps
-  bool wet_on_break = true;           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
+  bool wet_on_break = true;
+  bool poroelastic = false;           // -effects_poroelastic on: Biot coupling of the matrix pressure and the rock
+  double biot = 1.0;                  // -couple_biot_coefficient: Biot's alpha (-)           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
 };
 
 CouplingOptions read_coupling_options(MPI_Comm comm);
@@ -72,6 +74,7 @@ class CoupledLoop {
   double wet_volume() const;
   void correct_substep_pressure(double t0, double t1);
   void check_volumes() const;
+  void pass_strain();  // the rock's volumetric strain to the matrix storage (poroelastic)
 
   ExplicitSolver& mechanics_;
   FlowSolver& flow_;
@@ -92,6 +95,7 @@ class CoupledLoop {
   std::vector<char> wet_vertex_;
   long broken_seen_ = 0;
   double initial_volume_ = 0.0;  // crack volume at the start, m2
+  std::vector<double> initial_pore_pressure_;  // per mesh vertex (poroelastic): the in-situ state carries it
   // Within the explicit sub-steps the pressure follows the volume: p = p_flow + (V_expected - V) / B,
   // V_expected going from the volume at the exchange to the one the flow anticipated, B = sum b L.
   std::vector<double> substep_ends_;

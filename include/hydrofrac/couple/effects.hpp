@@ -12,6 +12,7 @@ struct Effects {
   std::string fluid = "none";         // -effects_fluid: none | lubrication
   std::string leakoff = "none";       // -effects_leakoff: none | uniform | carter | darcy (matrix flow)
   std::string contact = "joints";     // -effects_contact: joints | full
+  std::string poroelastic = "off";    // -effects_poroelastic: off | on (Biot coupling of matrix and rock)
   bool gravity = false;               // on when -mech_gravity is non-zero
   bool insitu_stress = false;         // on when -mech_insitu_stress is non-zero
   // Each active effect and the option that switched it on, for the start-up list.

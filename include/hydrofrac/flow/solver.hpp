@@ -59,6 +59,13 @@ class FlowSolver {
   // (m/Pa) stored as fracture storage; the opening the mechanics later makes in response to that
   // pressure change is then taken off the opening source, so no volume is counted twice. Empty: off.
   void set_fracture_compliance(std::vector<double> compliance);
+  // Poroelastic coupling (darcy matrix flow): the matrix fluid content is S p + alpha eps_v, with eps_v
+  // the mechanics' volumetric strain, split fixed-stress style: alpha^2 / K_dr is added to the storage
+  // and the strain the mechanics then makes in answer to that pressure change is not booked twice.
+  void set_poroelastic(double biot, double drained_bulk_modulus);
+  // The mechanics' volumetric strain per triangle after its latest solve (poroelastic), -.
+  void set_volumetric_strain(const std::vector<double>& strain);
+  bool poroelastic() const { return !poro_storage_.empty(); }
   // Throws InputError when fluid is injected into a part with no storage and no pressure condition
   // (checked again before every step; call it once the aperture source is in place).
   void check_well_posed() const;
@@ -164,14 +171,20 @@ class FlowSolver {
   std::vector<double> fetched_mechanics_pressure_, start_mechanics_pressure_;  // ... of the apertures fetched, at the step start
   struct Checkpoint {  // the state at the start of a step, for fixed-point iterations
     Vec solution = nullptr;
-    double time = 0.0, last_dt = 0.0, step_start = 0.0;
+    double time = 0.0, last_dt = 0.0, step_start = 0.0, ts_dt = 0.0;
     long steps = 0;
     FlowVolumes volumes;
     std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, open_time, fetched;
     std::vector<char> open, open_now;
     std::vector<double> fetched_compliance;
+    std::vector<double> strain_fetched, poro_fetched_pressure;
   } checkpoint_;
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
+  // Poroelastic, per dof (empty when off): alpha^2/K_dr A/3; alpha eps_v A/3 given, fetched, at the step
+  // start; the source this step; the pressure the mechanics answers, at the fetch, at the step start.
+  std::vector<double> poro_storage_, strain_given_, strain_fetched_, strain_old_, strain_rate_;
+  std::vector<double> poro_mechanics_pressure_, poro_fetched_pressure_, poro_start_pressure_, poro_anticipated_;
+  double biot_ = 0.0;
   double first_dt_ = 0.0;
   double fracture_fluid_start_ = 0.0;  // m2, at the aperture source's first fetch
   std::string closed_and_fed_;  // why the current operator is singular, or empty

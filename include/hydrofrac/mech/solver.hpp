@@ -103,6 +103,12 @@ class ExplicitSolver {
   void set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures);
   // New end pressures for the same list of elements (cheap: within explicit sub-steps).
   void update_crack_pressure(const std::vector<double>& end_pressures);
+  // Matrix pore pressure (poroelastic): p at every mesh vertex, acting on the triangles through Biot's
+  // alpha as total stress = effective stress - alpha p I (nodal forces alpha p_t A grad N on the reference
+  // geometry, p_t the triangle's mean). An empty list removes it.
+  void set_pore_pressure(const std::vector<double>& vertex_pressure, double biot);
+  // Volumetric strain of every triangle (small strain on the reference geometry), -.
+  void volumetric_strain(std::vector<double>& strain) const;
   // Fluid pressure on boundary edges (a borehole wall), Pa, following the current edge normal.
   void set_boundary_pressure(std::vector<int> boundary_edges, double pressure);
   // Quasi-static equilibrium at the current loads by one implicit linear-elastic solve (KSP prefix
@@ -219,7 +225,8 @@ class ExplicitSolver {
     double boundary_pressure = 0.0;
     // The last applied forces: 8 per listed crack ((x, y) on a0, b0, a1, b1), then 4 per boundary edge.
     std::vector<double> force;
-    bool empty() const { return crack.empty() && boundary.empty(); }
+    std::vector<double> pore_force;  // 2 per node: the matrix pore pressure through Biot's alpha (poroelastic)
+    bool empty() const { return crack.empty() && boundary.empty() && pore_force.empty(); }
   } pressure_;
   struct QuasiStatic {  // built on the first quasi-static solve
     Mat matrix = nullptr;
