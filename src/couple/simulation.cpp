@@ -211,12 +211,13 @@ void Simulation::print_start() {
     double short_crack, long_crack;
     const double h = mesh_.mean_edge_length();
     solver_->process_zone(h, short_crack, long_crack);
+    const double smallest = mesh_.min_edge_length();
     PetscPrintf(comm_, "process zone (seed 000 Eq. 7.15/7.16): %.4g m (short crack), %.4g m (long crack); "
-                "mean h = %.4g m gives %.1f elements across the smaller\n", short_crack, long_crack, h,
-                long_crack / h);
-    if (h > long_crack / 3.0)
+                "mean h = %.4g m gives %.1f elements across the smaller, the smallest h = %.4g m %.1f\n", short_crack,
+                long_crack, h, long_crack / h, smallest, long_crack / smallest);
+    if (smallest > long_crack / 3.0)  // nowhere fine enough (a graded mesh is judged by its refined part)
       PetscPrintf(comm_, "warning: the mesh is too coarse for the process zone: aim for 3-5 elements across %.4g m "
-                  "(-mesh_size <= %.3g m)\n", long_crack, long_crack / 3.0);
+                  "(-mesh_size or -mesh_refine_size <= %.3g m)\n", long_crack, long_crack / 3.0);
   }
   if (coupling_ && couple_options_.mode == "quasistatic")
     PetscPrintf(comm_, "penalty pn = %.4g Pa; one implicit quasi-static solve per coupling step (KSP prefix mech_)\n",
@@ -366,7 +367,10 @@ void Simulation::run_coupled() {
   progress.finish(coupling_->time(), coupling_->step_count());
   write_summary("complete", "");
   if (couple_options_.mode == "dynamic") print_end();
-  PetscPrintf(comm_, "coupling: %ld steps to t = %.4e s\n", coupling_->step_count(), coupling_->time());
+  const CoupledLoop::Timings& split = coupling_->timings();
+  PetscPrintf(comm_, "coupling: %ld steps to t = %.4e s; wall time in the steps: flow %.2f s, mechanics %.2f s, "
+              "exchange %.3f s\n", coupling_->step_count(), coupling_->time(), split.flow, split.mechanics,
+              split.exchange);
   print_flow_end();
   print_peak();
   write_plots();
@@ -563,6 +567,10 @@ void Simulation::write_summary(const std::string& status, const std::string& mes
         .add("boundary_edges", static_cast<long>(topology_.boundary_edge_count()));
   wall.add("mesh_s", wall_mesh_).add("setup_s", wall_setup_).add("mechanics_s", wall_mech_).add("flow_s", wall_flow_)
       .add("output_s", wall_output_);
+  if (coupling_)  // the coupled loop's own split of its steps
+    wall.add("coupling_flow_s", coupling_->timings().flow)
+        .add("coupling_mechanics_s", coupling_->timings().mechanics)
+        .add("coupling_exchange_s", coupling_->timings().exchange);
   for (const auto& [effect, option] : effects_.listing()) effects.add(effect.substr(0, effect.find(':')), effect.substr(effect.find(':') + 2));
   JsonObject summary;
   summary.add("status", status);

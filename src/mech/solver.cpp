@@ -239,16 +239,23 @@ void ExplicitSolver::setup_fracture_prestress() {
 }
 
 void ExplicitSolver::process_zone(double h, double& short_crack, double& long_crack) const {
-  // The material that breaks first (lowest ft) sets the zone; a strong platen or inclusion does not.
+  // What breaks first (lowest ft: a material, or an embedded curve with its own strength) sets the
+  // zone; a strong platen or inclusion does not.
   const Material* weakest = &options_.materials[0];
   for (const Material& m : options_.materials)
     if (m.tensile_strength < weakest->tensile_strength) weakest = &m;
-  const Material& m = *weakest;
-  const double delta_p = 2.0 * m.tensile_strength * h / penalty_normal_;
-  const double delta_c =
-      delta_p + softening_length(options_.softening, m.fracture_energy_mode1, m.tensile_strength, delta_p);
-  short_crack = m.youngs_modulus * delta_c / (4.0 * m.tensile_strength);
-  long_crack = M_PI * m.youngs_modulus * delta_c / (32.0 * m.tensile_strength);
+  double tensile = weakest->tensile_strength, energy = weakest->fracture_energy_mode1;
+  for (const PairStrength& c : options_.curve_strengths) {
+    const double ft = std::isnan(c.tensile_strength) ? options_.materials[0].tensile_strength : c.tensile_strength;
+    if (ft < tensile)
+      tensile = ft, energy = std::isnan(c.fracture_energy_mode1) ? options_.materials[0].fracture_energy_mode1
+                                                                 : c.fracture_energy_mode1;
+  }
+  const double E = weakest->youngs_modulus;
+  const double delta_p = 2.0 * tensile * h / penalty_normal_;
+  const double delta_c = delta_p + softening_length(options_.softening, energy, tensile, delta_p);
+  short_crack = E * delta_c / (4.0 * tensile);
+  long_crack = M_PI * E * delta_c / (32.0 * tensile);
 }
 
 CrackStrength ExplicitSolver::crack_strength(int c) const {
