@@ -7,7 +7,7 @@ cd "$(dirname "$0")"
 
 PACKAGES=(cmake g++ make pkg-config petsc-dev libeigen3-dev libhdf5-openmpi-dev libgmsh-dev gmsh
           libgtest-dev python3-h5py python3-numpy python3-matplotlib python3-meshio gnuplot-nox)
-DEFAULT_SCENE=input/brazilian_disc.yaml
+DEFAULT_SCENE=input/kgd.yaml
 
 install_missing() {
   local missing=()
@@ -35,7 +35,7 @@ case "$command" in
     install_missing
     build
     ./build/hydrofrac -scene "$DEFAULT_SCENE" "$@"
-    echo "quickstart: results of $DEFAULT_SCENE are in output/brazilian_disc (open fields.xmf in ParaView)"
+    echo "quickstart: results of $DEFAULT_SCENE are in output/kgd (open fields.xmf in ParaView; PNG plots beside it)"
     ;;
   test)
     install_missing

@@ -39,8 +39,9 @@ set_tests_properties(verification.coupled_scene PROPERTIES LABELS verification T
 add_test(NAME verification.kgd_toughness COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.py
          $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(verification.kgd_toughness PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE}
-         -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
+# The quick start's default scene (quickstart.sh), shortened: it breaks down and the fracture grows.
+add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${PROJECT_SOURCE_DIR}/input/kgd.yaml
+         -time_end 0.01 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
 set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)
 set_tests_properties(verification.output_files verification.default_scene PROPERTIES LABELS verification TIMEOUT 600)
 set_tests_properties(verification.default_scene PROPERTIES
