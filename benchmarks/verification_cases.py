@@ -21,9 +21,9 @@ e_prime = E / (1 - NU * NU)
 k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * G)
 
 rungs = [  # name, extra options
-    ("kgd, test resolution (path h = 1 cm, mass scaling to 1e-6 s)", []),
+    ("kgd, test resolution (path h = 1 cm, mass scaled to a 7e-7 s step)", []),
     ("kgd, no mass scaling (h = 1 cm)", ["-mech_mass_scaling_dt", "0"]),
-    ("kgd, finer path (h = 5 mm, mass scaling to 5e-7 s)", ["-mesh_refine_size", "0.005", "-mech_mass_scaling_dt", "5e-7"]),
+    ("kgd, finer path (h = 5 mm, mass scaled to a 3.5e-7 s step)", ["-mesh_refine_size", "0.005", "-mech_mass_scaling_dt", "3.5e-7"]),
 ]
 results = []
 for name, extra in rungs:

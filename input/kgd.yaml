@@ -29,7 +29,7 @@ mech:
   curve_path_fracture_energy_mode2: 28.1 # J/m2
   residual_aperture: 1e-7       # m
   aperture_on_yield: true       # the fluid fills the process zone too (no lag)
-  mass_scaling_dt: 1e-6         # s: quasi-static propagation (inertia only)
+  mass_scaling_dt: 7e-7         # s: quasi-static propagation (inertia only)
   dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
   damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:

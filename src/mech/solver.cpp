@@ -28,8 +28,9 @@ ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const F
   if (options_.fracturing) setup_fracture();
   setup_loads();
   setup_constraints();
-  scale_masses();
+  scale_masses(options_.mass_scaling_dt);
   compute_stable_step();
+  if (options_.mass_scaling_dt > 0.0) rescale_to_target();
   setup_damping();
   if (options_.contact_full) {
     double longest = 0.0;
@@ -333,13 +334,13 @@ void ExplicitSolver::setup_constraints() {
 // Mass scaling for quasi-static runs: uniform (-mech_mass_scaling), then selective: each triangle whose
 // own stable step (CST h/c_p, or its penalty spring 2 sqrt(m/pn)) is below -mech_mass_scaling_dt gets
 // the mass that reaches it. Both estimates grow as sqrt(m). Gravity keeps the true masses.
-void ExplicitSolver::scale_masses() {
+void ExplicitSolver::scale_masses(double target) {
   if (options_.mass_scaling == 1.0 && options_.mass_scaling_dt <= 0.0) return;
   const int n_node = topology_.node_count();
   true_mass_.resize(n_node);
   double true_total = 0.0, scaled_total = 0.0;
   for (int i = 0; i < n_node; ++i) true_mass_[i] = 1.0 / nodes_.inv_mass[i], true_total += true_mass_[i];
-  const double target = options_.mass_scaling_dt;
+  mass_factor_.assign(topology_.triangle_count, 1.0);
   for (int t = 0; t < topology_.triangle_count; ++t) {
     const int i = 3 * t;
     double factor = options_.mass_scaling;
@@ -357,10 +358,25 @@ void ExplicitSolver::scale_masses() {
       if (own < target) factor *= (target / own) * (target / own);
     }
     for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / (factor * true_mass_[i + k]);
+    mass_factor_[t] = factor;
     scaled_total += 3.0 * factor * true_mass_[i];
   }
   added_mass_fraction_ = scaled_total / true_total - 1.0;
   if (!options_.gravity_on) true_mass_.clear(), true_mass_.shrink_to_fit();
+}
+
+// The element estimates miss the assembled spectrum (by 0.7 on a graded bar, and the highest mode may
+// sit in a triangle the estimates left alone): scale again to a target raised by the shortfall, twice
+// at most, so the assembled (Lanczos) step reaches -mech_mass_scaling_dt.
+void ExplicitSolver::rescale_to_target() {
+  double element_target = options_.mass_scaling_dt;
+  for (int pass = 0; pass < 3 && stable_.lanczos < 0.999 * options_.mass_scaling_dt; ++pass) {
+    element_target *= options_.mass_scaling_dt / stable_.lanczos;
+    for (int t = 0; t < topology_.triangle_count; ++t)  // back to the true masses
+      for (int k = 0; k < 3; ++k) nodes_.inv_mass[3 * t + k] *= mass_factor_[t];
+    scale_masses(element_target);
+    compute_stable_step();
+  }
 }
 
 void ExplicitSolver::setup_damping() {
@@ -385,7 +401,7 @@ std::size_t ExplicitSolver::state_bytes() const {
                         &fracture_.residual_cohesion, &fracture_.opening_softening, &fracture_.slip_softening, &fracture_.inv_length,
                         &fracture_.inv_8_tensile_length, &fracture_.cohesion_length,
                         &fracture_.damage, &fracture_.plastic_slip, &fracture_.opening0, &fracture_.slip0,
-                        &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_})
+                        &loads_.length, &loads_.nx, &loads_.ny, &loads_.force, &damping_factor_, &true_mass_, &mass_factor_})
     bytes += vector_bytes(*v);
   bytes += vector_bytes(fracture_.broken) + vector_bytes(fracture_.pristine) + vector_bytes(fracture_.active) + vector_bytes(tri_.material) + vector_bytes(loads_.node0) + vector_bytes(loads_.node1) +
            vector_bytes(loads_.condition) + vector_bytes(constraints_.node) + vector_bytes(constraints_.condition_x) +

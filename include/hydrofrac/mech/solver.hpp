@@ -174,7 +174,8 @@ class ExplicitSolver {
   void setup_loads();
   void setup_constraints();
   void setup_damping();
-  void scale_masses();
+  void scale_masses(double target);
+  void rescale_to_target();
   double node_weight_mass(int i) const { return true_mass_.empty() ? 1.0 / nodes_.inv_mass[i] : true_mass_[i]; }
   void compute_stable_step();
   double lanczos_highest_eigenvalue();
@@ -242,6 +243,7 @@ class ExplicitSolver {
   StableStep stable_;
   std::vector<double> true_mass_;  // node masses before mass scaling (for gravity), only when scaled
   double added_mass_fraction_ = 0.0;
+  std::vector<double> mass_factor_;  // per triangle, only with mass scaling
   double dt_ = 0.0, time_ = 0.0;
   long step_count_ = 0;
   bool energy_requested_ = false, energy_evaluated_ = false;
