@@ -230,12 +230,13 @@ void FlowSolver::assemble_operator() {
 
 // A connected set of unknowns with no storage and no pressure condition has no defined pressure: hold
 // it with a small storage (its pressure then stays put), or stop when fluid is injected into it.
-void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance) {
+// Union-find over the unknowns joined by the listed fracture edges and by permeable triangles (darcy).
+std::vector<int> FlowSolver::connected_parts(const std::vector<char>& edge_joins) const {
   std::vector<int> parent(dof_count_);
   std::iota(parent.begin(), parent.end(), 0);
   auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
   for (int e = 0; e < edges_.count(); ++e)
-    if (edge_conductance[e] > 0.0) unite(dof_of_vertex_[edges_.vertex0[e]], dof_of_vertex_[edges_.vertex1[e]]);
+    if (edge_joins[e]) unite(dof_of_vertex_[edges_.vertex0[e]], dof_of_vertex_[edges_.vertex1[e]]);
   if (options_.leakoff == Leakoff::Darcy)
     for (int t = 0; t < mesh_.triangle_count(); ++t) {
       const MatrixProperties& m = options_.properties_of(t);
@@ -244,6 +245,13 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
       unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[1]]);
       unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[2]]);
     }
+  return parent;
+}
+
+void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance) {
+  std::vector<char> conducts(edges_.count());
+  for (int e = 0; e < edges_.count(); ++e) conducts[e] = edge_conductance[e] > 0.0;
+  std::vector<int> parent = connected_parts(conducts);
   std::vector<char> held(dof_count_, 0), fed(dof_count_, 0);
   for (int d = 0; d < dof_count_; ++d) {
     int root = find_root(parent, d);
@@ -269,19 +277,7 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
 }
 
 void FlowSolver::wet_edges(std::vector<char>& wet) const {
-  std::vector<int> parent(dof_count_);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
-  for (int e = 0; e < edges_.count(); ++e)
-    if (edge_open_now_[e]) unite(dof_of_vertex_[edges_.vertex0[e]], dof_of_vertex_[edges_.vertex1[e]]);
-  if (options_.leakoff == Leakoff::Darcy)
-    for (int t = 0; t < mesh_.triangle_count(); ++t) {
-      const MatrixProperties& m = options_.properties_of(t);
-      if (m.permeability[0] <= 0.0 && m.permeability[1] <= 0.0) continue;
-      const int* v = &mesh_.triangle_vertices[3 * t];
-      unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[1]]);
-      unite(dof_of_vertex_[v[0]], dof_of_vertex_[v[2]]);
-    }
+  std::vector<int> parent = connected_parts(edge_open_now_);
   std::vector<char> fed(dof_count_, 0);
   for (int d = 0; d < dof_count_; ++d)
     if (dirichlet_source_[d] != -1) fed[find_root(parent, d)] = 1;

@@ -118,6 +118,7 @@ class FlowSolver {
   void update_apertures(double t);
   void assemble_operator();
   void find_floating_parts(const std::vector<double>& edge_conductance);
+  std::vector<int> connected_parts(const std::vector<char>& edge_joins) const;  // union-find parents
   void assemble_rhs(double t, Vec rhs);
   void compute_sources(double t0, double t1);  // fills sources_ with step averages over [t0, t1]
   void gather_pressure();
