@@ -44,7 +44,7 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              "Dynamic mode: within the explicit sub-steps the pressure follows the crack volume "
                              "(stiffness of the stabilisation's dw/dp)", "", follow, &follow, nullptr));
   o.substep_pressure = follow;
-  PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in (0, 1] (-effects_poroelastic on)", "",
+  PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in [0, 1] (-effects_poroelastic on)", "",
                              o.biot, &o.biot, nullptr));
   PetscCall(PetscOptionsReal("-max_volume_mismatch",
                              "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
@@ -72,7 +72,7 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
   require_range("couple_pressure_change", o.pressure_change, 0.0, 1.0, false, true, "");
   require_nonnegative("couple_dt_min", o.dt_min, "s");
   require_nonnegative("couple_max_volume_mismatch", o.max_volume_mismatch, "");
-  require_range("couple_biot_coefficient", o.biot, 0.0, 1.0, false, true, "");
+  require_range("couple_biot_coefficient", o.biot, 0.0, 1.0, true, true, "");  // 0: no coupling, for checks
   require_nonnegative("couple_dt_max", o.dt_max, "s");
   if (o.dt_min == 0.0) o.dt_min = o.dt / 1000.0;
   if (o.dt_max == 0.0) o.dt_max = o.dt * 1000.0;

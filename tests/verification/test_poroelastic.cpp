@@ -37,7 +37,8 @@ struct Column {
   int passes = 0;
 };
 
-Column consolidate(double size, double dt, const std::vector<double>& times) {
+Column consolidate(double size, double dt, const std::vector<double>& times, bool poroelastic = true,
+                   double biot = kBiot, std::vector<double>* final_pressure = nullptr, const char* initial = "0") {
   ContinuumMesh mesh = test::rectangle(1.0, kHeight, size);
   FdemTopology topology = build_fdem_topology(mesh);
   MechOptions m = test::elastic_options(kE, kNu, 2000.0);
@@ -57,6 +58,7 @@ Column consolidate(double size, double dt, const std::vector<double>& times) {
   top.kind = FlowBoundary::Kind::Pressure;
   top.value = Expression::parse("0", "-flow_bc_top");
   f.boundaries = {top};
+  f.initial_pressure = Expression::parse(initial, "-flow_initial_pressure");
   f.dt = dt;
   resolve_flow_options(f, mesh);
   const double t_end = times.back();
@@ -64,8 +66,8 @@ Column consolidate(double size, double dt, const std::vector<double>& times) {
   FlowSolver flow(PETSC_COMM_WORLD, mesh, f, t_end);
   CouplingOptions c;
   c.dt = dt;
-  c.poroelastic = true;
-  c.biot = kBiot;
+  c.poroelastic = poroelastic;
+  c.biot = biot;
   c.iterations = 30;
   c.tolerance = 1e-6;
   CoupledLoop loop(mechanics, flow, mesh, topology, c);
@@ -77,6 +79,7 @@ Column consolidate(double size, double dt, const std::vector<double>& times) {
     r.passes = std::max(r.passes, loop.last_iterations());
     r.balance = std::max(r.balance, flow.volumes().balance_error);
     if (loop.step_count() == 1) r.undrained = test::probe_pressure(mesh, flow, 0.5, 0.0) / undrained_pressure();
+    if (!poroelastic || biot != kBiot) continue;  // the comparison runs below look at the end state only
     if (next < times.size() && loop.time() >= times[next] * (1 - 1e-12)) {
       for (double depth : {2.0, 5.0, 8.0, 10.0}) {
         const double p = test::probe_pressure(mesh, flow, 0.5, kHeight - depth), exact = terzaghi(depth, loop.time());
@@ -87,6 +90,8 @@ Column consolidate(double size, double dt, const std::vector<double>& times) {
       ++next;
     }
   }
+  if (final_pressure)
+    for (int v = 0; v < mesh.vertex_count(); ++v) final_pressure->push_back(flow.vertex_pressure(v));
   return r;
 }
 }  // namespace
@@ -109,4 +114,28 @@ TEST(Poroelastic, TerzaghiConsolidationOfAColumn) {
   EXPECT_NEAR(fine.undrained, 1.0, 2e-2);
   EXPECT_LT(fine.passes, 30);
   EXPECT_LT(fine.balance, 1e-8);
+}
+
+// An effect that is off and the same effect at zero strength give the same answer, to round-off: with
+// alpha = 0 the rock does not feel the fluid nor the fluid the rock. Then the load does not reach the
+// pore pressure at all, and an initial 0.1 MPa drains out of the top alike; alpha = 1e-9 shows that the
+// comparison can fail.
+TEST(Poroelastic, OffMatchesZeroStrength) {
+  const double t_scale = kHeight * kHeight / consolidation_coefficient();
+  const std::vector<double> times{0.1 * t_scale};
+  std::vector<double> off, weak;
+  consolidate(0.5, 0.01 * t_scale, times, false, kBiot, &off, "1e5");
+  consolidate(0.5, 0.01 * t_scale, times, true, 0.0, &weak, "1e5");
+  std::vector<double> small;
+  consolidate(0.5, 0.01 * t_scale, times, true, 1e-9, &small, "1e5");
+  double worst = 0.0, scale = 0.0;
+  for (size_t v = 0; v < off.size(); ++v) worst = std::max(worst, std::abs(weak[v] - off[v])), scale = std::max(scale, std::abs(off[v]));
+  double small_difference = 0.0;
+  for (size_t v = 0; v < off.size(); ++v) small_difference = std::max(small_difference, std::abs(small[v] - off[v]));
+  std::printf("poroelastic off against alpha = 0: largest pressure difference %.3e Pa (off: max |p| %.3e Pa); "
+              "tolerance 1e-9 of it; alpha = 1e-9 differs by %.3e Pa\n", worst, scale, small_difference);
+  ASSERT_EQ(off.size(), weak.size());
+  EXPECT_GT(scale, 1e4);
+  EXPECT_LT(worst, 1e-9 * scale);
+  EXPECT_GT(small_difference, 1e-6);
 }
