@@ -39,6 +39,9 @@ set_tests_properties(verification.coupled_scene PROPERTIES LABELS verification T
 add_test(NAME verification.kgd_toughness COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.py
          $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(verification.kgd_toughness PROPERTIES LABELS verification TIMEOUT 600)
+add_test(NAME verification.effects_cost COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/effects_cost.py
+         $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
+set_tests_properties(verification.effects_cost PROPERTIES LABELS verification TIMEOUT 300)
 # The quick start's default scene (quickstart.sh), shortened: it breaks down and the fracture grows.
 add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${PROJECT_SOURCE_DIR}/input/kgd.yaml
          -time_end 0.01 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
