@@ -24,6 +24,13 @@ find_program(DEBIAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_library(hydrofrac_warnings INTERFACE)
 target_compile_options(hydrofrac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
 
+# tests/sanitize.sh builds with this on: address and undefined-behaviour checks in every target.
+option(HYDROFRAC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(HYDROFRAC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- the library, one folder per module --------------------------------------
 file(GLOB HF_CORE   CONFIGURE_DEPENDS src/core/*.cpp)
 file(GLOB HF_MESH   CONFIGURE_DEPENDS src/mesh/*.cpp)
