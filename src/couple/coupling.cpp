@@ -157,18 +157,30 @@ void CoupledLoop::apply_pressure() {
   loaded_cracks_.clear(), loaded_ends_.clear();
   wet_vertex_.assign(mesh_.vertex_count(), 0);
   front_pressure_.resize(mesh_.vertex_count());
-  wet_length_ = 0.0;
+  if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
+  wet_length_ = volume_start_ = substep_compliance_ = 0.0;
+  double anticipated = 0.0;  // what the flow expects the mechanics to open: b (p - p_m) on the wet edges
   for (int e = 0; e < edges.count(); ++e) {
-    if (!wet_[e]) continue;
+    if (!wet_[e]) {
+      applied_pressure_[e] = 0.0;
+      continue;
+    }
     const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
-    const double p0 = flow_.vertex_pressure(v0), p1 = flow_.vertex_pressure(v1);
+    const double p0 = flow_.vertex_pressure(v0), p1 = flow_.vertex_pressure(v1), p = 0.5 * (p0 + p1);
     loaded_cracks_.push_back(crack_of_edge_[e]);
     loaded_ends_.push_back(a0_is_vertex0_[e] ? p0 : p1);
     loaded_ends_.push_back(a0_is_vertex0_[e] ? p1 : p0);
     wet_vertex_[v0] = wet_vertex_[v1] = 1;
     front_pressure_[v0] = p0, front_pressure_[v1] = p1;
     wet_length_ += edges.length[e];
+    volume_start_ += mechanics_.crack_aperture(crack_of_edge_[e]) * mechanics_.crack_length(crack_of_edge_[e]);
+    if (!compliance_by_edge_.empty()) {
+      anticipated += compliance_by_edge_[e] * edges.length[e] * (p - applied_pressure_[e]);
+      substep_compliance_ += compliance_by_edge_[e] * edges.length[e];
+    }
+    applied_pressure_[e] = p;  // the pressure the mechanics answers from now on
   }
+  volume_expected_ = volume_start_ + anticipated;
   mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
   if (options_.poroelastic) {  // the change from the in-situ pore pressure loads the rock
     std::vector<double> change(mesh_.vertex_count());
@@ -176,19 +188,6 @@ void CoupledLoop::apply_pressure() {
     mechanics_.set_pore_pressure(change, options_.biot);
   }
   broken_seen_ = mechanics_.broken_count();
-  // What the flow expects the mechanics to open: b (p - p_m) on each wet edge, p_m the pressure it answered.
-  if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
-  volume_start_ = wet_volume();
-  volume_expected_ = volume_start_;
-  substep_compliance_ = 0.0;
-  for (int e = 0; e < edges.count(); ++e) {
-    const double p = wet_[e] ? 0.5 * (flow_.vertex_pressure(edges.vertex0[e]) + flow_.vertex_pressure(edges.vertex1[e])) : 0.0;
-    if (wet_[e] && !compliance_by_edge_.empty()) {
-      volume_expected_ += compliance_by_edge_[e] * edges.length[e] * (p - applied_pressure_[e]);
-      substep_compliance_ += compliance_by_edge_[e] * edges.length[e];
-    }
-    applied_pressure_[e] = p;
-  }
   flow_.mechanics_followed();
 }
 
