@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Cavity model, Hubbert-Willis breakdown: the borehole_breakdown scene (a borehole of radius R in
+impermeable rock under sigma_H = 10 MPa along x and sigma_h = 5 MPa along y, pressurised through the
+cavity model) breaks down at
+
+    p_b = 3 sigma_h - sigma_H + T = 10 MPa   (T = 5 MPa, the tensile strength),
+
+with the cracks starting at the wall on the x axis (along sigma_H). A cohesive crack needs a process
+zone before it runs, so the peak exceeds p_b by an amount that falls as R / l_ch grows
+(l_ch = E' G / T^2): the check runs at R / l_ch = 19.5 (within 15 %) and at 9.8 (the excess larger).
+The mesh (hubbert_willis.geo) has h = 1.5 mm = l_ch / 3.4 where the cracks start; selective mass
+scaling to a 5e-7 s step keeps the run at 20 s (benchmarks/verification_cases.py measures its effect)."""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+hydrofrac, scene = sys.argv[1], sys.argv[2]
+geo = os.path.join(os.path.dirname(os.path.abspath(__file__)), "hubbert_willis.geo")
+E, NU, T, SIGMA_H, SIGMA_h, R = 30e9, 0.25, 5e6, 10e6, 5e6, 0.1  # as in input/borehole_breakdown.yaml
+P_HW = 3 * SIGMA_h - SIGMA_H + T
+failures = []
+
+
+def check(condition, text):
+    print(("ok   " if condition else "FAIL ") + text)
+    if not condition:
+        failures.append(text)
+
+
+def run(energy):
+    out = tempfile.mkdtemp(prefix="hydrofrac_hw_")
+    done = subprocess.run([hydrofrac, "-scene", scene, "-mesh_file", geo, "-mech_fracture_energy_mode1", str(energy),
+                           "-mech_mass_scaling_dt", "5e-7", "-mech_dt_safety", "0.8", "-time_end", "0.02",
+                           "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"],
+                          capture_output=True, text=True, timeout=600)
+    print(done.stdout[-800:], done.stderr[-800:])
+    assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
+    return out
+
+
+def series(out):
+    rows = list(csv.DictReader(open(f"{out}/series.csv")))
+    return {name: np.array([float(r[name]) for r in rows]) for name in rows[0]}
+
+
+def crack_start_angles(out):
+    """Angles from the x axis (degrees, folded into [0, 90]) of the broken elements that touch the wall."""
+    with h5py.File(f"{out}/fields.h5", "r") as f:
+        cracks, xy = f["mesh/cracks"][:], f["mesh/xy"][:]
+        last = sorted(k for k in f if k.startswith("frame"))[-1]
+        broken = np.where(f[last]["crack_state"][:] == 2)[0]
+        finite = all(np.all(np.isfinite(f[k]["crack_opening"][:])) for k in f if k.startswith("frame"))
+    mid = 0.5 * (xy[cracks[broken, 0]] + xy[cracks[broken, 1]])
+    at_wall = np.hypot(mid[:, 0], mid[:, 1]) < R + 0.003
+    angle = np.degrees(np.arctan2(np.abs(mid[at_wall, 1]), np.abs(mid[at_wall, 0])))
+    return angle, finite
+
+
+e_prime = E / (1 - NU * NU)
+excess = {}
+for energy in (4.0, 8.0):
+    l_ch = e_prime * energy / T ** 2
+    out = run(energy)
+    s = series(out)
+    k = int(np.argmax(s["cavity_pressure"]))
+    peak = s["cavity_pressure"][k]
+    excess[energy] = peak / P_HW - 1
+    print(f"G = {energy} J/m2: l_ch = {l_ch * 1e3:.2f} mm, R / l_ch = {R / l_ch:.1f}; breakdown "
+          f"{peak / 1e6:.3f} MPa at {s['time'][k] * 1e3:.2f} ms against Hubbert-Willis {P_HW / 1e6:.1f} MPa: "
+          f"{excess[energy]:+.3f}")
+    check(peak > s["cavity_pressure"][-1] and s["broken_count"][-1] > 0,
+          f"G = {energy}: the pressure falls after breakdown ({s['cavity_pressure'][-1] / 1e6:.2f} MPa at the end), "
+          f"{s['broken_count'][-1]:.0f} elements broken")
+    check(np.all(np.isfinite(s["cavity_pressure"])) and np.max(np.abs(s["energy_balance_error"])) < 0.05,
+          f"G = {energy}: no NaN, energy balance error {np.max(np.abs(s['energy_balance_error'])):.2e} (tolerance 5e-2)")
+    angle, finite = crack_start_angles(out)
+    check(finite and angle.size >= 2 and np.max(angle) < 15.0,
+          f"G = {energy}: {angle.size} broken elements at the wall, all within {np.max(angle):.1f} deg of "
+          f"sigma_H (tolerance 15 deg)")
+
+check(abs(excess[4.0]) < 0.15, f"R / l_ch = 19.5: breakdown error {excess[4.0]:+.3f} (tolerance 0.15)")
+check(excess[4.0] < excess[8.0], f"the excess falls as R / l_ch grows: {excess[8.0]:+.3f} at 9.8, "
+      f"{excess[4.0]:+.3f} at 19.5")
+sys.exit(1 if failures else 0)
