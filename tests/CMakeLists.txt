@@ -42,6 +42,9 @@ set_tests_properties(verification.kgd_toughness PROPERTIES LABELS verification T
 add_test(NAME verification.hubbert_willis COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/hubbert_willis.py
          $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/borehole_breakdown.yaml)
 set_tests_properties(verification.hubbert_willis PROPERTIES LABELS verification TIMEOUT 600)
+add_test(NAME verification.accuracy_cost_quick COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/accuracy_cost_quick.py
+         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
+set_tests_properties(verification.accuracy_cost_quick PROPERTIES LABELS verification TIMEOUT 900)
 add_test(NAME verification.effects_cost COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/effects_cost.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(verification.effects_cost PROPERTIES LABELS verification TIMEOUT 300)

@@ -1,0 +1,339 @@
+#!/usr/bin/python3
+"""What accuracy costs in time. Each verification problem is run through the hydrofrac command over a
+refinement ladder of each knob (mesh size, time step, coupling step, solver tolerance, penalty,
+domain size, mass scaling), the other knobs held at the problem's base setting. Every rung records
+its wall time (the program's own, from summary.json: mesh + set-up + solve + output, without process
+start-up) and its error against the closed form.
+
+Outputs in benchmarks/results (or --out DIR):
+  accuracy_cost.csv          one row per rung
+  accuracy_cost_<problem>.png error against wall time, log-log, one line per knob
+  accuracy_cost.md           per problem: the rungs, the Pareto front, and the knob that buys accuracy
+                             most cheaply (the largest error reduction per decade of wall time)
+
+    python3 benchmarks/accuracy_cost.py [--quick] [--problems a,b] [--out DIR] [build/hydrofrac]
+
+--quick runs two rungs per knob of the fast problems; tests/verification/accuracy_cost_quick.py uses it
+to assert that each knob's finer rung has the smaller error."""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import tempfile
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+INPUT = os.path.join(ROOT, "input")
+
+
+def erfc(x):
+    return np.vectorize(math.erfc)(x)
+
+
+def last_frame(f):
+    return f[sorted(k for k in f if k.startswith("frame"))[-1]]
+
+
+# ---------------------------------------------------------------- diffusion: p1 erfc(x / 2 sqrt(c t))
+DIFFUSION_GEO = """Lx = 10; Ly = 1;
+Point(1) = {0, 0, 0}; Point(2) = {Lx, 0, 0}; Point(3) = {Lx, Ly, 0}; Point(4) = {0, Ly, 0};
+Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4}; Plane Surface(1) = {1};
+Physical Curve("inlet") = {4}; Physical Curve("sides") = {1, 2, 3}; Physical Surface("rock") = {1};
+"""
+D_K, D_MU, D_S, D_P1, D_T = 1e-15, 1e-3, 1e-9, 1e6, 1000.0  # c = k / (mu S) = 1e-3 m2/s, sqrt(c t) = 1 m
+
+
+def diffusion_options(work):
+    geo = os.path.join(work, "strip.geo")
+    open(geo, "w").write(DIFFUSION_GEO)
+    return ["-mesh_file", geo, "-mesh_size", "0.1", "-effects_mechanics", "none", "-effects_fluid", "lubrication",
+            "-effects_leakoff", "darcy", "-flow_permeability", str(D_K), "-flow_storage", str(D_S),
+            "-flow_viscosity", str(D_MU), "-flow_bc_inlet", f"pressure {D_P1}", "-flow_dt", "10", "-flow_ts_type", "cn",
+            "-time_end", str(D_T), "-output_fields_interval", str(D_T)]
+
+
+def diffusion_error(out):
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        xy, p = f["mesh/xy"][:], last_frame(f)["pressure"][:]
+    exact = D_P1 * erfc(xy[:, 0] / (2 * math.sqrt(D_K / (D_MU * D_S) * D_T)))
+    return float(np.max(np.abs(p - exact)) / D_P1)
+
+
+# ---------------------------------------------------------------- Ghassemi, closing aperture (Eq. 7.42)
+G_MU, G_Q0, G_L, G_W0, G_CD, G_NU, G_G, G_M = 1e-3, 1e-4, 1000.0, 1e-3, 2.2e-5, 0.185, 27.5e9, 0.5
+G_T = 1.5778e7
+G_LEAK = G_M * G_Q0 / (2 * G_L)
+G_ETA = (1 - 2 * G_NU) / (2 * (1 - G_NU))
+G_RATE = 2 * G_ETA * (12 * G_MU * G_LEAK / G_W0 ** 3) / G_G  # w0 - w = G_RATE sqrt(cD t / pi) (L^2 - x^2)
+G_P0 = 12 * G_MU * G_L * G_Q0 / G_W0 ** 3
+
+
+def ghassemi_options(work):
+    aperture = f"{G_W0} - {G_RATE}*sqrt({G_CD}*t/pi)*({G_L ** 2} - x^2)"
+    return ["-scene", os.path.join(INPUT, "ghassemi_leakoff.yaml"), "-flow_aperture", aperture,
+            "-mesh_size", "100", "-mesh_refine_size", "50", "-flow_dt", "1.5778e6", "-output_fields_interval", str(G_T)]
+
+
+def ghassemi_reference(x):
+    """Quasi-steady lubrication with the closure's squeeze, dw/dt = -(w0 - w) / (2 t), integrated from p(L) = 0."""
+    s = np.linspace(0.0, G_L, 20001)
+    closure = G_RATE * math.sqrt(G_CD * G_T / math.pi)
+    w = G_W0 - closure * (G_L ** 2 - s ** 2)
+    flux = G_Q0 - 2 * G_LEAK * s + closure / (2 * G_T) * (G_L ** 2 * s - s ** 3 / 3)
+    gradient = 12 * G_MU * flux / w ** 3
+    from_zero = np.concatenate([[0.0], np.cumsum(0.5 * (gradient[1:] + gradient[:-1]) * np.diff(s))])
+    return np.interp(x, s, from_zero[-1] - from_zero)
+
+
+def ghassemi_error(out):
+    """Against the edge means of the reference (fracture_pressure is the mean of an edge's end pressures)."""
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        cracks, xy, p = f["mesh/cracks"][:], f["mesh/xy"][:], last_frame(f)["fracture_pressure"][:]
+    exact = 0.5 * (ghassemi_reference(xy[cracks[:, 0], 0]) + ghassemi_reference(xy[cracks[:, 1], 0]))
+    return float(np.max(np.abs(p - exact)) / G_P0)
+
+
+# ---------------------------------------------------------------- Sneddon: a crack held at pressure p
+S_E, S_NU, S_A, S_P = 25e9, 0.25, 1.0, 2e6
+SNEDDON_GEO = """W = {W}; a = 1; h = {h};
+Point(1) = {{-W, -W, 0}}; Point(2) = {{W, -W, 0}}; Point(3) = {{W, W, 0}}; Point(4) = {{-W, W, 0}};
+Line(1) = {{1, 2}}; Line(2) = {{2, 3}}; Line(3) = {{3, 4}}; Line(4) = {{4, 1}};
+Curve Loop(1) = {{1, 2, 3, 4}}; Plane Surface(1) = {{1}};
+Point(5) = {{-a, 0, 0}}; Point(6) = {{0, 0, 0}}; Point(7) = {{a, 0, 0}};
+Line(5) = {{5, 6}}; Line(6) = {{6, 7}}; Curve{{5, 6}} In Surface{{1}};
+Transfinite Curve{{5, 6}} = Round(a / h) + 1;
+Field[1] = Distance; Field[1].CurvesList = {{5, 6}}; Field[1].NumPointsPerCurve = 400;
+Field[2] = Threshold; Field[2].InField = 1; Field[2].SizeMin = h; Field[2].SizeMax = W / 10;
+Field[2].DistMin = a; Field[2].DistMax = 0.6 * W;
+Background Field = 2; Mesh.CharacteristicLengthExtendFromBoundary = 0;
+Physical Curve("crack") = {{5, 6}}; Physical Point("well") = {{6}};
+Physical Curve("outer") = {{1, 2, 3, 4}}; Physical Surface("rock") = {{1}};
+"""
+
+
+def sneddon_geo(work, h=0.05, W=20.0):
+    path = os.path.join(work, f"sneddon_h{h}_W{W}.geo")
+    open(path, "w").write(SNEDDON_GEO.format(h=h, W=W))
+    return path
+
+
+def sneddon_options(work):
+    return ["-scene", os.path.join(INPUT, "pressurised_crack.yaml"), "-mesh_file", sneddon_geo(work),
+            "-flow_well_well", f"pressure {S_P}", "-flow_viscosity", "1e-6", "-time_end", "4",
+            "-mech_fracture_energy_mode1", "1e6", "-mech_fracture_energy_mode2", "1e7",  # allows soft penalties
+            "-output_fields_interval", "4"]  # a thin fluid: the crack is full and at rest after the first step
+
+
+def sneddon_error(out):
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        cracks, xy, pre = f["mesh/cracks"][:], f["mesh/xy"][:], f["mesh/crack_preexisting"][:]
+        opening = last_frame(f)["crack_opening"][:]
+    mid = 0.5 * (xy[cracks[:, 0]] + xy[cracks[:, 1]])
+    on = (pre == 1) & (np.abs(mid[:, 1]) < 1e-9) & (np.abs(mid[:, 0]) < S_A)
+    length = np.linalg.norm(xy[cracks[on, 1]] - xy[cracks[on, 0]], axis=1)
+    exact = 4 * S_P * S_A / (S_E / (1 - S_NU ** 2)) * np.sqrt(1 - (mid[on, 0] / S_A) ** 2)
+    return float(math.sqrt(np.sum(length * (opening[on] - exact) ** 2) / np.sum(length * exact ** 2)))
+
+
+# ---------------------------------------------------------------- KGD, toughness-dominated
+K_E, K_NU, K_G = 10e9, 0.25, 2.81  # input/kgd.yaml
+
+
+def kgd_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd.yaml")]
+
+
+def kgd_error(out):
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    e_prime = K_E / (1 - K_NU ** 2)
+    k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * K_G)
+    worst = 0.0
+    for t in (0.03, 0.035, 0.04):
+        r = min(rows, key=lambda r: abs(float(r["time"]) - t))
+        v = float(r["injected_volume"])
+        worst = max(worst, abs(0.5 * float(r["fracture_length"]) / (0.9324 * (e_prime * v / k_prime) ** (2 / 3)) - 1),
+                    abs(float(r["well_opening"]) / (0.6828 * (k_prime ** 2 * v / e_prime ** 2) ** (1 / 3)) - 1))
+    return worst
+
+
+# Each knob: (name, [(rung label, options)]), coarse to fine; NOT_LIMITING names the knobs that do not
+# limit the error at the problem's base setting (recorded, but --quick does not expect them to help). The first rung of --quick is the first
+# rung, the second the last but one (the last rungs are the expensive ones).
+NOT_LIMITING = {("diffusion", "solver tolerance"), ("ghassemi", "time step"), ("ghassemi", "solver tolerance")}
+PROBLEMS = {
+    "diffusion": {
+        "title": "matrix diffusion from a held pressure, p1 erfc(x / 2 sqrt(c t)); error max |p - exact| / p1",
+        "options": diffusion_options, "error": diffusion_error, "quick": True,
+        "knobs": [
+            ("mesh size", [(f"h = {h} m", ["-mesh_size", str(h)]) for h in (0.4, 0.2, 0.1, 0.05)]),
+            ("time step (beuler)", [(f"dt = {dt} s", ["-flow_dt", str(dt), "-flow_ts_type", "beuler"]) for dt in (100, 50, 25, 10, 5)]),
+            ("time step (cn)", [(f"dt = {dt} s", ["-flow_dt", str(dt)]) for dt in (100, 50, 25, 10, 5)]),
+            ("solver tolerance", [(f"rtol = {r}", ["-flow_ksp_rtol", str(r)]) for r in (1e-1, 1e-2, 1e-4, 1e-10)]),
+        ],
+    },
+    "ghassemi": {
+        "title": "Ghassemi Table 1, aperture closing by Eq. 7.42 (m = 0.5), 6 months; error max |p - p_ref| / p0",
+        "options": ghassemi_options, "error": ghassemi_error, "quick": True,
+        "knobs": [
+            ("mesh size", [(f"h = {h} m", ["-mesh_refine_size", str(h)]) for h in (100, 50, 25, 12.5)]),
+            ("time step", [(f"{n} steps", ["-flow_dt", str(G_T / n)]) for n in (2, 5, 10, 40, 160)]),
+            ("solver tolerance", [(f"rtol = {r}", ["-flow_ksp_rtol", str(r)]) for r in (1e-1, 1e-3, 1e-6, 1e-10)]),
+        ],
+    },
+    "sneddon": {
+        "title": "Sneddon: a 2 m crack held at 2 MPa by the fluid, quasi-static; error: relative L2 of the opening",
+        "options": sneddon_options, "error": sneddon_error, "quick": True,
+        "knobs": [
+            ("mesh size", [(f"h = a/{round(1 / h)}", ["-mesh_file", None, h]) for h in (0.2, 0.1, 0.05, 0.025)]),
+            ("penalty", [(f"pn = {f:g} E", ["-mech_penalty_normal", str(f * S_E)]) for f in (3, 10, 100, 1000)]),
+            ("domain size", [(f"W = {2 * W:g} a", ["-mesh_file", None, 0.05, W]) for W in (5, 10, 20, 40)]),
+        ],
+    },
+    "kgd": {
+        "title": "KGD, toughness-dominated (kgd scene); error: worst of l and w0 at t = 0.03, 0.035, 0.04 s",
+        "options": kgd_options, "error": kgd_error, "quick": False,
+        "knobs": [
+            ("mesh size (path h)", [("h = 2 cm", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6"]),
+                                    ("h = 1 cm", []),
+                                    ("h = 5 mm", ["-mesh_refine_size", "0.005", "-mech_mass_scaling_dt", "3.5e-7"])]),
+            ("mass scaling", [("to 1.4e-6 s", ["-mech_mass_scaling_dt", "1.4e-6"]), ("to 7e-7 s", []),
+                              ("to 3.5e-7 s", ["-mech_mass_scaling_dt", "3.5e-7"]),
+                              ("none", ["-mech_mass_scaling_dt", "0"])]),
+            ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", [])]),
+            ("penalty", [("pn = 30 E", ["-mech_penalty_normal", "3e11"]), ("pn = 100 E", []),
+                         ("pn = 300 E", ["-mech_penalty_normal", "3e12"])]),
+        ],
+    },
+}
+
+
+def resolve(options, work):
+    """A rung's options; a -mesh_file entry of None carries the Sneddon geometry's parameters."""
+    if len(options) >= 3 and options[0] == "-mesh_file" and options[1] is None:
+        return ["-mesh_file", sneddon_geo(work, *options[2:])]
+    return options
+
+
+def run_rung(hydrofrac, problem, options, work, cache):
+    key = tuple(str(o) for o in options)
+    if key in cache:  # a rung at the base setting recurs in every knob's ladder
+        return cache[key]
+    out = tempfile.mkdtemp(prefix="rung_", dir=work)
+    command = [hydrofrac] + problem["options"](work) + resolve(options, work) + [
+        "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"]
+    done = subprocess.run(command, capture_output=True, text=True, timeout=1800)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)}\nexited {done.returncode}: {done.stderr.strip()[-500:]}")
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    cache[key] = (sum(summary["wall_time"].values()), problem["error"](out))
+    return cache[key]
+
+
+def pareto(rows):
+    front, best = [], math.inf
+    for r in sorted(rows, key=lambda r: (r["wall_s"], r["error"])):
+        if r["error"] < best:
+            front.append(r)
+            best = r["error"]
+    return front
+
+
+def cheapest_knob(rows):
+    """The knob with the largest fall of log10(error) per decade of wall time over its ladder."""
+    best, best_rate = None, -math.inf
+    for knob in dict.fromkeys(r["knob"] for r in rows):
+        ladder = [r for r in rows if r["knob"] == knob]
+        first, last = ladder[0], min(ladder, key=lambda r: r["error"])
+        if last is first or last["wall_s"] <= first["wall_s"]:
+            continue
+        rate = math.log10(first["error"] / last["error"]) / math.log10(last["wall_s"] / first["wall_s"])
+        if rate > best_rate:
+            best, best_rate = knob, rate
+    return best, best_rate
+
+
+def plot(name, problem, rows, out_dir):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for knob in dict.fromkeys(r["knob"] for r in rows):
+        ladder = [r for r in rows if r["knob"] == knob]
+        ax.loglog([r["wall_s"] for r in ladder], [max(r["error"], 1e-16) for r in ladder], "o-", label=knob)
+    front = pareto(rows)
+    ax.loglog([r["wall_s"] for r in front], [max(r["error"], 1e-16) for r in front], "k--", lw=0.8,
+              label="Pareto front")
+    ax.set_xlabel("wall time (s)")
+    ax.set_ylabel("error")
+    ax.set_title(problem["title"], fontsize=7)
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out_dir, f"accuracy_cost_{name}.png"), dpi=120)
+    plt.close(fig)
+
+
+def markdown(results):
+    lines = []
+    for name, (problem, rows) in results.items():
+        knob, rate = cheapest_knob(rows)
+        lines += [f"### {name}: {problem['title']}", "",
+                  f"Cheapest accuracy: **{knob}** ({rate:.2f} decades of error per decade of wall time)." if knob
+                  else "No knob lowered the error.", "",
+                  "| knob | rung | wall s | error | Pareto |", "|---|---|---:|---:|:---:|"]
+        front = pareto(rows)
+        for r in rows:
+            lines.append(f"| {r['knob']} | {r['rung']} | {r['wall_s']:.3g} | {r['error']:.3e} | "
+                         f"{'*' if r in front else ''} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def study(hydrofrac, names, quick, work):
+    results = {}
+    for name in names:
+        problem = PROBLEMS[name]
+        rows, cache = [], {}
+        for knob, ladder in problem["knobs"]:
+            rungs = [ladder[0], ladder[-2]] if quick and len(ladder) > 2 else ladder
+            for label, options in rungs:
+                wall, error = run_rung(hydrofrac, problem, options, work, cache)
+                rows.append({"problem": name, "knob": knob, "rung": label, "wall_s": wall, "error": error,
+                             "limiting": (name, knob) not in NOT_LIMITING})
+                print(f"{name:10s} {knob:22s} {label:18s} wall {wall:9.3f} s  error {error:.4e}", flush=True)
+        results[name] = (problem, rows)
+    return results
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("hydrofrac", nargs="?", default=os.path.join(ROOT, "build", "hydrofrac"))
+    parser.add_argument("--quick", action="store_true", help="two rungs per knob, fast problems only")
+    parser.add_argument("--problems", default="", help="comma list (default: all; quick: the fast ones)")
+    parser.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results"))
+    args = parser.parse_args()
+    names = args.problems.split(",") if args.problems else [n for n, p in PROBLEMS.items() if p["quick"] or not args.quick]
+    for n in names:
+        if n not in PROBLEMS:
+            parser.error(f"--problems: unknown problem '{n}' (allowed: {', '.join(PROBLEMS)})")
+    os.makedirs(args.out, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="hydrofrac_accuracy_") as work:
+        results = study(args.hydrofrac, names, args.quick, work)
+    with open(os.path.join(args.out, "accuracy_cost.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=["problem", "knob", "rung", "wall_s", "error", "limiting"])
+        writer.writeheader()
+        for _, rows in results.values():
+            writer.writerows(rows)
+    for name, (problem, rows) in results.items():
+        plot(name, problem, rows, args.out)
+    open(os.path.join(args.out, "accuracy_cost.md"), "w").write(markdown(results))
+    print(markdown(results))
+
+
+if __name__ == "__main__":
+    main()
