@@ -260,11 +260,12 @@ void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
   stress[3] = tzz;
 }
 
-// At the midpoint: the mean of the two ends (the gap is linear along the element).
+// At the midpoint: the mean of the two ends (the gap is linear along the element), plus the initial
+// gap of an open joint (-mech_joint_aperture).
 void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
   const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
   const CrackKinematics k = crack_kinematics(nodes_.x.data(), nodes_.y.data(), a, b);
-  opening = 0.5 * (k.opening[0] + k.opening[1]);
+  opening = 0.5 * (k.opening[0] + k.opening[1]) + (fracture_.joint_gap.empty() ? 0.0 : fracture_.joint_gap[c]);
   slip = 0.5 * (k.slip[0] + k.slip[1]);
 }
 

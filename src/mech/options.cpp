@@ -277,6 +277,10 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                             nullptr));
   PetscCall(PetscOptionsReal("-residual_aperture", "Hydraulic aperture of a closed broken element (m)", "",
                              o.residual_aperture, &o.residual_aperture, nullptr));
+  PetscCall(PetscOptionsReal("-joint_aperture",
+                             "Pre-existing joints start open by this gap (m): their faces touch only once it has "
+                             "closed, and it counts in their aperture",
+                             "", o.joint_aperture, &o.joint_aperture, nullptr));
   PetscBool on_yield = o.aperture_on_yield ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-aperture_on_yield", "Yielded (damaged) elements already have a hydraulic aperture", "",
                              on_yield, &on_yield, nullptr));
@@ -410,6 +414,14 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full)
   validate_heterogeneity(o);
   require_nonnegative("mech_contact_penalty", o.contact_penalty, "Pa");
   require_nonnegative("mech_residual_aperture", o.residual_aperture, "m");
+  require_nonnegative("mech_joint_aperture", o.joint_aperture, "m");
+  if (o.joint_aperture > 0.0 && o.insitu_on)
+    throw InputError("option -mech_joint_aperture = " + format_number(o.joint_aperture) +
+                     " m with -mech_insitu_stress: an open joint carries no in-situ traction, so the initial state "
+                     "would not be in equilibrium; use one or the other");
+  if (o.joint_aperture > 0.0 && !o.preexisting_joints)
+    throw InputError("option -mech_joint_aperture = " + format_number(o.joint_aperture) +
+                     " m needs -mech_preexisting_joints (the embedded curves must start as joints)");
   require_range("mech_contact_friction_angle", o.contact_friction_angle, 0.0, 90.0, true, false, "degrees");
   if (fracturing) {
     require_positive("mech_softening_a", o.softening.a, "");

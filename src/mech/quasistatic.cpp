@@ -176,6 +176,24 @@ void ExplicitSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& c
   HF_PETSC(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
 }
 
+// A closed joint that started open by a gap g presses with (pn/2)(opening + g) per end: the matrix
+// holds the part in the opening, the right-hand side the constant (pn/2) g (the reference state,
+// open, gave it no force).
+void ExplicitSolver::add_joint_gap_load(const std::vector<char>& closed, PetscScalar* b) const {
+  if (fracture_.joint_gap.empty()) return;
+  for (int c = 0; c < topology_.crack_count(); ++c) {
+    if (!closed[c] || fracture_.joint_gap[c] <= 0.0) continue;
+    const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, bn[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
+    const double tx = nodes_.ref_x[a[1]] - nodes_.ref_x[a[0]], ty = nodes_.ref_y[a[1]] - nodes_.ref_y[a[0]];
+    const double length = std::hypot(tx, ty), nx = ty / length, ny = -tx / length;
+    const double force = 0.5 * penalty_normal_ * fracture_.joint_gap[c];
+    for (int end = 0; end < 2; ++end) {
+      b[2 * a[end]] += force * nx, b[2 * a[end] + 1] += force * ny;
+      b[2 * bn[end]] -= force * nx, b[2 * bn[end] + 1] -= force * ny;
+    }
+  }
+}
+
 // External loads at time t minus the internal force of the reference state (prestress), per dof.
 void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
   const int n = topology_.node_count();
@@ -246,6 +264,7 @@ int ExplicitSolver::solve_quasistatic() {
     PetscScalar* b = nullptr;
     HF_PETSC(VecGetArray(q.rhs, &b));
     std::copy(load.begin(), load.end(), b);
+    add_joint_gap_load(closed, b);
     if (reuse)
       for (PetscInt d : held) b[d] = 0.0;
     HF_PETSC(VecRestoreArray(q.rhs, &b));

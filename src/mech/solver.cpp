@@ -153,6 +153,7 @@ void ExplicitSolver::setup_fracture() {
     }
   }
   if (options_.insitu_on) setup_fracture_prestress();
+  if (options_.joint_aperture > 0.0) setup_joint_gap();
   f.initial_energy = 0.0;
   for (int c = 0; c < n; ++c)
     for (int end = 0; end < 2; ++end) {
@@ -237,6 +238,20 @@ void ExplicitSolver::setup_fracture_prestress() {
     const double fs = f.cohesion[c] + std::max(0.0, -sigma) * f.tan_internal[c], slip_p = 2.0 * fs / kt;
     f.slip0[c] = std::copysign(slip_p * (1.0 - std::sqrt(1.0 - std::abs(tau) / fs)), tau);
   }
+}
+
+// Pre-existing joints open by -mech_joint_aperture: the gap enters the crack law as an offset of the
+// opening (as the in-situ gap does), so the faces carry nothing until it has closed.
+void ExplicitSolver::setup_joint_gap() {
+  Fracture& f = fracture_;
+  const int n = topology_.crack_count();
+  f.joint_gap.assign(n, 0.0);
+  if (f.opening0.empty()) f.opening0.assign(n, 0.0), f.slip0.assign(n, 0.0);
+  for (int c = 0; c < n; ++c)
+    if (topology_.crack_preexisting[c] && f.broken[2 * c]) {
+      f.joint_gap[c] = options_.joint_aperture;
+      f.opening0[c] += options_.joint_aperture;
+    }
 }
 
 void ExplicitSolver::process_zone(double h, double& short_crack, double& long_crack) const {

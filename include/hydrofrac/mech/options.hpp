@@ -93,6 +93,7 @@ struct MechOptions {
   SofteningCurve softening;         // -mech_softening_a, _b, _c
   bool preexisting_joints = true;   // embedded curves start as frictional joints (else intact, own strength)
   double residual_aperture = 0.0;   // -mech_residual_aperture: hydraulic aperture of a closed joint, m
+  double joint_aperture = 0.0;      // -mech_joint_aperture: pre-existing joints start open by this much, m
   bool aperture_on_yield = false;   // -mech_aperture_on_yield: a yielded element already conducts
   std::vector<PairStrength> pairs;  // -mech_pair_<a>_<b>_<property>
   // -mech_curve_<name>_<property>: an embedded curve with its own strength starts intact (a weak

@@ -140,6 +140,7 @@ class ExplicitSolver {
     std::vector<int> active;                   // the other elements (capacity: every crack)
     int active_count = 0;
     std::vector<double> opening0, slip0;       // gap that carries the in-situ traction, per crack (when on)
+    std::vector<double> joint_gap;             // -mech_joint_aperture of the pre-existing joints (when on)
     double initial_energy = 0.0;               // stored in the crack elements at t = 0
     double dissipated = 0.0, friction = 0.0;
     double broken_length[3] = {0.0, 0.0, 0.0};
@@ -167,6 +168,8 @@ class ExplicitSolver {
   void setup_cracks();
   void setup_fracture();
   void setup_fracture_prestress();
+  void setup_joint_gap();
+  void add_joint_gap_load(const std::vector<char>& closed, PetscScalar* b) const;
   bool assign_crack_strength(int c, double scatter);
   CrackStrength crack_strength(int c) const;
   bool pristine_response(int c, const double opening[2], const double slip[2], double sigma[2],
