@@ -45,6 +45,9 @@ set_tests_properties(verification.hubbert_willis PROPERTIES LABELS verification 
 add_test(NAME verification.accuracy_cost_quick COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/accuracy_cost_quick.py
          $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
 set_tests_properties(verification.accuracy_cost_quick PROPERTIES LABELS verification TIMEOUT 900)
+add_test(NAME verification.ghassemi_poroelastic COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/ghassemi_poroelastic.py
+         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/ghassemi_poroelastic.yaml)
+set_tests_properties(verification.ghassemi_poroelastic PROPERTIES LABELS verification TIMEOUT 600)
 add_test(NAME verification.effects_cost COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/effects_cost.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(verification.effects_cost PROPERTIES LABELS verification TIMEOUT 300)

@@ -44,13 +44,20 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
                              "Dynamic mode: within the explicit sub-steps the pressure follows the crack volume "
                              "(stiffness of the stabilisation's dw/dp)", "", follow, &follow, nullptr));
   o.substep_pressure = follow;
+  PetscBool faces = o.face_pressure ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-face_pressure",
+                             "The fracture pressure loads the crack faces; off: the in-situ stress holds the fractures "
+                             "open against their fluid and only the pore pressure deforms the rock (the induced-stress "
+                             "model of Ghassemi et al. 2008; no fixed-stress term, as dw/dp = 0)",
+                             "", faces, &faces, nullptr));
+  o.face_pressure = faces;
   PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in [0, 1] (-effects_poroelastic on)", "",
                              o.biot, &o.biot, nullptr));
   PetscCall(PetscOptionsReal("-max_volume_mismatch",
                              "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
                              "", o.max_volume_mismatch, &o.max_volume_mismatch, nullptr));
   PetscOptionsEnd();
-  o.stabilise = stabilise;
+  o.stabilise = stabilise && o.face_pressure;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 }  // namespace
@@ -125,7 +132,7 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
 // half the length of the broken (open) edges; intact edges get none. Fixed-stress splits stay stable
 // with any value above about half the true one. Updated when the fracture grows.
 void CoupledLoop::update_compliance() {
-  if (!options_.stabilise) return;
+  if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
   const FractureEdges& edges = flow_.fractures();
   double length = 0.0;
   int open = 0;
@@ -181,7 +188,7 @@ void CoupledLoop::apply_pressure() {
     applied_pressure_[e] = p;  // the pressure the mechanics answers from now on
   }
   volume_expected_ = volume_start_ + anticipated;
-  mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
+  load_faces();
   if (options_.poroelastic) {  // the change from the in-situ pore pressure loads the rock
     std::vector<double> change(mesh_.vertex_count());
     for (int v = 0; v < mesh_.vertex_count(); ++v) change[v] = flow_.vertex_pressure(v) - initial_pore_pressure_[v];
@@ -189,6 +196,14 @@ void CoupledLoop::apply_pressure() {
   }
   broken_seen_ = mechanics_.broken_count();
   flow_.mechanics_followed();
+}
+
+// The wet crack elements carry the fracture pressure, unless -couple_face_pressure is off.
+void CoupledLoop::load_faces() {
+  if (options_.face_pressure)
+    mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
+  else
+    mechanics_.set_crack_pressure({}, {});
 }
 
 double CoupledLoop::wet_volume() const {
@@ -236,7 +251,7 @@ void CoupledLoop::wet_new_breaks() {
       applied_pressure_[e] = p;
     }
   }
-  if (changed) mechanics_.set_crack_pressure(loaded_cracks_, loaded_ends_);
+  if (changed) load_faces();
 }
 
 double CoupledLoop::vertex_opening(int vertex) const {

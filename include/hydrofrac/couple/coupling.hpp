@@ -25,9 +25,10 @@ struct CouplingOptions {
   double max_volume_mismatch = 1.0;   // -couple_max_volume_mismatch: stop when solid and fluid volumes part more
                                       // (relative to the smaller)
   bool substep_pressure = true;       // -couple_substep_pressure: the pressure follows the volume in the sub-steps
-  bool wet_on_break = true;
+  bool wet_on_break = true;           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
+  bool face_pressure = true;          // -couple_face_pressure: the fracture pressure loads the crack faces
   bool poroelastic = false;           // -effects_poroelastic on: Biot coupling of the matrix pressure and the rock
-  double biot = 1.0;                  // -couple_biot_coefficient: Biot's alpha (-)           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
+  double biot = 1.0;                  // -couple_biot_coefficient: Biot's alpha (-)
 };
 
 CouplingOptions read_coupling_options(MPI_Comm comm);
@@ -73,6 +74,7 @@ class CoupledLoop {
   void wet_new_breaks();
   double wet_volume() const;
   void correct_substep_pressure(double t0, double t1);
+  void load_faces();
   void check_volumes() const;
   void pass_strain();  // the rock's volumetric strain to the matrix storage (poroelastic)
 
