@@ -227,16 +227,24 @@ def run_rung(hydrofrac, problem, options, work, cache):
     command = [hydrofrac] + problem["options"](work) + resolve(options, work) + [
         "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"]
     done = subprocess.run(command, capture_output=True, text=True, timeout=1800)
-    if done.returncode != 0:
-        raise RuntimeError(f"{' '.join(command)}\nexited {done.returncode}: {done.stderr.strip()[-500:]}")
+    if done.returncode == 2:  # bad input: the ladder itself is wrong
+        raise RuntimeError(f"{' '.join(command)}\nexited 2: {done.stderr.strip()[-500:]}")
+    if done.returncode != 0:  # a guard stopped the run: a result of the study, recorded as such
+        print(f"  stopped (exit {done.returncode}): {done.stderr.strip()[-300:]}")
+        cache[key] = (math.nan, math.nan, f"stopped, exit {done.returncode}")
+        return cache[key]
     summary = json.load(open(os.path.join(out, "summary.json")))
-    cache[key] = (sum(summary["wall_time"].values()), problem["error"](out))
+    cache[key] = (sum(summary["wall_time"].values()), problem["error"](out), "")
     return cache[key]
+
+
+def finished(rows):
+    return [r for r in rows if not math.isnan(r["error"])]
 
 
 def pareto(rows):
     front, best = [], math.inf
-    for r in sorted(rows, key=lambda r: (r["wall_s"], r["error"])):
+    for r in sorted(finished(rows), key=lambda r: (r["wall_s"], r["error"])):
         if r["error"] < best:
             front.append(r)
             best = r["error"]
@@ -247,7 +255,9 @@ def cheapest_knob(rows):
     """The knob with the largest fall of log10(error) per decade of wall time over its ladder."""
     best, best_rate = None, -math.inf
     for knob in dict.fromkeys(r["knob"] for r in rows):
-        ladder = [r for r in rows if r["knob"] == knob]
+        ladder = finished([r for r in rows if r["knob"] == knob])
+        if not ladder:
+            continue
         first, last = ladder[0], min(ladder, key=lambda r: r["error"])
         if last is first or last["wall_s"] <= first["wall_s"]:
             continue
@@ -263,7 +273,7 @@ def plot(name, problem, rows, out_dir):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for knob in dict.fromkeys(r["knob"] for r in rows):
-        ladder = [r for r in rows if r["knob"] == knob]
+        ladder = finished([r for r in rows if r["knob"] == knob])
         ax.loglog([r["wall_s"] for r in ladder], [max(r["error"], 1e-16) for r in ladder], "o-", label=knob)
     front = pareto(rows)
     ax.loglog([r["wall_s"] for r in front], [max(r["error"], 1e-16) for r in front], "k--", lw=0.8,
@@ -288,8 +298,11 @@ def markdown(results):
                   "| knob | rung | wall s | error | Pareto |", "|---|---|---:|---:|:---:|"]
         front = pareto(rows)
         for r in rows:
-            lines.append(f"| {r['knob']} | {r['rung']} | {r['wall_s']:.3g} | {r['error']:.3e} | "
-                         f"{'*' if r in front else ''} |")
+            if r["note"]:
+                lines.append(f"| {r['knob']} | {r['rung']} | – | {r['note']} | |")
+            else:
+                lines.append(f"| {r['knob']} | {r['rung']} | {r['wall_s']:.3g} | {r['error']:.3e} | "
+                             f"{'*' if r in front else ''} |")
         lines.append("")
     return "\n".join(lines)
 
@@ -302,10 +315,10 @@ def study(hydrofrac, names, quick, work):
         for knob, ladder in problem["knobs"]:
             rungs = [ladder[0], ladder[-2]] if quick and len(ladder) > 2 else ladder
             for label, options in rungs:
-                wall, error = run_rung(hydrofrac, problem, options, work, cache)
+                wall, error, note = run_rung(hydrofrac, problem, options, work, cache)
                 rows.append({"problem": name, "knob": knob, "rung": label, "wall_s": wall, "error": error,
-                             "limiting": (name, knob) not in NOT_LIMITING})
-                print(f"{name:10s} {knob:22s} {label:18s} wall {wall:9.3f} s  error {error:.4e}", flush=True)
+                             "limiting": (name, knob) not in NOT_LIMITING, "note": note})
+                print(f"{name:10s} {knob:22s} {label:18s} wall {wall:9.3f} s  error {error:.4e} {note}", flush=True)
         results[name] = (problem, rows)
     return results
 
@@ -325,7 +338,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="hydrofrac_accuracy_") as work:
         results = study(args.hydrofrac, names, args.quick, work)
     with open(os.path.join(args.out, "accuracy_cost.csv"), "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["problem", "knob", "rung", "wall_s", "error", "limiting"])
+        writer = csv.DictWriter(f, fieldnames=["problem", "knob", "rung", "wall_s", "error", "limiting", "note"])
         writer.writeheader()
         for _, rows in results.values():
             writer.writerows(rows)

@@ -25,6 +25,8 @@ def check(condition, text):
 
 
 rows = list(csv.DictReader(open(os.path.join(out, "accuracy_cost.csv"))))
+stopped = [f"{r['problem']} {r['knob']} {r['rung']}" for r in rows if r["note"]]
+check(not stopped, f"every rung finished ({', '.join(stopped) or 'none stopped'})")
 problems = sorted({r["problem"] for r in rows})
 check(problems == ["diffusion", "ghassemi", "sneddon"], f"problems studied: {', '.join(problems)}")
 for problem in problems:

@@ -9,7 +9,8 @@ with the cracks starting at the wall on the x axis (along sigma_H). A cohesive c
 zone before it runs, so the peak exceeds p_b by an amount that falls as R / l_ch grows
 (l_ch = E' G / T^2): the check runs at R / l_ch = 19.5 (within 15 %) and at 9.8 (the excess larger).
 The mesh (hubbert_willis.geo) has h = 1.5 mm = l_ch / 3.4 where the cracks start; selective mass
-scaling to a 5e-7 s step keeps the run at 20 s (benchmarks/verification_cases.py measures its effect)."""
+scaling to a 2e-7 s step keeps a run at 50 s and the peak within 0.1 % of the unscaled run's (465 s;
+a 5e-7 s step, 20 s, lowers it by 2.7 %: benchmarks/verification_cases.py)."""
 import csv
 import math
 import os
@@ -36,7 +37,7 @@ def check(condition, text):
 def run(energy):
     out = tempfile.mkdtemp(prefix="hydrofrac_hw_")
     done = subprocess.run([hydrofrac, "-scene", scene, "-mesh_file", geo, "-mech_fracture_energy_mode1", str(energy),
-                           "-mech_mass_scaling_dt", "5e-7", "-mech_dt_safety", "0.8", "-time_end", "0.02",
+                           "-mech_mass_scaling_dt", "2e-7", "-mech_dt_safety", "0.8", "-time_end", "0.02",
                            "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"],
                           capture_output=True, text=True, timeout=600)
     print(done.stdout[-800:], done.stderr[-800:])
