@@ -11,7 +11,7 @@ Outputs in benchmarks/results (or --out DIR):
   accuracy_cost.md           per problem: the rungs, the Pareto front, and the knob that buys accuracy
                              most cheaply (the largest error reduction per decade of wall time)
 
-    python3 benchmarks/accuracy_cost.py [--quick] [--problems a,b] [--out DIR] [build/hydrofrac]
+    python3 benchmarks/accuracy_cost.py [--quick] [--problems a,b] [--out DIR] [--replot] [build/hydrofrac]
 
 --quick runs two rungs per knob of the fast problems; tests/verification/accuracy_cost_quick.py uses it
 to assert that each knob's finer rung has the smaller error."""
@@ -205,8 +205,8 @@ PROBLEMS = {
                               ("to 3.5e-7 s", ["-mech_mass_scaling_dt", "3.5e-7"]),
                               ("none", ["-mech_mass_scaling_dt", "0"])]),
             ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", [])]),
-            ("penalty", [("pn = 30 E", ["-mech_penalty_normal", "3e11"]), ("pn = 100 E", []),
-                         ("pn = 300 E", ["-mech_penalty_normal", "3e12"])]),
+            ("penalty", [("pn = 100 E", []), ("pn = 300 E", ["-mech_penalty_normal", "3e12"]),
+                         ("pn = 1000 E", ["-mech_penalty_normal", "1e13"])]),  # 30 E: the rock's G is too small
         ],
     },
 }
@@ -217,6 +217,9 @@ def resolve(options, work):
     if len(options) >= 3 and options[0] == "-mesh_file" and options[1] is None:
         return ["-mesh_file", sneddon_geo(work, *options[2:])]
     return options
+
+
+STAGES = ("mesh_s", "setup_s", "mechanics_s", "flow_s", "output_s")
 
 
 def run_rung(hydrofrac, problem, options, work, cache):
@@ -234,7 +237,8 @@ def run_rung(hydrofrac, problem, options, work, cache):
         cache[key] = (math.nan, math.nan, f"stopped, exit {done.returncode}")
         return cache[key]
     summary = json.load(open(os.path.join(out, "summary.json")))
-    cache[key] = (sum(summary["wall_time"].values()), problem["error"](out), "")
+    wall = sum(summary["wall_time"].get(k, 0.0) for k in STAGES)  # coupling_* split flow_s: not added again
+    cache[key] = (wall, problem["error"](out), "")
     return cache[key]
 
 
@@ -251,19 +255,30 @@ def pareto(rows):
     return front
 
 
+TIME_RESOLUTION = 1.25  # wall-time ratios below this are not resolved on runs this short
+
+
+def knob_gain(ladder):
+    """(first rung, best rung, decades of error per decade of wall time), or None without a finished gain.
+    The time ratio is floored at TIME_RESOLUTION, so a knob that helps at no measurable cost ranks high
+    without dividing by noise."""
+    ladder = finished(ladder)
+    if len(ladder) < 2:
+        return None
+    first, best = ladder[0], min(ladder, key=lambda r: r["error"])
+    if best is first or best["error"] <= 0:
+        return None
+    ratio = max(best["wall_s"] / first["wall_s"], TIME_RESOLUTION)
+    return first, best, math.log10(first["error"] / best["error"]) / math.log10(ratio)
+
+
 def cheapest_knob(rows):
     """The knob with the largest fall of log10(error) per decade of wall time over its ladder."""
     best, best_rate = None, -math.inf
     for knob in dict.fromkeys(r["knob"] for r in rows):
-        ladder = finished([r for r in rows if r["knob"] == knob])
-        if not ladder:
-            continue
-        first, last = ladder[0], min(ladder, key=lambda r: r["error"])
-        if last is first or last["wall_s"] <= first["wall_s"]:
-            continue
-        rate = math.log10(first["error"] / last["error"]) / math.log10(last["wall_s"] / first["wall_s"])
-        if rate > best_rate:
-            best, best_rate = knob, rate
+        gain = knob_gain([r for r in rows if r["knob"] == knob])
+        if gain and gain[2] > best_rate:
+            best, best_rate = knob, gain[2]
     return best, best_rate
 
 
@@ -293,9 +308,22 @@ def markdown(results):
     for name, (problem, rows) in results.items():
         knob, rate = cheapest_knob(rows)
         lines += [f"### {name}: {problem['title']}", "",
-                  f"Cheapest accuracy: **{knob}** ({rate:.2f} decades of error per decade of wall time)." if knob
-                  else "No knob lowered the error.", "",
-                  "| knob | rung | wall s | error | Pareto |", "|---|---|---:|---:|:---:|"]
+                  f"Cheapest accuracy: **{knob}** ({rate:.2f} decades of error per decade of wall time; time "
+                  f"ratios under {TIME_RESOLUTION} count as {TIME_RESOLUTION})." if knob else "No knob lowered the error.",
+                  "", "| knob | error: first rung → best | wall time | decades of error per decade of time |",
+                  "|---|---|---|---:|"]
+        for k in dict.fromkeys(r["knob"] for r in rows):
+            ladder = [r for r in rows if r["knob"] == k]
+            gain = knob_gain(ladder)
+            stopped = [r["rung"] for r in ladder if r["note"]]
+            tail = f" ({', '.join(stopped)}: stopped by a guard)" if stopped else ""
+            if gain:
+                first, best, g = gain
+                lines.append(f"| {k} | {first['error']:.2e} ({first['rung']}) → {best['error']:.2e} ({best['rung']}){tail} | "
+                             f"{first['wall_s']:.3g} → {best['wall_s']:.3g} s | {g:.2f} |")
+            else:
+                lines.append(f"| {k} | no gain over the ladder{tail} | | |")
+        lines += ["", "| knob | rung | wall s | error | Pareto |", "|---|---|---:|---:|:---:|"]
         front = pareto(rows)
         for r in rows:
             if r["note"]:
@@ -305,6 +333,16 @@ def markdown(results):
                              f"{'*' if r in front else ''} |")
         lines.append("")
     return "\n".join(lines)
+
+
+def from_csv(path):
+    """The rows of an earlier study, to redraw its plots and table (--replot)."""
+    rows = {}
+    for r in csv.DictReader(open(path)):
+        r["wall_s"], r["error"] = float(r["wall_s"]), float(r["error"])
+        r["limiting"] = r["limiting"] == "True"
+        rows.setdefault(r["problem"], []).append(r)
+    return {name: (PROBLEMS[name], rows[name]) for name in rows}
 
 
 def study(hydrofrac, names, quick, work):
@@ -329,7 +367,15 @@ def main():
     parser.add_argument("--quick", action="store_true", help="two rungs per knob, fast problems only")
     parser.add_argument("--problems", default="", help="comma list (default: all; quick: the fast ones)")
     parser.add_argument("--out", default=os.path.join(ROOT, "benchmarks", "results"))
+    parser.add_argument("--replot", action="store_true", help="redraw the plots and table from --out's CSV")
     args = parser.parse_args()
+    if args.replot:
+        results = from_csv(os.path.join(args.out, "accuracy_cost.csv"))
+        for name, (problem, rows) in results.items():
+            plot(name, problem, rows, args.out)
+        open(os.path.join(args.out, "accuracy_cost.md"), "w").write(markdown(results))
+        print(markdown(results))
+        return
     names = args.problems.split(",") if args.problems else [n for n, p in PROBLEMS.items() if p["quick"] or not args.quick]
     for n in names:
         if n not in PROBLEMS:
