@@ -60,8 +60,10 @@ void ExplicitSolver::setup_triangles() {
     constants_.shear.push_back(m.shear_modulus());
   }
   std::vector<int> region_material(mesh_.region_names.size(), 0);
+  const auto& minerals = options_.grains.minerals;  // grain minerals are materials but not mesh regions
   for (size_t k = 1; k < options_.materials.size(); ++k)
-    region_material[mesh_.region_index(options_.materials[k].region, "mech_region_")] = static_cast<int>(k);
+    if (std::find(minerals.begin(), minerals.end(), options_.materials[k].region) == minerals.end())
+      region_material[mesh_.region_index(options_.materials[k].region, "mech_region_")] = static_cast<int>(k);
   for (int t = 0; t < n_tri; ++t) {
     for (int k = 0; k < 3; ++k) {
       int n = 3 * t + k, v = topology_.node_vertex[n];
