@@ -1,5 +1,6 @@
 #include "hydrofrac/couple/cavity.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hydrofrac/core/error.hpp"
@@ -20,6 +21,9 @@ PetscErrorCode read_block(MPI_Comm comm, CavityOptions& o, char* borehole, size_
   PetscCall(PetscOptionsReal("-density", "Fluid density rho0 at p0 (kg/m3)", "", o.density, &o.density, nullptr));
   PetscCall(PetscOptionsReal("-initial_pressure", "Initial cavity pressure p0 (Pa)", "", o.initial_pressure,
                              &o.initial_pressure, nullptr));
+  PetscCall(PetscOptionsReal("-cavitation_pressure",
+                             "Lowest cavity pressure (Pa): a cavity that outgrows its fluid holds vapour at it", "",
+                             o.cavitation_pressure, &o.cavitation_pressure, nullptr));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -43,6 +47,10 @@ CavityOptions read_cavity_options(MPI_Comm comm) {
   require_nonnegative("cavity_mass_rate", o.mass_rate, "kg/(s m)");
   require_positive("cavity_bulk_modulus", o.bulk_modulus, "Pa");
   require_positive("cavity_density", o.density, "kg/m3");
+  if (!(o.cavitation_pressure <= o.initial_pressure))
+    throw InputError("option -cavity_cavitation_pressure = " + format_number(o.cavitation_pressure) +
+                     " Pa is out of range: it must not exceed -cavity_initial_pressure = " +
+                     format_number(o.initial_pressure) + " Pa");
   return o;
 }
 
@@ -110,7 +118,8 @@ void CavityModel::update(double dt) {
   grow_wet_region();
   mass_ += options_.mass_rate * dt;
   volume_ = current_volume();
-  pressure_ = options_.initial_pressure + options_.bulk_modulus * std::log(mass_ / (volume_ * options_.density));
+  pressure_ = std::max(options_.cavitation_pressure,
+                       options_.initial_pressure + options_.bulk_modulus * std::log(mass_ / (volume_ * options_.density)));
   if (!std::isfinite(pressure_))
     throw InstabilityError("cavity pressure is not finite (mass " + format_number(mass_) + " kg/m, volume " +
                            format_number(volume_) + " m2); lower -mech_dt_safety or the injection rate");

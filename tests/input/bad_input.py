@@ -35,6 +35,8 @@ cases = [
                              "-mech_grain_fractions", "0.5,0.6"], ["-mech_grain_fractions", "sum to 1.1"]),
     ("Weibull modulus", ["-mech_weibull_modulus", "0.5"], ["-mech_weibull_modulus", "[1, 100]"]),
     ("negative tensile strength", ["-mech_tensile_strength", "-1e6"], ["-mech_tensile_strength", "> 0"]),
+    ("cavitation above the start", ["-effects_fluid", "cavity", "-cavity_borehole", "rim", "-cavity_cavitation_pressure",
+                                    "1e6"], ["-cavity_cavitation_pressure", "-cavity_initial_pressure"]),
     ("negative joint aperture", ["-mech_joint_aperture", "-1e-3"], ["-mech_joint_aperture", ">= 0"]),
     ("open joints under in-situ stress", ["-mech_joint_aperture", "1e-3", "-mech_insitu_stress", "-1e6,-1e6,0"],
      ["-mech_joint_aperture", "-mech_insitu_stress", "equilibrium"]),

@@ -19,6 +19,7 @@ struct CavityOptions {
   double bulk_modulus = 2.2e9;     // -cavity_bulk_modulus: Kf, Pa
   double density = 1000.0;         // -cavity_density: rho0 at p0, kg/m3
   double initial_pressure = 0.0;   // -cavity_initial_pressure: p0, Pa (the borehole starts full at p0)
+  double cavitation_pressure = 0.0;  // -cavity_cavitation_pressure: the fluid cannot pull below it, Pa
 };
 
 CavityOptions read_cavity_options(MPI_Comm comm);
