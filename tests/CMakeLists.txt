@@ -48,6 +48,15 @@ set_tests_properties(verification.accuracy_cost_quick PROPERTIES LABELS verifica
 add_test(NAME verification.ghassemi_poroelastic COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/ghassemi_poroelastic.py
          $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/ghassemi_poroelastic.yaml)
 set_tests_properties(verification.ghassemi_poroelastic PROPERTIES LABELS verification TIMEOUT 600)
+add_test(NAME verification.parameter_study COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/parameter_study.py
+         ${PROJECT_SOURCE_DIR}/src/io/study.py $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
+set_tests_properties(verification.parameter_study PROPERTIES LABELS verification TIMEOUT 600)
+add_test(NAME verification.leakoff_scene COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/leakoff_scene.py
+         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/ghassemi_leakoff.yaml)
+set_tests_properties(verification.leakoff_scene PROPERTIES LABELS verification TIMEOUT 300)
+add_test(NAME verification.granite_disc COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/granite_disc.py
+         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/granite_disc.yaml)
+set_tests_properties(verification.granite_disc PROPERTIES LABELS verification TIMEOUT 600)
 add_test(NAME verification.effects_cost COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/effects_cost.py
          $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(verification.effects_cost PROPERTIES LABELS verification TIMEOUT 300)

@@ -585,6 +585,12 @@ void Simulation::write_summary(const std::string& status, const std::string& mes
     summary.add_raw("time_step", step.str(2)).add("steps", solver_->step_count())
         .add("broken_crack_elements", solver_->broken_count()).add("simulated_time_s", solver_->time())
         .add("state_bytes_per_triangle", static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()));
+    if (solver_->fracturing()) {
+      JsonObject broken;
+      broken.add("tensile", solver_->broken_length(0)).add("shear", solver_->broken_length(1))
+          .add("mixed", solver_->broken_length(2));
+      summary.add_raw("broken_length_m", broken.str(2));
+    }
   }
   if (flow_) {
     JsonObject flow;
