@@ -1,8 +1,11 @@
 # Granite disc of seed 001: 75 mm across, about 2000 Voronoi grains of biotite (10 %), quartz (35 %)
 # and feldspar (55 %), six mineral contact types with their own strengths (the biotite contacts the
 # weakest, quartz/quartz the strongest), pressurised from a central 6 mm hole through the cavity model
-# until it breaks. Variants by options: confining stress -mech_insitu_stress sxx,syy,0; injection
-# rate -cavity_mass_rate; fewer or more grains -mech_grains with -mesh_size.
+# until it breaks. Variants by options: confining stress -mech_insitu_stress sxx,syy,0 (with
+# -mech_bc_rim free the rim carries it); injection rate -cavity_mass_rate; fewer or more grains
+# -mech_grains with -mesh_size; a pre-existing crack -mesh_file granite_disc_precrack.geo; a weak
+# layer -mesh_file granite_disc_layer.geo -mech_curve_layer_tensile_strength 2e6
+# -mech_curve_layer_cohesion 6e6 -mech_curve_layer_fracture_energy_mode1 2 (..._mode2 20).
 mesh:
   file: granite_disc.geo
   size: 0.0008                  # m: about 2 elements across a 1.5 mm grain

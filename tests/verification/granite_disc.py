@@ -4,7 +4,10 @@ and feldspar grains pressurised from its central hole through the cavity model. 
 pressure falls to under half its peak), the fracture must start at the hole, and more of the broken
 length must run along the weak biotite contacts (tensile strength 4-5 MPa against 8-12 MPa) than a
 uniform random choice of crack elements would give: their share of the broken length must exceed 1.3
-times their share of all crack-element length."""
+times their share of all crack-element length. Two variants, as a user runs them: a 10 mm pre-existing
+crack at the hole (granite_disc_precrack.geo) must lower the breakdown pressure below 0.6 of the
+intact disc's; a weak layer through the hole (granite_disc_layer.geo, ft 2 MPa, G 2 J/m2) must carry
+more than half of the broken length and lower it too."""
 import collections
 import csv
 import math
@@ -28,12 +31,18 @@ def check(condition, text):
         failures.append(text)
 
 
-done = subprocess.run([hydrofrac, "-scene", scene, "-mesh_size", str(H), "-mech_grains", "500", "-time_end", "0.003",
-                       "-output_fields_interval", "1e-4", "-output_dir", out, "-output_progress_interval", "0",
-                       "-output_plots", "0"], capture_output=True, text=True, timeout=600)
-print(done.stdout[-1200:], done.stderr[-600:])
-assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
-rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+
+
+def run(out, *extra):
+    done = subprocess.run([hydrofrac, "-scene", scene, "-mesh_size", str(H), "-mech_grains", "500", "-time_end",
+                           "0.003", "-output_fields_interval", "1e-4", "-output_dir", out, "-output_progress_interval",
+                           "0", "-output_plots", "0", *extra], capture_output=True, text=True, timeout=600)
+    print(done.stdout[-700:], done.stderr[-600:])
+    assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
+    return list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+
+
+rows = run(out)
 pressure = np.array([float(r["cavity_pressure"]) for r in rows])
 energy = max(abs(float(r["energy_balance_error"])) for r in rows)
 peak = int(np.argmax(pressure))
@@ -80,4 +89,24 @@ print(f"{np.sum(broken)} elements broken, {np.sum(length[broken]) * 1e3:.1f} mm;
       f"{100 * share_all:.1f} % of all crack-element length, {100 * share_broken:.1f} % of the broken length")
 check(share_broken > 1.3 * share_all, f"more fracture along the weak contacts than at random: "
       f"{share_broken / share_all:.2f} times their share (required > 1.3)")
+
+# The variants: a pre-existing crack at the hole, a weak layer through it.
+folder = os.path.dirname(os.path.abspath(scene))
+intact_peak = pressure[peak]
+precrack = run(os.path.join(out, "precrack"), "-mesh_file", os.path.join(folder, "granite_disc_precrack.geo"))
+precrack_peak = max(float(r["cavity_pressure"]) for r in precrack)
+check(precrack_peak < 0.6 * intact_peak, f"a 10 mm pre-existing crack lowers the breakdown: {precrack_peak / 1e6:.1f} MPa "
+      f"against {intact_peak / 1e6:.1f} MPa intact (< 0.6)")
+layer_out = os.path.join(out, "layer")
+layer = run(layer_out, "-mesh_file", os.path.join(folder, "granite_disc_layer.geo"), "-mech_curve_layer_tensile_strength",
+            "2e6", "-mech_curve_layer_cohesion", "6e6", "-mech_curve_layer_fracture_energy_mode1", "2",
+            "-mech_curve_layer_fracture_energy_mode2", "20")
+layer_peak = max(float(r["cavity_pressure"]) for r in layer)
+with h5py.File(os.path.join(layer_out, "fields.h5"), "r") as f:
+    ends, points, on_layer = f["mesh/cracks"][:], f["mesh/xy"][:], f["mesh/crack_preexisting"][:] == 1
+    broken = f[sorted(k for k in f if k.startswith("frame"))[-1]]["crack_state"][:] == 2
+lengths = np.linalg.norm(points[ends[:, 1]] - points[ends[:, 0]], axis=1)
+layer_share = float(np.sum(lengths[broken & on_layer]) / np.sum(lengths[broken]))
+check(layer_share > 0.5 and layer_peak < intact_peak, f"a weak layer through the hole carries {100 * layer_share:.0f} % "
+      f"of the broken length (> 50 %); breakdown {layer_peak / 1e6:.1f} MPa (< {intact_peak / 1e6:.1f})")
 sys.exit(1 if failures else 0)
