@@ -48,7 +48,7 @@ mech:
   pair_feldspar_feldspar_cohesion: 27e6
   pair_quartz_quartz_cohesion: 36e6
   damping_critical: 0.05
-  mass_scaling_dt: 4e-8         # s: 3.5 x the unscaled step; 1e-7 s lets the energy balance drift by 5 %
+  mass_scaling_dt: 2e-8         # s: the energy balance holds to 3e-3 (4e-8: 5e-2, the softening booked per step)
   dt_safety: 0.8
   bc:
     rim: free
