@@ -35,8 +35,9 @@ def check(condition, text):
 
 def run(out, *extra):
     done = subprocess.run([hydrofrac, "-scene", scene, "-mesh_size", str(H), "-mech_grains", "500", "-time_end",
-                           "0.003", "-mech_mass_scaling_dt", "4e-8",  # on this mesh the balance holds to 2e-2 "-output_fields_interval", "1e-4", "-output_dir", out, "-output_progress_interval",
-                           "0", "-output_plots", "0", *extra], capture_output=True, text=True, timeout=600)
+                           "0.003", "-mech_mass_scaling_dt", "4e-8",  # on this mesh the balance holds to 2e-2
+                           "-output_fields_interval", "1e-4", "-output_dir", out, "-output_progress_interval", "0",
+                           "-output_plots", "0", *extra], capture_output=True, text=True, timeout=600)
     print(done.stdout[-700:], done.stderr[-600:])
     assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
     return list(csv.DictReader(open(os.path.join(out, "series.csv"))))
