@@ -73,6 +73,9 @@ set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 
 add_test(NAME stability.coupled_split_failure COMMAND ${DEBIAN_PYTHON}
          ${CMAKE_CURRENT_SOURCE_DIR}/stability/coupled_split_failure.py $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
 set_tests_properties(stability.coupled_split_failure PROPERTIES LABELS stability TIMEOUT 300)
+add_test(NAME stability.hard_cases COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/hard_cases.py
+         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input)
+set_tests_properties(stability.hard_cases PROPERTIES LABELS stability TIMEOUT 900)
 add_test(NAME input.version COMMAND $<TARGET_FILE:hydrofrac> --version)
 set_tests_properties(input.version PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME input.help COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)
