@@ -178,7 +178,11 @@ def main():
         writer = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
-    plots = plot(rows, varies, args.out)
+    try:
+        plots = plot(rows, varies, args.out)
+    except ImportError as missing:
+        sys.exit(f"study: {os.path.join(args.out, 'study.csv')} written, but the plots need matplotlib ({missing}; "
+                 f"Debian: apt-get install python3-matplotlib, and run it with /usr/bin/python3)")
     print(f"study: {os.path.join(args.out, 'study.csv')}, {len(plots)} plots (study_*.png)")
     sys.exit(0 if all(r["status"] == "complete" for r in rows) else 1)
 
