@@ -15,6 +15,9 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 out = tempfile.mkdtemp(prefix="hydrofrac_split_")
 run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-output_progress_interval", "0",
@@ -23,13 +26,6 @@ run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-output_p
                       "-time_end", "0.01"], capture_output=True, text=True, timeout=300)
 lines = [l for l in run.stderr.splitlines() if l.strip()]
 print(f"exit {run.returncode}: {lines}")
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 check(run.returncode == 3, f"exit code 3 (instability), got {run.returncode}")

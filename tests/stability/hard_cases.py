@@ -21,15 +21,11 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, input_dir = sys.argv[1], sys.argv[2]
 work = tempfile.mkdtemp(prefix="hydrofrac_hard_")
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 def run(name, *args):

@@ -13,6 +13,9 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 out = tempfile.mkdtemp(prefix="hydrofrac_unstable_")
 run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-mesh_size", "0.002", "-time_end", "2e-4",
@@ -21,13 +24,6 @@ run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-mesh_siz
                      capture_output=True, text=True, timeout=300)
 lines = [l for l in run.stderr.splitlines() if l.strip()]
 print(f"exit {run.returncode}: {lines}")
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 check(run.returncode == 3, f"exit code 3 (instability), got {run.returncode}")

@@ -9,19 +9,15 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, benchmark = sys.argv[1], sys.argv[2]
 out = tempfile.mkdtemp(prefix="hydrofrac_accuracy_quick_")
 done = subprocess.run(["/usr/bin/python3", benchmark, "--quick", "--out", out, hydrofrac],
                       capture_output=True, text=True, timeout=900)
 print(done.stdout[-4000:], done.stderr[-2000:])
 assert done.returncode == 0, f"the study exited {done.returncode}"
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 rows = list(csv.DictReader(open(os.path.join(out, "accuracy_cost.csv"))))

@@ -4,12 +4,16 @@ to be quasi-static, the peak load gives sigma_t = 2P/(pi D) within 10 % of ft, a
 through the centre along the loaded diameter."""
 import csv
 import math
+import os
 import subprocess
 import sys
 import tempfile
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
 
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 out = tempfile.mkdtemp(prefix="hydrofrac_brazilian_")
@@ -22,13 +26,6 @@ run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-time_end
                      capture_output=True, text=True, timeout=900)
 print(run.stdout[-1500:], run.stderr[-1500:])
 assert run.returncode == 0, f"hydrofrac exited {run.returncode}"
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 check("warning: the mesh is too coarse" not in run.stdout, "the process-zone rule calls the mesh fine enough")

@@ -8,15 +8,12 @@ import re
 import subprocess
 import sys
 import tempfile
+import os
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
 
 hydrofrac, dry_scene, wet_scene = sys.argv[1], sys.argv[2], sys.argv[3]
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 def run(scene, *extra):

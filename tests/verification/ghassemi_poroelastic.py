@@ -21,19 +21,15 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 geo_template = open(os.path.join(os.path.dirname(scene), "ghassemi_poroelastic.geo")).read()
 W0, Q0, MU, L, CD, NU, G = 1e-3, 1e-4, 1e-3, 1000.0, 2.2e-5, 0.185, 27.5e9  # Table 1, as in the scene
 P0 = 12 * MU * L * Q0 / W0 ** 3
 T = 1.57788e6  # 0.05 yr
 work = tempfile.mkdtemp(prefix="hydrofrac_ghassemi_poro_")
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 def run(h, ratio, steps, extra=()):

@@ -21,17 +21,13 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 geo = os.path.join(os.path.dirname(os.path.abspath(__file__)), "hubbert_willis.geo")
 E, NU, T, SIGMA_H, SIGMA_h, R = 30e9, 0.25, 5e6, 10e6, 5e6, 0.1  # as in input/borehole_breakdown.yaml
 P_HW = 3 * SIGMA_h - SIGMA_H + T
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 def run(energy):

@@ -10,6 +10,7 @@ energy balance with the fluid's work, the crack volume against the fluid injecte
 negative aperture; and the pressure falls after breakdown."""
 import csv
 import math
+import os
 import subprocess
 import sys
 import tempfile
@@ -17,15 +18,11 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 E, NU, G, FT, Q0, MU, H = 10e9, 0.25, 2.81, 1e6, 1e-3, 1e-9, 0.01  # as in input/kgd.yaml
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 out = tempfile.mkdtemp(prefix="hydrofrac_kgd_")

@@ -8,15 +8,11 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 P0 = 12 * 1e-3 * 1000 * 1e-4 / 1e-9
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 def well_pressure(*extra):

@@ -13,6 +13,9 @@ import xml.etree.ElementTree as ET
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 out = tempfile.mkdtemp(prefix="hydrofrac_output_")
 t_end, ramp, v0 = 5e-5, 1e-5, 0.01
@@ -22,13 +25,6 @@ run = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-time_end
                      capture_output=True, text=True, timeout=300)
 print(run.stdout[-2000:], run.stderr[-2000:])
 assert run.returncode == 0, f"hydrofrac exited {run.returncode}"
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 xdmf = ET.parse(os.path.join(out, "fields.xmf")).getroot()

@@ -9,15 +9,11 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from checks import check, failures  # noqa: E402
+
 study, hydrofrac, scene = sys.argv[1], sys.argv[2], sys.argv[3]
 out = tempfile.mkdtemp(prefix="hydrofrac_study_")
-failures = []
-
-
-def check(condition, text):
-    print(("ok   " if condition else "FAIL ") + text)
-    if not condition:
-        failures.append(text)
 
 
 done = subprocess.run(["/usr/bin/python3", study, "-scene", scene, "--vary", "flow_well_well=rate 1e-3;rate 2e-3",
