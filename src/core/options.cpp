@@ -60,6 +60,18 @@ std::vector<std::string> all_option_names() {
   return names;
 }
 
+// Options of the PETSc objects the modules create later (the flow's TS, SNES, KSP, PC and partitioner,
+// the quasi-static KSP, PC and factorisation): PETSc marks them used only when the object reads them.
+namespace {
+bool solver_object_option(const std::string& name) {
+  static const char* const prefixes[] = {"flow_ts_", "flow_snes_", "flow_ksp_", "flow_pc_", "flow_mat_",
+                                         "mech_ksp_", "mech_pc_", "mech_mat_"};
+  for (const char* prefix : prefixes)
+    if (name.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+}  // namespace
+
 std::vector<std::string> report_unused_options(MPI_Comm comm) {
   PetscInt count = 0;
   char **names = nullptr, **values = nullptr;
@@ -68,6 +80,7 @@ std::vector<std::string> report_unused_options(MPI_Comm comm) {
   for (PetscInt i = 0; i < count; ++i) {
     std::string name = names[i];
     if (name == "scene" || name == "options_file_yaml") continue;  // consumed by main()
+    if (solver_object_option(name)) continue;  // read by PETSc when that object is set up, after this check
     unused.push_back(name);
     HF_PETSC(PetscPrintf(comm, "warning: option -%s%s%s was given but not used by any module (misspelt?)\n",
                          names[i], values[i] ? " " : "", values[i] ? values[i] : ""));
