@@ -2,13 +2,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/flow/solver.hpp"
 
 namespace hydrofrac {
 
-// Backward Euler closes this balance to the solver tolerance: every source is the step average the
-// residual used, and the outflow is the residual of the Dirichlet rows at the end of the step.
+// Backward Euler and the theta methods close this balance to the solver tolerance: every source is
+// the step average the residual used, and the outflow is the residual of the Dirichlet rows with the
+// scheme's weighting of the step's two pressures.
 void FlowSolver::account_step(double t0, double t1) {
   LogEventScope scope(events_.flow_balance);
   const double dt = t1 - t0;
@@ -37,8 +39,11 @@ void FlowSolver::account_step(double t0, double t1) {
     if (!poro_storage_.empty()) v.matrix += poro_storage_[d] * change;
   }
   // What leaves through a held vertex: its sources minus the conduction into it.
+  // The conduction over the step as the scheme took it: theta p1 + (1 - theta) p0 (beuler 1, cn 1/2).
+  const double theta = flux_weight();
+  auto step_pressure = [&](int d) { return theta * pressure_[d] + (1.0 - theta) * pressure_old_[d]; };
   std::fill(dirichlet_inflow_.begin(), dirichlet_inflow_.end(), 0.0);
-  for (const Coupling& c : dirichlet_rows_) dirichlet_inflow_[c.row] += c.value * pressure_[c.column];
+  for (const Coupling& c : dirichlet_rows_) dirichlet_inflow_[c.row] += c.value * step_pressure(c.column);
   for (int d = 0; d < dof_count_; ++d)
     if (dirichlet_source_[d] != -1) {
       dirichlet_inflow_[d] -= sources_[d];
@@ -60,7 +65,7 @@ void FlowSolver::account_step(double t0, double t1) {
       const MatrixProperties& m = options_.properties_of(t);
       double gx = 0.0, gy = 0.0;
       for (int a = 0; a < 3; ++a) {
-        const double p = pressure_[dof_of_vertex_[vertex[a]]];
+        const double p = step_pressure(dof_of_vertex_[vertex[a]]);
         gx += dndx[a] * p, gy += dndy[a] * p;
       }
       const double rg = options_.gravity_on ? options_.fluid_density : 0.0;
@@ -86,6 +91,20 @@ void FlowSolver::account_step(double t0, double t1) {
   const double scale = std::max({std::abs(v.injected), std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) +
                                                            std::abs(v.outflow), 1e-300});
   v.balance_error = std::abs(residual) / scale;
+}
+
+// The weight of the new pressure in the scheme's fluxes: 1 for backward Euler, theta for the theta
+// methods (cn: 1/2). BDF2 has no such weight; its balance is that of backward Euler.
+double FlowSolver::flux_weight() const {
+  TSType type = nullptr;
+  HF_PETSC(TSGetType(ts_, &type));
+  PetscBool is_theta = PETSC_FALSE, is_cn = PETSC_FALSE;
+  HF_PETSC(PetscStrcmp(type, TSTHETA, &is_theta));
+  HF_PETSC(PetscStrcmp(type, TSCN, &is_cn));
+  if (!is_theta && !is_cn) return 1.0;
+  PetscReal theta = 1.0;
+  HF_PETSC(TSThetaGetTheta(ts_, &theta));
+  return theta;
 }
 
 void FlowSolver::darcy_flux(std::vector<double>& flux) const {

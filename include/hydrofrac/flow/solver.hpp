@@ -124,6 +124,7 @@ class FlowSolver {
   void gather_pressure();
   void account_step(double t_old, double t_new);
   double leakoff_sink_volume(int edge, double t0, double t1) const;  // both faces, m2
+  double flux_weight() const;  // weight of the new pressure in the fluxes of the TS scheme
   double leakoff_limit(double t0, double t1) const;                  // factor on the sinks, <= 1
   double dirichlet_value(int dof, double t) const;
 
