@@ -117,6 +117,10 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
   update_compliance();
   initial_volume_ = crack_volume();
+  if (options_.iterations > 1 && !flow_.one_step_scheme())
+    throw InputError("option -couple_iterations = " + std::to_string(options_.iterations) +
+                     " restarts each flow step, which -flow_ts_type bdf cannot (it keeps earlier steps); use beuler or "
+                     "cn, or -couple_iterations 1");
   if (options_.poroelastic) {
     if (!flow_.has_matrix_flow())
       throw InputError("poroelastic coupling needs the matrix flow: -effects_leakoff darcy");

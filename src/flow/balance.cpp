@@ -107,6 +107,14 @@ double FlowSolver::flux_weight() const {
   return theta;
 }
 
+bool FlowSolver::one_step_scheme() const {
+  TSType type = nullptr;
+  HF_PETSC(TSGetType(ts_, &type));
+  PetscBool bdf = PETSC_FALSE;
+  HF_PETSC(PetscStrcmp(type, TSBDF, &bdf));
+  return !bdf;
+}
+
 void FlowSolver::darcy_flux(std::vector<double>& flux) const {
   flux.assign(2 * mesh_.triangle_count(), 0.0);
   if (options_.leakoff != Leakoff::Darcy) return;

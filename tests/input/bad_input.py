@@ -71,7 +71,13 @@ flow_cases = [
     ("flow condition on unknown curve", ["-flow_bc_top", "pressure 0"], ["-flow_bc_top"]),
     ("negative minimum aperture", ["-flow_min_aperture", "-1e-6"], ["-flow_min_aperture", ">= 0"]),
 ]
-cases = [(n, e, w, scene) for n, e, w in cases] + [(n, e, w, flow_scene) for n, e, w in flow_cases]
+coupled_scene = os.path.join(os.path.dirname(flow_scene), "pressurised_crack.yaml")
+coupled_cases = [
+    ("fixed-point passes with bdf", ["-couple_iterations", "3", "-flow_ts_type", "bdf"],
+     ["-couple_iterations", "bdf", "beuler"]),
+]
+cases = ([(n, e, w, scene) for n, e, w in cases] + [(n, e, w, flow_scene) for n, e, w in flow_cases] +
+         [(n, e, w, coupled_scene) for n, e, w in coupled_cases])
 
 failures = 0
 for name, extra, words, case_scene in cases:

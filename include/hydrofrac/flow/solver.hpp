@@ -85,6 +85,7 @@ class FlowSolver {
   // Results gathered on every rank.
   int unknowns() const { return dof_count_; }
   bool has_matrix_flow() const { return options_.leakoff == Leakoff::Darcy; }
+  bool one_step_scheme() const;  // the TS keeps no earlier steps (not bdf): a step can be restarted
   double vertex_pressure(int vertex) const;  // Pa; only for vertices in the solve
   bool in_solve(int vertex) const { return dof_of_vertex_[vertex] >= 0; }
   void darcy_flux(std::vector<double>& flux) const;         // 2 per triangle (m/s)
