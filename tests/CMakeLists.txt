@@ -22,60 +22,37 @@ endforeach()
 # Runs of the hydrofrac command (Debian's python3 sees h5py; the PATH one may not).
 set(HF_SCENE ${PROJECT_SOURCE_DIR}/input/brazilian_disc.yaml)
 set(HF_FLOW_SCENE ${PROJECT_SOURCE_DIR}/input/ghassemi_leakoff.yaml)
-add_test(NAME input.bad_input COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/input/bad_input.py
-         $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_FLOW_SCENE})
-add_test(NAME verification.output_files COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/output_files.py
-         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
-add_test(NAME verification.brazilian_strength COMMAND ${DEBIAN_PYTHON}
-         ${CMAKE_CURRENT_SOURCE_DIR}/verification/brazilian_strength.py $<TARGET_FILE:hydrofrac> ${HF_SCENE})
-set_tests_properties(verification.brazilian_strength PROPERTIES LABELS verification TIMEOUT 900)
+# One CTest test per script: label.<name> runs <label>/<name>.py with the arguments, under a timeout (s).
+function(hydrofrac_script_test label name timeout)
+  add_test(NAME ${label}.${name} COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${label}/${name}.py ${ARGN})
+  set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout})
+endfunction()
+
+set(HF_INPUT ${PROJECT_SOURCE_DIR}/input)
 find_program(HF_MPIEXEC NAMES mpiexec mpirun REQUIRED)
-add_test(NAME verification.flow_mpi COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/flow_mpi.py
-         ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
-set_tests_properties(verification.flow_mpi PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.coupled_scene COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/coupled_scene.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/pressurised_crack.yaml)
-set_tests_properties(verification.coupled_scene PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.kgd_toughness COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.py
-         $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
-set_tests_properties(verification.kgd_toughness PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.hubbert_willis COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/hubbert_willis.py
-         $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/borehole_breakdown.yaml)
-set_tests_properties(verification.hubbert_willis PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.accuracy_cost_quick COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/accuracy_cost_quick.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
-set_tests_properties(verification.accuracy_cost_quick PROPERTIES LABELS verification TIMEOUT 900)
-add_test(NAME verification.ghassemi_poroelastic COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/ghassemi_poroelastic.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/ghassemi_poroelastic.yaml)
-set_tests_properties(verification.ghassemi_poroelastic PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.parameter_study COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/parameter_study.py
-         ${PROJECT_SOURCE_DIR}/src/io/study.py $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
-set_tests_properties(verification.parameter_study PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.leakoff_scene COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/leakoff_scene.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/ghassemi_leakoff.yaml)
-set_tests_properties(verification.leakoff_scene PROPERTIES LABELS verification TIMEOUT 300)
-add_test(NAME verification.granite_disc COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/granite_disc.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input/granite_disc.yaml)
-set_tests_properties(verification.granite_disc PROPERTIES LABELS verification TIMEOUT 600)
-add_test(NAME verification.effects_cost COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/effects_cost.py
-         $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${PROJECT_SOURCE_DIR}/input/kgd.yaml)
-set_tests_properties(verification.effects_cost PROPERTIES LABELS verification TIMEOUT 300)
+hydrofrac_script_test(input bad_input 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_FLOW_SCENE})
+hydrofrac_script_test(verification output_files 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+hydrofrac_script_test(verification brazilian_strength 900 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
+hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
+hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
+hydrofrac_script_test(verification hubbert_willis 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/borehole_breakdown.yaml)
+hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofrac>
+                      ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
+hydrofrac_script_test(verification ghassemi_poroelastic 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/ghassemi_poroelastic.yaml)
+hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/src/io/study.py $<TARGET_FILE:hydrofrac>
+                      ${HF_INPUT}/kgd.yaml)
+hydrofrac_script_test(verification leakoff_scene 300 $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
+hydrofrac_script_test(verification granite_disc 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc.yaml)
+hydrofrac_script_test(verification effects_cost 300 $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_INPUT}/kgd.yaml)
+hydrofrac_script_test(stability unstable_run 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+hydrofrac_script_test(stability coupled_split_failure 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
+hydrofrac_script_test(stability hard_cases 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 # The quick start's default scene (quickstart.sh), shortened: it breaks down and the fracture grows.
-add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${PROJECT_SOURCE_DIR}/input/kgd.yaml
+add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_INPUT}/kgd.yaml
          -time_end 0.01 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
-set_tests_properties(input.bad_input PROPERTIES LABELS input TIMEOUT 600)
-set_tests_properties(verification.output_files verification.default_scene PROPERTIES LABELS verification TIMEOUT 600)
-set_tests_properties(verification.default_scene PROPERTIES
+set_tests_properties(verification.default_scene PROPERTIES LABELS verification TIMEOUT 600
   PASS_REGULAR_EXPRESSION "fracture: [1-9][0-9]* broken crack elements.*results in .*summary.json")
-add_test(NAME stability.unstable_run COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/unstable_run.py
-         $<TARGET_FILE:hydrofrac> ${HF_SCENE})
-set_tests_properties(stability.unstable_run PROPERTIES LABELS stability TIMEOUT 600)
-add_test(NAME stability.coupled_split_failure COMMAND ${DEBIAN_PYTHON}
-         ${CMAKE_CURRENT_SOURCE_DIR}/stability/coupled_split_failure.py $<TARGET_FILE:hydrofrac> ${CMAKE_SOURCE_DIR}/input/kgd.yaml)
-set_tests_properties(stability.coupled_split_failure PROPERTIES LABELS stability TIMEOUT 300)
-add_test(NAME stability.hard_cases COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/stability/hard_cases.py
-         $<TARGET_FILE:hydrofrac> ${PROJECT_SOURCE_DIR}/input)
-set_tests_properties(stability.hard_cases PROPERTIES LABELS stability TIMEOUT 900)
 add_test(NAME input.version COMMAND $<TARGET_FILE:hydrofrac> --version)
 set_tests_properties(input.version PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME input.help COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)
