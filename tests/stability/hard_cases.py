@@ -10,7 +10,6 @@ naming the step, the quantity and a hint, with the output it wrote still finite:
 - the staggered split at 10 x and 100 x the default coupling step: quasi-static (the pressurised
   crack; it must run) and dynamic (the kgd scene; it may stop, but only with the diagnostic)."""
 import csv
-import json
 import math
 import os
 import re
@@ -48,12 +47,22 @@ def column(rows, name):
     return [float(r[name]) for r in rows if r.get(name) not in ("", None)]
 
 
+def outcome(code, out):
+    """The series rows and whether series and fields are finite; nothing for a run that did not end."""
+    return finite_output(out) if code == 0 else ([], False)
+
+
+def worst(rows, name):
+    values = [abs(v) for v in column(rows, name)]
+    return max(values) if values else math.inf
+
+
 # Near-incompressible fluid in the cavity model.
 code, lines, out = run("cavity_stiff_fluid", "-scene", os.path.join(input_dir, "borehole_breakdown.yaml"),
                        "-cavity_bulk_modulus", "1e10", "-mesh_size", "0.2", "-time_end", "0.004",
                        "-mech_mass_scaling_dt", "2e-7", "-mech_dt_safety", "0.8")
-rows, finite = finite_output(out) if code == 0 else ([], False)
-energy = max(abs(v) for v in column(rows, "energy_balance_error")) if rows else math.inf
+rows, finite = outcome(code, out)
+energy = worst(rows, "energy_balance_error")
 check(code == 0 and finite and energy < 1e-2,
       f"cavity model, Kf = 10 GPa: exit {code}, finite {finite}, energy balance {energy:.1e} (tolerance 1e-2), "
       f"peak pressure {max(column(rows, 'cavity_pressure')) / 1e6 if rows else math.nan:.2f} MPa")
@@ -69,16 +78,15 @@ code, lines, out = run("flow_long_step", "-mesh_file", strip, "-mesh_size", "0.1
                        "-effects_fluid", "lubrication", "-effects_leakoff", "darcy", "-flow_permeability", "1e-15",
                        "-flow_storage", "1e-9", "-flow_viscosity", "1e-3", "-flow_bc_inlet", "pressure 1e6",
                        "-flow_dt", "1e4", "-time_end", "5e4", "-flow_ts_type", "beuler")
-rows, finite = finite_output(out) if code == 0 else ([], False)
-balance = max(column(rows, "mass_balance_error")) if rows else math.inf
-summary = json.load(open(os.path.join(out, "summary.json"))) if code == 0 else {}
+rows, finite = outcome(code, out)
+balance = worst(rows, "mass_balance_error")
 with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
     p = f[sorted(k for k in f if k.startswith("frame"))[-1]]["pressure"][:]
 check(code == 0 and finite and balance < 1e-9 and float(np.min(p)) >= -1e-6 * 1e6 and float(np.max(p)) <= 1e6 * (1 + 1e-9),
       f"flow step 1000 x h^2/c (beuler): exit {code}, finite {finite}, mass balance {balance:.1e} (tolerance 1e-9), "
       f"pressure within [0, p1]: {float(np.min(p)):.3e} to {float(np.max(p)):.6e} Pa")
 
-# Sliver triangles: a structured strip 1 m x 0.02 m in 40 x 1 cells: aspect 1.25, then squeezed.
+# Sliver triangles: a structured strip 1 m x 4 mm in 20 x 1 cells, each cut into two triangles of 4.6 degrees.
 sliver = os.path.join(work, "sliver.geo")
 open(sliver, "w").write("Point(1) = {0, 0, 0}; Point(2) = {1, 0, 0}; Point(3) = {1, 0.004, 0}; Point(4) = {0, 0.004, 0};\n"
                         "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
@@ -90,8 +98,8 @@ code, lines, out = run("slivers", "-mesh_file", sliver, "-mesh_size", "0.05", "-
                        "-effects_fluid", "none", "-mech_youngs_modulus", "30e9", "-mech_poisson_ratio", "0.25",
                        "-mech_density", "2700", "-mech_bc_left", "fixed", "-mech_bc_right", "velocity 0.01 0",
                        "-mech_damping_critical", "0.02", "-time_end", "2e-3")
-rows, finite = finite_output(out) if code == 0 else ([], False)
-energy = max(abs(v) for v in column(rows, "energy_balance_error")) if rows else math.inf
+rows, finite = outcome(code, out)
+energy = worst(rows, "energy_balance_error")
 angle = math.degrees(math.atan(0.004 / 0.05))
 check(code == 0 and finite and energy < 1e-3,
       f"sliver triangles (smallest angle {angle:.1f} deg): exit {code}, finite {finite}, energy balance {energy:.1e} "
@@ -100,8 +108,8 @@ check(code == 0 and finite and energy < 1e-3,
 # A stiff crack-element penalty, explicit: 1e4 E.
 code, lines, out = run("stiff_penalty", "-scene", os.path.join(input_dir, "brazilian_disc.yaml"),
                        "-mech_penalty_normal", "3e14", "-mesh_size", "0.004", "-time_end", "2e-4")
-rows, finite = finite_output(out) if code == 0 else ([], False)
-energy = max(abs(v) for v in column(rows, "energy_balance_error")) if rows else math.inf
+rows, finite = outcome(code, out)
+energy = worst(rows, "energy_balance_error")
 check(code == 0 and finite and energy < 1e-3,
       f"penalty 1e4 E (explicit, the Brazilian disc): exit {code}, finite {finite}, energy balance {energy:.1e} "
       f"(tolerance 1e-3)")
@@ -110,8 +118,8 @@ check(code == 0 and finite and energy < 1e-3,
 for factor in (10, 100):
     code, lines, out = run(f"quasistatic_split_{factor}", "-scene", os.path.join(input_dir, "pressurised_crack.yaml"),
                            "-couple_dt", str(factor), "-time_end", str(2 * factor))
-    rows, finite = finite_output(out) if code == 0 else ([], False)
-    balance = max(column(rows, "mass_balance_error")) if rows else math.inf
+    rows, finite = outcome(code, out)
+    balance = worst(rows, "mass_balance_error")
     pressure = column(rows, "injection_pressure")
     check(code == 0 and finite and balance < 1e-9 and min(pressure[1:]) > 0,
           f"quasi-static split at {factor} x the coupling step: exit {code}, finite {finite}, mass balance "
@@ -120,8 +128,7 @@ for factor in (10, 100):
                            "-couple_dt", str(2e-4 * factor), "-time_end", str(min(0.04, 4e-4 * factor)))
     if code == 0:
         rows, finite = finite_output(out)
-        balance = max(column(rows, "mass_balance_error"))
-        energy = max(abs(v) for v in column(rows, "energy_balance_error"))
+        balance, energy = worst(rows, "mass_balance_error"), worst(rows, "energy_balance_error")
         # Less accurate, bounded: at 100 x (two coupling steps in the run) the balances are 1e-6 and 8e-2.
         check(finite and balance < 1e-5 and energy < 0.2,
               f"dynamic split at {factor} x the coupling step: ran to the end, finite {finite}, mass balance "
