@@ -48,6 +48,7 @@ hydrofrac_script_test(verification effects_cost 300 $<TARGET_FILE:hydrofrac> ${H
 hydrofrac_script_test(stability unstable_run 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(stability coupled_split_failure 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(stability hard_cases 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
+hydrofrac_script_test(stability checkpoint_restart 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 # The quick start's default scene (quickstart.sh), shortened: it breaks down and the fracture grows.
 add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_INPUT}/kgd.yaml
          -time_end 0.01 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)

@@ -166,6 +166,9 @@ int main(int argc, char** argv) {
   int status = 0;
   try {
     status = run(command, capture);
+  } catch (const Interrupted& e) {
+    PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: %s\n", e.what());
+    status = 128 + e.signal();
   } catch (const InputError& e) {
     PetscFPrintf(PETSC_COMM_WORLD, stderr, "hydrofrac: error: %s\n", e.what());
     status = 2;

@@ -46,6 +46,7 @@ LogEvents log_events() {
   e.io_fields = event("IoFields");
   e.io_series = event("IoSeries");
   e.io_summary = event("IoSummary");
+  e.io_checkpoint = event("IoCheckpoint");
   return e;
 }
 

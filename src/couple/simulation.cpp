@@ -8,13 +8,20 @@
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/core/progress.hpp"
+#include "hydrofrac/io/checkpoint.hpp"
 
 namespace hydrofrac {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 
-PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, char* dir, size_t length) {
+struct RunPaths {
+  char dir[PETSC_MAX_PATH_LEN] = "output", checkpoint[PETSC_MAX_PATH_LEN] = "", restart[PETSC_MAX_PATH_LEN] = "";
+};
+
+PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, RunPaths& paths) {
+  const size_t length = PETSC_MAX_PATH_LEN;
+  char* dir = paths.dir;
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Run control and output", "couple/io");
   PetscCall(PetscOptionsReal("-time_end", "Simulated time to reach (s)", "", o.time_end, &o.time_end, nullptr));
@@ -32,6 +39,13 @@ PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, char* dir, size_t le
                              o.error_on_unused, &o.error_on_unused, nullptr));
   PetscCall(PetscOptionsBool("-output_plots", "PNG plots of pressure, fracture length and the fracture map at the end",
                              "", o.plots, &o.plots, nullptr));
+  PetscCall(PetscOptionsReal("-checkpoint_interval",
+                             "Simulated time between HDF5 checkpoints (s); 0 = only when stopped by -time_max_steps, "
+                             "SIGINT or SIGTERM", "", o.checkpoint_interval, &o.checkpoint_interval, nullptr));
+  PetscCall(PetscOptionsString("-checkpoint_file", "Checkpoint file (default OUTPUT_DIR/checkpoint.h5)", "",
+                               paths.checkpoint, paths.checkpoint, length, nullptr));
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint (same scene, mesh and ranks)", "",
+                               paths.restart, paths.restart, length, nullptr));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -42,9 +56,12 @@ double seconds(Clock::time_point start) { return std::chrono::duration<double>(C
 RunOptions read_run_options(MPI_Comm comm, const std::string& scene) {
   RunOptions o;
   o.scene = scene;
-  char dir[PETSC_MAX_PATH_LEN] = "output";
-  HF_PETSC(read_run_block(comm, o, dir, sizeof dir));
-  o.output_dir = dir;
+  RunPaths paths;
+  HF_PETSC(read_run_block(comm, o, paths));
+  o.output_dir = paths.dir;
+  o.checkpoint_file = paths.checkpoint[0] ? paths.checkpoint : o.output_dir + "/checkpoint.h5";
+  o.restart = paths.restart;
+  require_nonnegative("checkpoint_interval", o.checkpoint_interval, "s");
   require_positive("time_end", o.time_end, "s");
   if (o.max_steps < 0) throw InputError("option -time_max_steps = " + std::to_string(o.max_steps) + " must be >= 0");
   require_nonnegative("output_fields_interval", o.fields_interval, "s");
@@ -73,6 +90,7 @@ Simulation::~Simulation() = default;
 
 void Simulation::setup() {
   LogStages stages = log_stages();
+  std::unique_ptr<CheckpointReader> restart;
   int size = 1;
   MPI_Comm_size(comm_, &size);
   MPI_Comm_rank(comm_, &rank_);
@@ -126,14 +144,23 @@ void Simulation::setup() {
     if (flow_) flow_->check_well_posed();
     if (flow_) injection_vertex_ = injection_vertex(flow_->options(), mesh_);
     if (effects_.fluid == "cavity") cavity_ = std::make_unique<CavityModel>(*solver_, mesh_, topology_, cavity_options_);
+    if (!run_.restart.empty()) {
+      restart = std::make_unique<CheckpointReader>(run_.restart, "restart");
+      archive_identity(*restart);
+      archive_state(*restart);
+      restarted_ = true;
+    }
   }
   wall_setup_ = seconds(start);
   start = Clock::now();
   {
     LogStageScope stage(stages.output);
     if (rank_ == 0) {
-      if (solver_) setup_output();
-      else setup_flow_output();
+      if (solver_) setup_output(restart.get());
+      else setup_flow_output(restart.get());
+      if (restart && !fields_->resumed())
+        PetscPrintf(comm_, "note: %s/fields.h5 is not the one the checkpoint's run wrote; its frames start at the "
+                    "restart (t = %.6g s)\n", run_.output_dir.c_str(), restart_time_);
     }
     output_ready_ = true;
     write_summary("running", "");
@@ -141,9 +168,10 @@ void Simulation::setup() {
   wall_output_ += seconds(start);
   if (solver_) print_start();
   else print_flow_start();
+  if (restarted_) PetscPrintf(comm_, "restart: from %s at t = %.6g s\n", run_.restart.c_str(), restart_time_);
 }
 
-void Simulation::setup_output() {
+void Simulation::setup_output(StateArchive* restart) {
   OutputMesh out;
   const NodeState& nodes = solver_->nodes();
   for (int i = 0; i < topology_.node_count(); ++i) out.node_xy.insert(out.node_xy.end(), {nodes.ref_x[i], nodes.ref_y[i]});
@@ -154,7 +182,7 @@ void Simulation::setup_output() {
   out.triangle_region = mesh_.triangle_region;
   for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
   out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
-  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
+  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out, restart);
   std::vector<std::string> columns{"time", "step", "kinetic_energy", "elastic_energy", "external_work",
                                    "damping_dissipation", "energy_balance_error", "max_velocity"};
   if (solver_->fracturing())
@@ -167,7 +195,8 @@ void Simulation::setup_output() {
     columns.insert(columns.end(), {"cavity_pressure", "cavity_volume", "injected_mass", "wet_crack_count", "wet_length",
                                    "fluid_work"});
   if (coupling_) columns = coupled_series_columns();
-  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns);
+  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns,
+                                           restart ? &restart_series_ : nullptr);
 }
 
 
@@ -180,7 +209,7 @@ std::vector<std::string> Simulation::flow_series_columns() const {
 }
 
 // A flow-only run writes the continuum mesh: pressure on its vertices, the fractures as the line grid.
-void Simulation::setup_flow_output() {
+void Simulation::setup_flow_output(StateArchive* restart) {
   OutputMesh out;
   for (int v = 0; v < mesh_.vertex_count(); ++v) out.node_xy.insert(out.node_xy.end(), {mesh_.vertex_x[v], mesh_.vertex_y[v]});
   out.triangle_nodes = mesh_.triangle_vertices;
@@ -189,10 +218,9 @@ void Simulation::setup_flow_output() {
   out.triangle_region = mesh_.triangle_region;
   out.triangle_material = mesh_.triangle_region;
   out.crack_preexisting.assign(edges.count(), 1);
-  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out);
-  series_ = std::make_unique<SeriesWriter>(
-      run_.output_dir + "/series.csv",
-      flow_series_columns());
+  fields_ = std::make_unique<FieldWriter>(run_.output_dir, out, restart);
+  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", flow_series_columns(),
+                                           restart ? &restart_series_ : nullptr);
 }
 
 void Simulation::print_start() {
@@ -343,10 +371,13 @@ void Simulation::write_coupled_series_row() {
 }
 
 void Simulation::run_coupled() {
-  write_frame();
-  write_coupled_series_row();
+  if (!restarted_) {
+    write_frame();
+    write_coupled_series_row();
+    next_frame_ = run_.fields_interval, next_checkpoint_ = run_.checkpoint_interval;
+  }
+  StopSignals signals;
   Progress progress(comm_, run_.time_end, run_.progress_interval);
-  double next_frame = run_.fields_interval;
   auto start = Clock::now();
   while (coupling_->time() < run_.time_end * (1 - 1e-12) &&
          !(run_.max_steps > 0 && coupling_->step_count() >= run_.max_steps)) {
@@ -356,13 +387,15 @@ void Simulation::run_coupled() {
       coupling_->step();
     }
     write_coupled_series_row();
-    if (run_.fields_interval > 0 && coupling_->time() >= next_frame && coupling_->time() < run_.time_end * (1 - 1e-12)) {
+    if (run_.fields_interval > 0 && coupling_->time() >= next_frame_ && coupling_->time() < run_.time_end * (1 - 1e-12)) {
       write_frame();
-      next_frame += run_.fields_interval * std::floor((coupling_->time() - next_frame) / run_.fields_interval + 1);
+      next_frame_ += run_.fields_interval * std::floor((coupling_->time() - next_frame_) / run_.fields_interval + 1);
     }
     progress.update(coupling_->time(), coupling_->step_count());
+    after_step(coupling_->time(), signals);
   }
   wall_flow_ = seconds(start) - wall_output_;
+  finish_checkpoint(coupling_->time() < run_.time_end * (1 - 1e-12));
   write_frame();
   progress.finish(coupling_->time(), coupling_->step_count());
   write_summary("complete", "");
@@ -378,9 +411,12 @@ void Simulation::run_coupled() {
 
 void Simulation::run_mechanics() {
   LogStages stages = log_stages();
-  write_frame();
+  if (!restarted_) {
+    write_frame();
+    next_frame_ = run_.fields_interval, next_row_ = 0.0, next_checkpoint_ = run_.checkpoint_interval;
+  }
+  StopSignals signals;
   Progress progress(comm_, run_.time_end, run_.progress_interval);
-  double next_frame = run_.fields_interval, next_row = 0.0;
   auto start = Clock::now();
   auto finished = [&] {
     return solver_->time() >= run_.time_end * (1 - 1e-12) ||
@@ -393,17 +429,19 @@ void Simulation::run_mechanics() {
       if (cavity_) cavity_->update(solver_->dt());
       solver_->step();
     }
-    if (solver_->energy_evaluated() && solver_->energies().time >= next_row - 1e-15) {
+    if (solver_->energy_evaluated() && solver_->energies().time >= next_row_ - 1e-15) {
       write_series_row();
-      next_row = solver_->energies().time + run_.series_interval;
+      next_row_ = solver_->energies().time + run_.series_interval;
     }
-    if (run_.fields_interval > 0 && solver_->time() >= next_frame && !finished()) {
+    if (run_.fields_interval > 0 && solver_->time() >= next_frame_ && !finished()) {
       write_frame();
-      next_frame += run_.fields_interval * std::floor((solver_->time() - next_frame) / run_.fields_interval + 1);
+      next_frame_ += run_.fields_interval * std::floor((solver_->time() - next_frame_) / run_.fields_interval + 1);
     }
     progress.update(solver_->time(), solver_->step_count());
+    after_step(solver_->time(), signals);
   }
   wall_mech_ = seconds(start) - wall_output_;
+  finish_checkpoint(solver_->time() < run_.time_end * (1 - 1e-12));
   write_frame();
   progress.finish(solver_->time(), solver_->step_count());
   write_summary("complete", "");
@@ -413,27 +451,32 @@ void Simulation::run_mechanics() {
 }
 
 void Simulation::run_flow() {
-  write_flow_frame();
-  write_flow_series_row();
+  if (!restarted_) {
+    write_flow_frame();
+    write_flow_series_row();
+    next_frame_ = run_.fields_interval, next_row_ = run_.series_interval, next_checkpoint_ = run_.checkpoint_interval;
+  }
+  StopSignals signals;
   Progress progress(comm_, run_.time_end, run_.progress_interval);
-  double next_frame = run_.fields_interval, next_row = run_.series_interval;
   auto start = Clock::now();
   while (!flow_->finished() && !(run_.max_steps > 0 && flow_->step_count() >= run_.max_steps)) {
     {
       LogStageScope stage(log_stages().flow);
       flow_->step();
     }
-    if (flow_->time() >= next_row * (1 - 1e-12) || flow_->finished()) {
+    if (flow_->time() >= next_row_ * (1 - 1e-12) || flow_->finished()) {
       write_flow_series_row();
-      next_row = flow_->time() + run_.series_interval;
+      next_row_ = flow_->time() + run_.series_interval;
     }
-    if (run_.fields_interval > 0 && flow_->time() >= next_frame && !flow_->finished()) {
+    if (run_.fields_interval > 0 && flow_->time() >= next_frame_ && !flow_->finished()) {
       write_flow_frame();
-      next_frame += run_.fields_interval * std::floor((flow_->time() - next_frame) / run_.fields_interval + 1);
+      next_frame_ += run_.fields_interval * std::floor((flow_->time() - next_frame_) / run_.fields_interval + 1);
     }
     progress.update(flow_->time(), flow_->step_count());
+    after_step(flow_->time(), signals);
   }
   wall_flow_ = seconds(start) - wall_output_;
+  finish_checkpoint(!flow_->finished());
   write_flow_frame();
   progress.finish(flow_->time(), flow_->step_count());
   write_summary("complete", "");
@@ -603,6 +646,7 @@ void Simulation::write_summary(const std::string& status, const std::string& mes
     summary.add_raw("flow", flow.str(2));
   }
   if (has_peak_) summary.add("peak_pressure_Pa", peak_pressure_).add("peak_pressure_time_s", peak_time_);
+  if (restarted_) summary.add("restarted_from", run_.restart).add("restart_time_s", restart_time_);
   summary.add_raw("wall_time", wall.str(2));
   write_file_atomically(run_.output_dir + "/summary.json", summary.str() + "\n");
 }

@@ -389,6 +389,7 @@ PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {
   PetscCall(TSGetSNES(ts, &snes));
   PetscCall(SNESSetLagPreconditioner(snes, rebuild ? -2 : -1));
   if (rebuild) {
+    flow->pc_source_.pending = true;
     flow->dt_pc_ = dt;
     for (size_t e = 0; e < flow->aperture_.size(); ++e) flow->cubic_pc_[e] = std::pow(flow->aperture_[e], 3);
     flow->pc_setups_++;
@@ -414,6 +415,10 @@ PetscErrorCode flow_ifunction(TS, PetscReal t, Vec pressure, Vec rate, Vec resid
 PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat jacobian, void* context) {
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
+  if (flow->pc_source_.pending) {
+    FlowSolver::PreconditionerSource& source = flow->pc_source_;
+    source = {flow->aperture_, flow->compliance_, flow->dirichlet_scale_, shift, false};
+  }
   PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
   PetscCall(VecCopy(flow->storage_, flow->work_));
   PetscCall(VecScale(flow->work_, shift));

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/log.hpp"
@@ -66,13 +67,27 @@ const char* attribute_type(int components) {
 }
 }  // namespace
 
-FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh)
+FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh, StateArchive* restart)
     : dir_(dir),
       node_count_(static_cast<int>(mesh.node_xy.size() / 2)),
       triangle_count_(static_cast<int>(mesh.triangle_nodes.size() / 3)),
       crack_count_(static_cast<int>(mesh.crack_nodes.size() / 2)) {
-  file_ = H5Fcreate((dir + "/fields.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw Error("cannot create " + dir + "/fields.h5");
+  if (restart) {
+    archive(*restart);
+    if (reopen()) {
+      resumed_ = true;
+      write_xdmf();
+      return;
+    }
+    times_.clear();
+    layouts_.clear();
+  }
+  create(mesh);
+}
+
+void FieldWriter::create(const OutputMesh& mesh) {
+  file_ = H5Fcreate((dir_ + "/fields.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw Error("cannot create " + dir_ + "/fields.h5");
   hid_t group = H5Gcreate2(file_, "/mesh", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   write_dataset(group, "xy", mesh.node_xy, node_count_, 2);
   write_dataset(group, "triangles", mesh.triangle_nodes, triangle_count_, 3);
@@ -82,6 +97,61 @@ FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh)
   write_dataset(group, "crack_preexisting", mesh.crack_preexisting, crack_count_, 1);
   H5Gclose(group);
   check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
+}
+
+bool FieldWriter::reopen() {
+  const std::string path = dir_ + "/fields.h5";
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!std::ifstream(path).good() || H5Fis_hdf5(path.c_str()) <= 0) return false;
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) return false;
+  bool matches = H5Lexists(file_, "/mesh", H5P_DEFAULT) > 0 && H5Lexists(file_, "/mesh/xy", H5P_DEFAULT) > 0;
+  if (matches) {
+    hid_t set = H5Dopen2(file_, "/mesh/xy", H5P_DEFAULT);
+    hid_t space = H5Dget_space(set);
+    hsize_t dims[2] = {0, 0};
+    matches = H5Sget_simple_extent_ndims(space) == 2 && H5Sget_simple_extent_dims(space, dims, nullptr) == 2 &&
+              dims[0] == static_cast<hsize_t>(node_count_);
+    H5Sclose(space);
+    H5Dclose(set);
+  }
+  for (int i = 0; matches && i < frame_count(); ++i) matches = H5Lexists(file_, frame_group(i).c_str(), H5P_DEFAULT) > 0;
+  if (!matches) {
+    H5Fclose(file_);
+    file_ = -1;
+    return false;
+  }
+  for (int i = frame_count(); H5Lexists(file_, frame_group(i).c_str(), H5P_DEFAULT) > 0; ++i)
+    H5Ldelete(file_, frame_group(i).c_str(), H5P_DEFAULT);  // frames written after the checkpoint
+  check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
+  return true;
+}
+
+// The layouts as text, a line per field: frame, place (n node, t triangle, c crack), components, name.
+void FieldWriter::archive(StateArchive& a) {
+  a.item("fields.times", times_);
+  std::string text;
+  for (size_t i = 0; i < layouts_.size() && !a.loading(); ++i) {
+    const FieldFrame& f = layouts_[i];
+    for (auto [place, list] : {std::pair{'n', &f.node_fields}, std::pair{'t', &f.triangle_fields},
+                               std::pair{'c', &f.crack_fields}})
+      for (const Field& field : *list) text += std::to_string(i) + " " + place + " " + std::to_string(field.components) + " " + field.name + "\n";
+  }
+  a.item("fields.layouts", text);
+  if (!a.loading()) return;
+  layouts_.assign(times_.size(), FieldFrame{});
+  for (size_t i = 0; i < times_.size(); ++i) layouts_[i].time = times_[i];
+  std::istringstream lines(text);
+  size_t frame;
+  char place;
+  int components;
+  std::string name;
+  while (lines >> frame >> place >> components >> name) {
+    if (frame >= layouts_.size()) throw InputError("checkpoint: the field layouts list frame " + std::to_string(frame) +
+                                                   " of " + std::to_string(layouts_.size()));
+    FieldFrame& f = layouts_[frame];
+    (place == 'n' ? f.node_fields : place == 't' ? f.triangle_fields : f.crack_fields).push_back({name, components, {}});
+  }
 }
 
 FieldWriter::~FieldWriter() {
@@ -185,11 +255,14 @@ void FieldWriter::write_xdmf() const {
   write_file_atomically(dir_ + "/fields.xmf", x.str());
 }
 
-SeriesWriter::SeriesWriter(const std::string& path, std::vector<std::string> columns)
+SeriesWriter::SeriesWriter(const std::string& path, std::vector<std::string> columns, const std::string* restart_text)
     : out_(path, std::ios::trunc), columns_(columns.size()) {
   if (!out_.good()) throw Error("cannot create " + path);
-  for (size_t i = 0; i < columns.size(); ++i) out_ << (i ? "," : "") << columns[i];
-  out_ << '\n' << std::flush;
+  std::string header;
+  for (size_t i = 0; i < columns.size(); ++i) header += (i ? "," : "") + columns[i];
+  if (restart_text && restart_text->compare(0, header.size() + 1, header + "\n") != 0)
+    throw InputError("checkpoint: its series.csv has other columns than this run (" + header + ")");
+  out_ << (restart_text ? *restart_text : header + "\n") << std::flush;
   out_.precision(12);
 }
 

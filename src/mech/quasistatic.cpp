@@ -218,8 +218,8 @@ void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
 int ExplicitSolver::solve_quasistatic() {
   const int n = topology_.node_count(), dofs = 2 * n;
   LogEventScope scope(events_.mech_quasistatic);
-  if (!quasistatic_) {
-    quasistatic_ = std::make_unique<QuasiStatic>();
+  if (!quasistatic_) quasistatic_ = std::make_unique<QuasiStatic>();  // a restart may have made it, without objects
+  if (!quasistatic_->ksp) {
     HF_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, dofs, dofs, 14, nullptr, &quasistatic_->matrix));
     HF_PETSC(MatSetOption(quasistatic_->matrix, MAT_SYMMETRIC, PETSC_TRUE));
     HF_PETSC(KSPCreate(PETSC_COMM_SELF, &quasistatic_->ksp));

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <unordered_map>
 
 #include "hydrofrac/core/error.hpp"
@@ -72,14 +73,33 @@ bool ends_with(const std::string& s, const std::string& tail) {
   return s.size() >= tail.size() && std::equal(tail.rbegin(), tail.rend(), s.rbegin());
 }
 
-// gmsh keeps process-wide state: initialise it for exactly the span of one import.
+// gmsh keeps process-wide state: initialise it for exactly the span of one import. Its messages go to
+// its logger (the terminal only at -mesh_verbosity 2): a failure then becomes one line of ours, and
+// the warnings are printed as such.
 struct GmshSession {
-  explicit GmshSession(int verbosity) {
+  explicit GmshSession(int verbosity) : verbosity_(verbosity) {
     gmsh::initialize(0, nullptr, false);
-    gmsh::option::setNumber("General.Terminal", verbosity > 0 ? 1 : 0);
-    gmsh::option::setNumber("General.Verbosity", verbosity >= 2 ? 4 : (verbosity == 1 ? 2 : 0));
+    gmsh::option::setNumber("General.Terminal", verbosity >= 2 ? 1 : 0);
+    gmsh::option::setNumber("General.Verbosity", verbosity >= 2 ? 4 : (verbosity == 1 ? 2 : 1));
+    gmsh::logger::start();
   }
-  ~GmshSession() { gmsh::finalize(); }
+  std::string last_error() const {
+    std::string error;
+    gmsh::logger::getLastError(error);
+    return error;
+  }
+  void print_warnings() const {
+    if (verbosity_ != 1) return;
+    std::vector<std::string> log;
+    gmsh::logger::get(log);
+    for (const std::string& line : log)
+      if (line.rfind("Warning", 0) == 0) std::printf("warning: gmsh: %s\n", line.c_str());
+  }
+  ~GmshSession() {
+    gmsh::logger::stop();
+    gmsh::finalize();
+  }
+  int verbosity_;
 };
 }  // namespace
 
@@ -320,8 +340,9 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
   mesh.source = options.file;
   if (!std::ifstream(options.file).good())
     throw InputError("mesh " + options.file + ": file not found or not readable");
+  std::unique_ptr<GmshSession> session;
   try {
-    GmshSession session(options.verbosity);
+    session = std::make_unique<GmshSession>(options.verbosity);
     {
       LogEventScope scope(events.mesh_generate);
       gmsh::open(options.file);
@@ -337,14 +358,14 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
     }
     LogEventScope scope(events.mesh_extract);
     extract_mesh(mesh);
+    session->print_warnings();
   } catch (const Error&) {
     throw;
-  } catch (const std::exception& e) {
-    std::string message = e.what();
+  } catch (...) {  // gmsh throws std::exception or its own types; its log holds the reason
+    std::string message = session ? session->last_error() : "";
     std::replace(message.begin(), message.end(), '\n', ' ');
-    throw InputError("mesh " + options.file + ": gmsh failed: " + message);
-  } catch (...) {  // gmsh may throw non-standard types; its log holds the reason
-    throw InputError("mesh " + options.file + ": gmsh failed (run with -mesh_verbosity 2 to see why)");
+    throw InputError("mesh " + options.file + ": gmsh failed" + (message.empty() ? "" : ": " + message) +
+                     " (run with -mesh_verbosity 2 to see its log)");
   }
   finish_mesh(mesh);
   return mesh;

@@ -14,6 +14,15 @@ with open(bad_yaml, "w") as f:
     f.write("mesh:\n  file: [unclosed\n  size: 0.1\n")
 not_a_folder = os.path.join(work, "a_file")
 open(not_a_folder, "w").close()
+bad_msh = os.path.join(work, "bad.msh")
+with open(bad_msh, "w") as f:
+    f.write("$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 3 1 3\ngarbage\n")
+empty_group = os.path.join(work, "empty_group.geo")
+with open(empty_group, "w") as f:  # the scene's disc with a physical curve that holds nothing
+    f.write(open(os.path.join(os.path.dirname(scene), "brazilian_disc.geo")).read() + '\nPhysical Curve("empty") = {};\n')
+truncated_checkpoint = os.path.join(work, "truncated.h5")
+with open(truncated_checkpoint, "wb") as f:
+    f.write(b"\x89HDF\r\n\x1a\n" + bytes(100))  # an HDF5 signature and nothing after it
 
 # (name, extra arguments, words the message must contain)
 cases = [
@@ -46,6 +55,13 @@ cases = [
     ("leak-off without a fluid", ["-effects_leakoff", "darcy"], ["-effects_leakoff", "lubrication"]),
     ("poroelastic without the matrix flow", ["-effects_poroelastic", "on"], ["-effects_poroelastic", "darcy"]),
     ("unknown poroelastic choice", ["-effects_poroelastic", "yes"], ["-effects_poroelastic", "yes", "off, on"]),
+    ("malformed .msh", ["-mesh_file", bad_msh], ["bad.msh", "gmsh failed", "Could not read"]),
+    ("empty physical group", ["-mesh_file", empty_group, "-mech_bc_empty", "fixed"], ["-mech_bc_empty", "'empty'", "rim"]),
+    ("DFN segments cannot fit", ["-mesh_dfn_count", "3", "-mesh_dfn_length_mean", "0.2"],
+     ["-mesh_dfn_count", "only 0 segments fit"]),
+    ("truncated checkpoint", ["-restart", truncated_checkpoint], ["-restart", "truncated.h5", "truncated or corrupt"]),
+    ("missing checkpoint", ["-restart", os.path.join(work, "none.h5")], ["-restart", "none.h5", "not found"]),
+    ("negative checkpoint interval", ["-checkpoint_interval", "-1"], ["-checkpoint_interval", "-1"]),
 ]
 darcy = ["-effects_leakoff", "darcy", "-flow_leakoff_rate", "0"]
 flow_cases = [

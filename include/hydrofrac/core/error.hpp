@@ -28,6 +28,17 @@ class InstabilityError : public Error {
   using Error::Error;
 };
 
+// SIGINT or SIGTERM stopped the run at the end of a step, after a checkpoint and valid output.
+// Not an Error: the run did not fail.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(const std::string& message, int signal) : std::runtime_error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 // A PETSc call failed; the message PETSc produced is kept (see PetscErrorCapture).
 class PetscFailure : public Error {
  public:

@@ -13,7 +13,7 @@ struct LogEvents {
   PetscLogEvent mech_setup, mech_stable_step, mech_triangle_forces, mech_crack_forces, mech_boundary_forces,
       mech_update, mech_energy, mech_contact, mech_quasistatic;
   PetscLogEvent flow_setup, flow_assemble, flow_rhs, flow_balance;
-  PetscLogEvent io_fields, io_series, io_summary;
+  PetscLogEvent io_fields, io_series, io_summary, io_checkpoint;
 };
 
 // Find the project's stages and events in PETSc's registry, registering those not yet there.

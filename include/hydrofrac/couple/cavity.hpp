@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 #include "hydrofrac/mesh/topology.hpp"
@@ -34,6 +35,7 @@ class CavityModel {
   double mass() const { return mass_; }               // kg per unit thickness
   int wet_cracks() const { return static_cast<int>(wet_.size()); }
   double wet_length() const { return wet_length_; }   // m, broken elements filled by the fluid
+  void archive(StateArchive& a);  // checkpoints: mass, wet region, pressure
 
  private:
   void grow_wet_region();

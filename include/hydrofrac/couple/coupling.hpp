@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -56,6 +57,8 @@ class CoupledLoop {
   double wet_length() const { return wet_length_; }
   // Mean opening of the fracture edges that meet at a vertex (the well), m.
   double vertex_opening(int vertex) const;
+  // Checkpoints: stores (or restores) the loop's own state; the mechanics and the flow archive theirs.
+  void archive(StateArchive& a);
 
  private:
   class MechanicsApertures : public ApertureSource {

@@ -6,6 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "hydrofrac/core/archive.hpp"
+#include "hydrofrac/core/interrupt.hpp"
 #include "hydrofrac/couple/cavity.hpp"
 #include "hydrofrac/couple/coupling.hpp"
 #include "hydrofrac/couple/effects.hpp"
@@ -27,6 +29,9 @@ struct RunOptions {
   double progress_interval = 2.0;    // -output_progress_interval, wall s; 0 = off
   PetscBool error_on_unused = PETSC_FALSE;  // -error_on_unused_options
   PetscBool plots = PETSC_TRUE;      // -output_plots: PNG plots (matplotlib) at the end of a run
+  double checkpoint_interval = 0.0;  // -checkpoint_interval, simulated s; 0 = only at a step limit or a signal
+  std::string checkpoint_file;       // -checkpoint_file: default OUTPUT_DIR/checkpoint.h5
+  std::string restart;               // -restart: a checkpoint to continue from
 };
 
 RunOptions read_run_options(MPI_Comm comm, const std::string& scene);
@@ -40,8 +45,16 @@ class Simulation {
   void fail(const std::string& message);  // marks the run failed in summary.json, if it exists
 
  private:
-  void setup_output();
-  void setup_flow_output();
+  void setup_output(StateArchive* restart);
+  void setup_flow_output(StateArchive* restart);
+  // Checkpoints: the run's identity (scene, effects, mesh, ranks), its own marks and every module's state.
+  void archive_identity(StateArchive& a);
+  void archive_state(StateArchive& a);
+  void write_checkpoint();
+  // After each step: a checkpoint when one is due, and the stop a signal asked for.
+  void after_step(double time, const StopSignals& signals);
+  void finish_checkpoint(bool stopped_early);  // at the end of the loop, before its last frame
+  void write_last_frame();
   void run_mechanics();
   void run_flow();
   void run_coupled();
@@ -84,6 +97,10 @@ class Simulation {
   bool output_ready_ = false;
   double peak_pressure_ = 0.0, peak_time_ = 0.0;  // largest injection or cavity pressure so far
   bool has_peak_ = false;
+  double next_frame_ = 0.0, next_row_ = 0.0, next_checkpoint_ = 0.0;  // simulated s
+  bool restarted_ = false;
+  double restart_time_ = 0.0;
+  std::string restart_series_;  // series.csv as the checkpoint kept it
   void note_pressure(double time, double pressure);
   void print_peak();
 };

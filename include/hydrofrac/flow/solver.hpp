@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/flow/options.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -74,6 +75,8 @@ class FlowSolver {
   // Fixed-point iterations of a coupling step: keep the state at the start, and go back to it.
   void save_checkpoint();
   void restore_checkpoint();
+  // Run checkpoints: stores (or restores) the state the steps change; the setup rebuilds the rest.
+  void archive(StateArchive& a);
   void step();  // one TS step (clipped to the stop time and the end time), then the volume bookkeeping
   void set_stop_time(double t) { stop_time_ = t; }  // a step will end exactly here
   void set_time_step(double dt);                     // the next TS step, s
@@ -141,6 +144,14 @@ class FlowSolver {
   std::vector<double> aperture_, aperture_old_, aperture_rate_, edge_open_time_;  // per fracture edge
   std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
   double dt_pc_ = -1.0;  // time step when the preconditioner was last built
+  // What the preconditioner in use was built from (the Jacobian's inputs at that step), so that a
+  // restart can build the same one: a kept preconditioner otherwise differs by the solver tolerance.
+  struct PreconditionerSource {
+    std::vector<double> aperture, compliance;
+    double dirichlet_scale = 0.0, shift = 0.0;  // shift 0: none built yet
+    bool pending = false;                       // the next Jacobian rebuilds it
+  } pc_source_;
+  void rebuild_preconditioner();  // after a restart: from pc_source_
 
   // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
   int dof_count_ = 0, first_ = 0, last_ = 0;

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "hydrofrac/core/archive.hpp"
+
 namespace hydrofrac {
 
 // A field on the FDEM nodes, the triangles or the crack elements. components: 1 (Scalar),
@@ -38,16 +40,23 @@ void prepare_output_dir(const std::string& dir, const char* option);
 
 class FieldWriter {
  public:
-  FieldWriter(const std::string& dir, const OutputMesh& mesh);
+  // restart: continue the fields.h5 in dir that the checkpoint's run wrote, keeping the frames it lists
+  // and dropping later ones; when dir holds no such file, a new one is begun (resumed() is false).
+  FieldWriter(const std::string& dir, const OutputMesh& mesh, StateArchive* restart = nullptr);
   ~FieldWriter();
   FieldWriter(const FieldWriter&) = delete;
   FieldWriter& operator=(const FieldWriter&) = delete;
   // Appends one frame to fields.h5 and rewrites fields.xmf atomically, so both stay readable.
   void write(const FieldFrame& frame);
   int frame_count() const { return static_cast<int>(times_.size()); }
+  bool resumed() const { return resumed_; }
+  void archive(StateArchive& a);  // checkpoints: the frames written so far (times and field layouts)
 
  private:
   void write_xdmf() const;
+  void create(const OutputMesh& mesh);
+  bool reopen();  // the existing file matches this mesh and holds every listed frame
+  bool resumed_ = false;
   std::string dir_;
   hid_t file_ = -1;
   int node_count_, triangle_count_, crack_count_;
@@ -57,7 +66,8 @@ class FieldWriter {
 
 class SeriesWriter {
  public:
-  SeriesWriter(const std::string& path, std::vector<std::string> columns);
+  // restart_text: the series a checkpoint kept (header and rows); it replaces the file, and rows follow.
+  SeriesWriter(const std::string& path, std::vector<std::string> columns, const std::string* restart_text = nullptr);
   void row(const std::vector<double>& values);  // flushed at once: a killed run keeps its rows
 
  private:

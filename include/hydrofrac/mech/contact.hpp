@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/mesh/topology.hpp"
 
 namespace hydrofrac {
@@ -28,6 +29,7 @@ class Contact {
   ContactTotals add_forces(const double* x, const double* y, const double* vx, const double* vy, const double* inv_m,
                            double dt, double* fx, double* fy);
   int surface_edge_count() const { return static_cast<int>(edges_.size()); }
+  void archive(StateArchive& a);  // checkpoints: the surface edges, in the order they were marked
 
  private:
   struct Candidate {

@@ -9,6 +9,7 @@
 
 #include "hydrofrac/mech/contact.hpp"
 
+#include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/mech/options.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -93,6 +94,8 @@ class ExplicitSolver {
   // Total reaction force on a boundary with a displacement condition, N/m.
   void boundary_reaction(int condition, double& rx, double& ry) const;
   std::size_t state_bytes() const;
+  // Checkpoints: stores (or restores) everything the steps change; the setup rebuilds the rest.
+  void archive(StateArchive& a);
   int triangle_material(int t) const { return tri_.material[t]; }
   const MechOptions& options() const { return options_; }
   const FdemTopology& topology() const { return topology_; }

@@ -1,0 +1,94 @@
+// The flow's state for checkpoints: pressures, apertures and the bookkeeping of the split; the
+// operator is assembled again from them, exactly as it stood.
+#include <utility>
+
+#include "hydrofrac/core/archive.hpp"
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/flow/solver.hpp"
+
+namespace hydrofrac {
+
+void FlowSolver::archive(StateArchive& a) {
+  using Named = std::pair<const char*, std::vector<double>*>;
+  for (auto [name, values] : {Named{"flow.pressure", &pressure_}, Named{"flow.pressure_old", &pressure_old_},
+                              Named{"flow.aperture", &aperture_}, Named{"flow.aperture_old", &aperture_old_},
+                              Named{"flow.aperture_rate", &aperture_rate_}, Named{"flow.open_time", &edge_open_time_},
+                              Named{"flow.assembled_aperture", &assembled_aperture_},
+                              Named{"flow.anticipated", &anticipated_},
+                              Named{"flow.mechanics_pressure", &mechanics_pressure_},
+                              Named{"flow.fetched_mechanics_pressure", &fetched_mechanics_pressure_},
+                              Named{"flow.start_mechanics_pressure", &start_mechanics_pressure_},
+                              Named{"flow.leakoff_vertex", &leakoff_vertex_},
+                              Named{"flow.dirichlet_inflow", &dirichlet_inflow_}})
+    a.item(name, *values, true);
+  // Sized by the coupling, or empty without it.
+  for (auto [name, values] : {Named{"flow.compliance", &compliance_}, Named{"flow.fetched_compliance", &fetched_compliance_},
+                              Named{"flow.strain_given", &strain_given_}, Named{"flow.strain_fetched", &strain_fetched_},
+                              Named{"flow.strain_old", &strain_old_}, Named{"flow.strain_rate", &strain_rate_},
+                              Named{"flow.poro_mechanics_pressure", &poro_mechanics_pressure_},
+                              Named{"flow.poro_fetched_pressure", &poro_fetched_pressure_},
+                              Named{"flow.poro_start_pressure", &poro_start_pressure_},
+                              Named{"flow.poro_anticipated", &poro_anticipated_}})
+    a.item(name, *values);
+  a.item("flow.edge_open", edge_open_, true);
+  a.item("flow.edge_open_now", edge_open_now_, true);
+  double scalars[6] = {time_, last_dt_, step_start_, stop_time_, fracture_fluid_start_, dirichlet_scale_};
+  a.item("flow.times", scalars, 6);
+  time_ = scalars[0], last_dt_ = scalars[1], step_start_ = scalars[2], stop_time_ = scalars[3];
+  fracture_fluid_start_ = scalars[4], dirichlet_scale_ = scalars[5];
+  double volumes[6] = {volumes_.injected, volumes_.fracture, volumes_.matrix,
+                       volumes_.leaked,   volumes_.outflow,  volumes_.balance_error};
+  a.item("flow.volumes", volumes, 6);
+  volumes_ = {volumes[0], volumes[1], volumes[2], volumes[3], volumes[4], volumes[5]};
+  a.item("flow.steps", steps_);
+  a.item("flow.linear_iterations", linear_iterations_);
+  a.item("flow.preconditioner_setups", pc_setups_);
+  PetscReal ts_dt = 0.0;
+  HF_PETSC(TSGetTimeStep(ts_, &ts_dt));
+  double next_dt = ts_dt;
+  a.item("flow.ts_dt", next_dt);
+  a.item("flow.pc_cubic_aperture", cubic_pc_, true);
+  a.item("flow.pc_aperture", pc_source_.aperture);
+  a.item("flow.pc_compliance", pc_source_.compliance);
+  double pc[3] = {dt_pc_, pc_source_.dirichlet_scale, pc_source_.shift};
+  a.item("flow.pc_scalars", pc, 3);
+  dt_pc_ = pc[0], pc_source_.dirichlet_scale = pc[1], pc_source_.shift = pc[2];
+  if (!a.loading()) return;
+  PetscScalar* p = nullptr;
+  HF_PETSC(VecGetArray(solution_, &p));
+  for (int d = first_; d < last_; ++d) p[d - first_] = pressure_[d];
+  HF_PETSC(VecRestoreArray(solution_, &p));
+  HF_PETSC(TSSetTime(ts_, time_));
+  HF_PETSC(TSSetStepNumber(ts_, steps_));
+  HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));
+  HF_PETSC(TSSetTimeStep(ts_, next_dt));
+  operator_dirty_ = false;  // keeps the saved scale of the pressure-condition rows
+  std::vector<double> fetched = aperture_;
+  aperture_ = assembled_aperture_;  // the operator as it was assembled, storage and floating parts with it
+  assemble_operator();
+  aperture_ = std::move(fetched);
+  if (pc_source_.shift > 0.0) rebuild_preconditioner();
+}
+
+// The preconditioner the checkpoint's run was using: its Jacobian assembled again from the apertures,
+// compliance, row scale and shift of the step that built it; then the current operator is restored.
+void FlowSolver::rebuild_preconditioner() {
+  std::vector<double> aperture = aperture_, compliance = compliance_;
+  const double scale = dirichlet_scale_;
+  aperture_ = pc_source_.aperture, compliance_ = pc_source_.compliance, dirichlet_scale_ = pc_source_.dirichlet_scale;
+  assemble_operator();
+  HF_PETSC(MatCopy(operator_, jacobian_, SAME_NONZERO_PATTERN));
+  HF_PETSC(VecCopy(storage_, work_));
+  HF_PETSC(VecScale(work_, pc_source_.shift));
+  HF_PETSC(MatDiagonalSet(jacobian_, work_, ADD_VALUES));
+  SNES snes;
+  KSP ksp;
+  HF_PETSC(TSGetSNES(ts_, &snes));
+  HF_PETSC(SNESGetKSP(snes, &ksp));
+  HF_PETSC(KSPSetOperators(ksp, jacobian_, jacobian_));
+  HF_PETSC(KSPSetUp(ksp));
+  aperture_ = std::move(aperture), compliance_ = std::move(compliance), dirichlet_scale_ = scale;
+  assemble_operator();
+}
+
+}  // namespace hydrofrac
