@@ -96,6 +96,13 @@ void FlowSolver::update_apertures(double t) {
   aperture_source_->apertures(t, edges_, aperture_.data());
   const double span = t - step_start_;
   bool changed = false;
+  for (int e = 0; e < edges_.count(); ++e) edge_open_now_[e] = aperture_[e] > 0.0;
+  // Within a step, an open edge that no source reaches (through open edges, or the matrix) is dry: the
+  // fluid has not got there, so its opening is void, not fluid. It keeps the fluid it held, and with it
+  // its pressure, until it joins; then the flow fills the void. (Left to the solve, an isolated opening
+  // part would be given a suction that nothing in the rock could exert.)
+  std::vector<char> wet;
+  if (span > 0.0) wet_edges(wet);
   // The stored opening is w_m + b (p - p_m), (w_m, p_m) the mechanics' state at a fetch and b = dw/dp
   // then. At the step-start pressure p_s, going from the last fetch (w0, p0, b0) to this one (w1, p1, b1)
   // books w1 - w0 + b1 (p_s - p1) - b0 (p_s - p0) as new opening: b changes as the fracture grows, and
@@ -108,6 +115,7 @@ void FlowSolver::update_apertures(double t) {
     const double now = compliance_.empty() ? 0.0 : compliance_[e];
     const double before = fetched_compliance_.empty() ? 0.0 : fetched_compliance_[e];
     anticipated_[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
+    if (!wet.empty() && edge_open_now_[e] && !wet[e]) aperture_[e] = aperture_old_[e], anticipated_[e] = 0.0;
   }
   fetched_compliance_ = compliance_;
   // The same for the matrix (poroelastic), per vertex, with a constant alpha^2/K_dr.
@@ -125,8 +133,7 @@ void FlowSolver::update_apertures(double t) {
       throw InputError("the aperture (-flow_aperture = \"" + options_.aperture.text() + "\") is not finite at (" +
                        format_number(edges_.mid_x[e]) + ", " + format_number(edges_.mid_y[e]) + ") m, t = " +
                        format_number(t) + " s");
-    edge_open_now_[e] = raw > 0.0;
-    if (raw > 0.0 && !edge_open_[e]) {
+    if (raw > 0.0 && !edge_open_[e] && (wet.empty() || wet[e])) {  // leak-off starts with the fluid
       edge_open_[e] = 1;
       edge_open_time_[e] = step_start_;
     }

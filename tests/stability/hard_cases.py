@@ -8,7 +8,8 @@ naming the step, the quantity and a hint, with the output it wrote still finite:
 - sliver triangles (smallest angle under 5 degrees) in the explicit mechanics;
 - a crack-element penalty of 1e4 E (100 x the default), explicit;
 - the staggered split at 10 x and 100 x the default coupling step: quasi-static (the pressurised
-  crack; it must run) and dynamic (the kgd scene; it may stop, but only with the diagnostic)."""
+  crack; it must run) and dynamic (the kgd scene; it may stop, but only with the diagnostic);
+- a hydraulic fracture reaching a natural fracture (a frictional joint across its path)."""
 import csv
 import math
 import os
@@ -138,4 +139,28 @@ for factor in (10, 100):
         partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
         check(code == 3 and named and partial, f"dynamic split at {factor} x the coupling step: exit {code}, "
               f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+# A hydraulic fracture reaching a natural fracture: the kgd block with a cohesionless frictional joint
+# (0.6 m, across the path at x = 0.5 m). The fluid enters the joint at about 0.016 s and the right wing
+# is arrested there; the joint, dry until then, must not hand the mechanics a suction when it joins.
+code, lines, out = run("natural_fracture", "-scene", os.path.join(input_dir, "kgd.yaml"), "-mesh_file",
+                       os.path.join(os.path.dirname(os.path.abspath(__file__)), "kgd_natural_fracture.geo"),
+                       "-mesh_refine", "path,notch,natural", "-flow_fractures", "notch,path,natural",
+                       "-time_end", "0.025", "-output_fields_interval", "0.025")
+rows, finite = outcome(code, out)
+balance, energy = worst(rows, "mass_balance_error"), worst(rows, "energy_balance_error")
+wet = column(rows, "fracture_length")[-1] if rows else 0.0
+held = column(rows, "fracture_volume")[-1] if rows else math.nan
+opened = column(rows, "crack_volume")[-1] - column(rows, "crack_volume")[0] if rows else math.nan
+with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+    xy, cracks = f["mesh/xy"][:], f["mesh/cracks"][:]
+    mid = 0.5 * (xy[cracks[:, 0]] + xy[cracks[:, 1]])
+    joint = (np.abs(mid[:, 0] - 0.5) < 1e-6) & (np.abs(mid[:, 1]) < 0.3)
+    last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
+    joint_pressure = float(np.min(last["fracture_pressure"][:][joint]))
+check(code == 0 and finite and balance < 1e-8 and energy < 2e-2 and wet > 1.4 and joint_pressure > 0
+      and abs(opened - held) < 0.1 * held,
+      f"fracture reaching a natural fracture: exit {code}, finite {finite}, mass balance {balance:.1e} (1e-8), "
+      f"energy balance {energy:.1e} (2e-2; 0.41 before dry parts kept their fluid), wet length {wet:.3f} m "
+      f"(> 1.4: the joint is filled), least joint pressure {joint_pressure:.3g} Pa (> 0), crack volume opened "
+      f"{opened:.3e} against the fluid {held:.3e} m2 (10 %)")
 sys.exit(1 if failures else 0)
