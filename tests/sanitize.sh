@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds hydrofrac with AddressSanitizer and UndefinedBehaviorSanitizer in build-sanitize/ and runs the
-# unit and input tests under them: any invalid memory access or undefined behaviour fails the run.
+# unit and input tests, and checkpoint/restart, under them: any invalid memory access or undefined
+# behaviour fails the run.
 # Leak checking is off: gmsh's and OpenMPI's start-up allocations (some in components OpenMPI has
 # already unloaded at exit, so no suppression can name them) would drown the report.
 #   tests/sanitize.sh            (after ./quickstart.sh has installed the packages)
@@ -13,3 +14,4 @@ export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_odr_violation=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 cd build-sanitize
 ctest -L "unit|input" --output-on-failure "$@"
+ctest -R "stability.checkpoint_restart" --output-on-failure "$@"

@@ -12,6 +12,12 @@ Shear shear_strength(const CrackStrength& s, double compressive) {
   return {fs, std::min(fs, compressive * s.tan_residual)};
 }
 
+// The pre-peak branch f (2z - z^2) integrated to z (in units of f times the peak gap). Past the peak
+// (z > 1, met only within a step that also damages the element) it goes on at the peak force, so the
+// energy an element held before a jump past its peak is never below the energy at the peak: the cubic
+// itself would fall below zero beyond z = 3 and book the damage as negative dissipation.
+double pre_peak_energy(double z) { return z <= 1.0 ? z * z - z * z * z / 3.0 : 2.0 / 3.0 + (z - 1.0); }
+
 // Stored energy of the normal and shear springs at damage D (secant unloading once D > 0).
 double stored(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt, double opening, double slip,
               double damage, const Shear& shear) {
@@ -20,15 +26,13 @@ double stored(const SofteningCurve& curve, const CrackStrength& s, double kn, do
   if (opening < 0.0) {
     energy += 0.5 * kn * opening * opening;
   } else if (damage == 0.0) {
-    const double x = opening / delta_p;
-    energy += s.tensile * delta_p * (x * x - x * x * x / 3.0);
+    energy += s.tensile * delta_p * pre_peak_energy(opening / delta_p);
   } else {
     energy += 0.5 * curve(damage) * s.tensile * opening * opening / (delta_p + damage * s.opening_softening);
   }
   const double slip_abs = std::abs(slip);
   if (damage == 0.0) {
-    const double y = slip_abs / slip_p;
-    energy += shear.strength * slip_p * (y * y - y * y * y / 3.0);
+    energy += shear.strength * slip_p * pre_peak_energy(slip_abs / slip_p);
   } else {
     const double envelope = shear.residual + curve(damage) * (shear.strength - shear.residual);
     energy += 0.5 * envelope * slip * slip / (slip_p + damage * s.slip_softening);

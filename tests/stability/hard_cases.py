@@ -9,6 +9,7 @@ naming the step, the quantity and a hint, with the output it wrote still finite:
 - a crack-element penalty of 1e4 E (100 x the default), explicit;
 - the staggered split at 10 x and 100 x the default coupling step: quasi-static (the pressurised
   crack; it must run) and dynamic (the kgd scene; it may stop, but only with the diagnostic);
+- injection so fast that breakdown comes within the first coupling steps (kgd at 30 x and 100 x);
 - a hydraulic fracture reaching a natural fracture (a frictional joint across its path)."""
 import csv
 import math
@@ -139,6 +140,26 @@ for factor in (10, 100):
         partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
         check(code == 3 and named and partial, f"dynamic split at {factor} x the coupling step: exit {code}, "
               f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+# Injection so fast that breakdown comes within the first coupling steps: the kgd scene at 30 x and
+# 100 x its rate. At 30 x the notch breaks down in the first step and 20 elements break in the
+# second; it must run to the end. At 100 x it may stop, but only with the diagnostic.
+for factor in (30, 100):
+    code, lines, out = run(f"fast_injection_{factor}", "-scene", os.path.join(input_dir, "kgd.yaml"),
+                           "-flow_well_well", f"rate {1e-3 * factor:g}", "-time_end", "0.002")
+    if code == 0 or factor == 30:
+        rows, finite = outcome(code, out)
+        balance, energy = worst(rows, "mass_balance_error"), worst(rows, "energy_balance_error")
+        broken = column(rows, "broken_count")
+        within = next((i for i, b in enumerate(broken) if b > 0), -1) if rows else -1
+        check(code == 0 and finite and balance < 1e-8 and energy < 2e-2 and 0 < within <= 3,
+              f"injection at {factor} x the rate: exit {code}, finite {finite}, breakdown in coupling step {within} "
+              f"(<= 3), mass balance {balance:.1e} (1e-8), energy balance {energy:.1e} (2e-2)")
+    else:
+        named = len(lines) == 1 and re.search(r"coupling step \d+", lines[0]) is not None and "try" in lines[0]
+        partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
+        check(code == 3 and named and partial, f"injection at {factor} x the rate: exit {code}, "
+              f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+
 # A hydraulic fracture reaching a natural fracture: the kgd block with a cohesionless frictional joint
 # (0.6 m, across the path at x = 0.5 m). The fluid enters the joint at about 0.016 s and the right wing
 # is arrested there; the joint, dry until then, must not hand the mechanics a suction when it joins.

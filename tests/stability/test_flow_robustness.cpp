@@ -105,6 +105,21 @@ TEST(FlowRobustness, PermeabilityContrastOf1e10) {
   EXPECT_LT(contrast.balance, 1e-8);
 }
 
+TEST(FlowRobustness, ConductivityContrastOf1e12) {
+  // A 4 mm fracture in k = 1e-21 m2 rock on h = 4 m: the fracture edge conducts w^3 / (12 h) against the
+  // matrix's k per triangle, 1.3e12 times more. The solve must converge and hold the balance.
+  ContinuumMesh mesh = block();
+  const double aperture = 4e-3, permeability = 1e-21, h = 4.0;
+  const double contrast_ratio = aperture * aperture * aperture / (12.0 * h) / permeability;
+  Outcome contrast = run(mesh, base_options(mesh, aperture, permeability, 1e-9), 5);
+  std::printf("conductivity contrast %.2e: max |p| = %.4e Pa, finite %d, mass balance %.2e (tolerance 1e-8)\n",
+              contrast_ratio, contrast.max_pressure, contrast.finite, contrast.balance);
+  EXPECT_GT(contrast_ratio, 1e12);
+  EXPECT_TRUE(contrast.finite);
+  EXPECT_GT(contrast.max_pressure, 0.0);
+  EXPECT_LT(contrast.balance, 1e-8);
+}
+
 TEST(FlowRobustness, UnknownsWithNoStorageAndNoConductivity) {
   // k = 0 and S = 0 in the rock: every matrix vertex has neither; the fracture carries the flow alone.
   ContinuumMesh mesh = block();
