@@ -50,7 +50,8 @@ const MatrixProperties& FlowOptions::properties_of(int triangle) const {
 
 namespace {
 const char* kWellGrammar =
-    "allowed: 'rate Q [T1 Q1 T2 Q2 ...] [at X Y]' (m2/s per unit thickness, from each time T on) or "
+    "allowed: 'rate Q [T1 Q1 T2 Q2 ...] [shared] [at X Y]' (m2/s per unit thickness, from each time T on; "
+    "shared: the well's points are perforations of one wellbore, at one pressure) or "
     "'pressure EXPR [at X Y]' (Pa); without 'at', the well name is a physical point or curve";
 const char* kBoundaryGrammar = "allowed: noflow | pressure EXPR (Pa) | flux EXPR (m2/s per m of curve, into the domain)";
 
@@ -90,6 +91,11 @@ FlowWell parse_well(const std::string& name, std::string text) {
   std::vector<double> numbers;
   std::string word;
   while (words >> word) {
+    if (word == "shared") {
+      well.shared = true;
+      if (words >> word) return fail("'shared' comes last (before 'at')");
+      break;
+    }
     char* end = nullptr;
     double v = std::strtod(word.c_str(), &end);
     if (*end != '\0' || !std::isfinite(v)) return fail("'" + word + "' is not a number");

@@ -141,12 +141,27 @@ void FlowSolver::build_dofs() {
       if (well.kind == FlowWell::Kind::Pressure) vertex_dirichlet[v] = -2 - static_cast<int>(w);
     }
   }
+  // The perforations of a shared well are one unknown, numbered at its first vertex.
+  std::vector<int> same_as(nv, -1);
+  for (size_t w = 0; w < options_.wells.size(); ++w)
+    if (options_.wells[w].shared) {
+      const std::vector<int>& points = well_vertex_lists[w];
+      for (int v : points) {
+        if (same_as[v] != -1)
+          throw InputError("option -flow_well_" + options_.wells[w].name + ": a perforation is in two shared wells");
+        same_as[v] = points.front();
+      }
+      well_vertex_lists[w] = {points.front()};
+      well_shares_[w] = {1.0};
+    }
   dof_of_vertex_.assign(nv, -1);
   for (int v = 0; v < nv; ++v)
-    if (active[v]) {
+    if (active[v] && (same_as[v] == -1 || same_as[v] == v)) {
       dof_of_vertex_[v] = static_cast<int>(vertex_of_dof_.size());
       vertex_of_dof_.push_back(v);
     }
+  for (int v = 0; v < nv; ++v)
+    if (same_as[v] != -1) dof_of_vertex_[v] = dof_of_vertex_[same_as[v]];
   dof_count_ = static_cast<int>(vertex_of_dof_.size());
   dirichlet_source_.assign(dof_count_, -1);
   for (int d = 0; d < dof_count_; ++d) dirichlet_source_[d] = vertex_dirichlet[vertex_of_dof_[d]];
@@ -238,7 +253,8 @@ void FlowSolver::partition_dofs() {
   }
   vertex_of_dof_ = std::move(vertex_of_dof);
   dirichlet_source_ = std::move(dirichlet);
-  for (int d = 0; d < dof_count_; ++d) dof_of_vertex_[vertex_of_dof_[d]] = d;
+  for (int& d : dof_of_vertex_)  // every vertex, the perforations of a shared well with their one unknown
+    if (d >= 0) d = new_of_old[d];
   for (auto& dofs : well_dofs_)
     for (int& v : dofs) v = dof_of_vertex_[v];
 }

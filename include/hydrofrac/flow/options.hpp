@@ -41,6 +41,9 @@ struct FlowWell {
   bool at_position = false;
   double position[2] = {0.0, 0.0};                    // m
   int point_group = -1, curve_group = -1;             // resolved against the mesh
+  // Rate wells: the points are perforations of one wellbore with no friction, at one pressure (one
+  // unknown); the rate splits between them by what each fracture takes, not in fixed shares.
+  bool shared = false;
   double rate(double t) const;                        // the schedule's value at t
   double volume(double t0, double t1) const;          // exact integral of the schedule over [t0, t1]
 };
