@@ -260,13 +260,16 @@ void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
   stress[3] = tzz;
 }
 
-// At the midpoint: the mean of the two ends (the gap is linear along the element), plus the initial
-// gap of an open joint (-mech_joint_aperture).
+// At the midpoint: the mean of the two ends (the gap is linear along the element), plus the gap that
+// carries the in-situ traction (negative where it compresses: the faces touch until the fluid or the
+// load has undone it), or the initial gap of an open joint (-mech_joint_aperture), both in opening0.
+// This is the gap the crack law sees, so a joint closed by the in-situ stress has no aperture.
 void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
   const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
   const CrackKinematics k = crack_kinematics(nodes_.x.data(), nodes_.y.data(), a, b);
-  opening = 0.5 * (k.opening[0] + k.opening[1]) + (fracture_.joint_gap.empty() ? 0.0 : fracture_.joint_gap[c]);
-  slip = 0.5 * (k.slip[0] + k.slip[1]);
+  const bool offset = !fracture_.opening0.empty();
+  opening = 0.5 * (k.opening[0] + k.opening[1]) + (offset ? fracture_.opening0[c] : 0.0);  // holds the joint gap too
+  slip = 0.5 * (k.slip[0] + k.slip[1]) + (offset ? fracture_.slip0[c] : 0.0);
 }
 
 template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double* __restrict,

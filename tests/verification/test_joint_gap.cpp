@@ -82,3 +82,37 @@ TEST(JointGap, NarrowGapTouchesInTheMiddle) {
   EXPECT_LT(touching, static_cast<int>(implicit.size()));
   EXPECT_LT(std::sqrt(error2 / norm2), 1e-2);
 }
+
+// A joint held shut by the in-situ stress (sigma_yy = -10 MPa across it): the gap that carries the
+// traction is part of its opening, so under a fluid pressure below the stress it stays shut (aperture
+// = the residual one, exactly), and above it opens as a joint free of stress would under the net
+// pressure p - |sigma_yy| (superposition, joint fully open).
+TEST(JointGap, InsituStressHoldsTheJointShut) {
+  JointSetup s;
+  const double stress = -10e6, residual = 1e-6;
+  auto relaxed = [&](double pressure, bool insitu) {
+    MechOptions o = test::elastic_options(kE, kNu, 2700.0);
+    test::enable_fracture(o, {1e8, 3e8, 30.0, 30.0, 1e5, 1e6});
+    o.residual_aperture = residual;
+    o.damping_critical = 0.02;
+    if (insitu) o.insitu_stress[1] = stress, o.insitu_on = true;
+    test::add_bc(o, s.mesh, "outer", "fixed");
+    resolve_mech_options(o, s.mesh);
+    ExplicitSolver solver(PETSC_COMM_WORLD, s.mesh, s.topology, o);
+    solver.set_crack_pressure(s.joint, std::vector<double>(2 * s.joint.size(), pressure));
+    for (int k = 0; k < 40000; ++k) solver.step();
+    std::vector<double> w;
+    for (int c : s.joint) w.push_back(solver.crack_aperture(c) - residual);
+    return w;
+  };
+  const std::vector<double> shut = relaxed(0.5 * -stress, true);
+  const double widest_shut = *std::max_element(shut.begin(), shut.end());
+  const std::vector<double> open = relaxed(2.0 * -stress, true), net = relaxed(-stress, false);
+  double error2 = 0.0, norm2 = 0.0;
+  for (size_t k = 0; k < open.size(); ++k) error2 += (open[k] - net[k]) * (open[k] - net[k]), norm2 += net[k] * net[k];
+  std::printf("joint under sigma_yy = %.0f MPa: at p = 5 MPa the widest aperture over the residual is %.1e m (shut); "
+              "at p = 20 MPa against no stress and p = 10 MPa: %.2e relative (tolerance 1e-2), largest %.3e m\n",
+              stress / 1e6, widest_shut, std::sqrt(error2 / norm2), *std::max_element(open.begin(), open.end()));
+  EXPECT_EQ(widest_shut, 0.0);
+  EXPECT_LT(std::sqrt(error2 / norm2), 1e-2);
+}
