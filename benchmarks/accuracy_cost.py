@@ -161,6 +161,27 @@ def kgd_error(out):
     return worst
 
 
+# ---------------------------------------------------------------- KGD, viscosity-dominated
+M_Q0, M_MU = 0.02, 0.05  # input/kgd_viscous.yaml
+
+
+def kgd_viscous_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd_viscous.yaml")]
+
+
+def kgd_viscous_error(out):
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    e_prime, mu_prime = K_E / (1 - K_NU ** 2), 12 * M_MU
+    worst = 0.0
+    for t in (0.03, 0.035, 0.04):
+        r = min(rows, key=lambda r: abs(float(r["time"]) - t))
+        time = float(r["time"])
+        length = 0.6152 * (e_prime * M_Q0 ** 3 * time ** 4 / mu_prime) ** (1 / 6)
+        opening = 1.1329 * (mu_prime * M_Q0 ** 3 * time ** 2 / e_prime) ** (1 / 6)
+        worst = max(worst, abs(0.5 * float(r["fracture_length"]) / length - 1), abs(float(r["well_opening"]) / opening - 1))
+    return worst
+
+
 # Each knob: (name, [(rung label, options)]), coarse to fine; NOT_LIMITING names the knobs that do not
 # limit the error at the problem's base setting (recorded, but --quick does not expect them to help). The first rung of --quick is the first
 # rung, the second the last but one (the last rungs are the expensive ones).
@@ -207,6 +228,18 @@ PROBLEMS = {
             ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", [])]),
             ("penalty", [("pn = 100 E", []), ("pn = 300 E", ["-mech_penalty_normal", "3e12"]),
                          ("pn = 1000 E", ["-mech_penalty_normal", "1e13"])]),  # 30 E: the rock's G is too small
+        ],
+    },
+    "kgd_viscous": {
+        "title": "KGD, viscosity-dominated (kgd_viscous scene); error: worst of l and w0 at t = 0.03, 0.035, 0.04 s",
+        "options": kgd_viscous_options, "error": kgd_viscous_error, "quick": False,
+        "knobs": [
+            ("mesh size (path h)", [("h = 2 cm", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6"]),
+                                    ("h = 1 cm", [])]),
+            ("mass scaling", [("to 1.4e-6 s", ["-mech_mass_scaling_dt", "1.4e-6"]), ("to 7e-7 s", []),
+                              ("to 3.5e-7 s", ["-mech_mass_scaling_dt", "3.5e-7"])]),
+            ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", []),
+                               ("dt = 1e-4 s", ["-couple_dt", "1e-4"])]),
         ],
     },
 }

@@ -54,6 +54,15 @@ def outcome(code, out):
     return finite_output(out) if code == 0 else ([], False)
 
 
+def stopped_with_diagnostic(case, code, lines, out):
+    """A coupled run that could not go on: exit 3, one line naming the coupling step and what to try, and
+    the output it wrote still finite."""
+    named = len(lines) == 1 and re.search(r"coupling step \d+", lines[0]) is not None and "try" in lines[0]
+    partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
+    check(code == 3 and named and partial, f"{case}: exit {code}, "
+          f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+
+
 def worst(rows, name):
     values = [abs(v) for v in column(rows, name)]
     return max(values) if values else math.inf
@@ -136,10 +145,7 @@ for factor in (10, 100):
               f"dynamic split at {factor} x the coupling step: ran to the end, finite {finite}, mass balance "
               f"{balance:.1e} (1e-5), energy {energy:.1e} (0.2), fracture length {column(rows, 'fracture_length')[-1]:.3f} m")
     else:
-        named = len(lines) == 1 and re.search(r"coupling step \d+", lines[0]) is not None and "try" in lines[0]
-        partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
-        check(code == 3 and named and partial, f"dynamic split at {factor} x the coupling step: exit {code}, "
-              f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+        stopped_with_diagnostic(f"dynamic split at {factor} x the coupling step", code, lines, out)
 # Injection so fast that breakdown comes within the first coupling steps: the kgd scene at 30 x and
 # 100 x its rate. At 30 x the notch breaks down in the first step and 20 elements break in the
 # second; it must run to the end. At 100 x it may stop, but only with the diagnostic.
@@ -155,10 +161,7 @@ for factor in (30, 100):
               f"injection at {factor} x the rate: exit {code}, finite {finite}, breakdown in coupling step {within} "
               f"(<= 3), mass balance {balance:.1e} (1e-8), energy balance {energy:.1e} (2e-2)")
     else:
-        named = len(lines) == 1 and re.search(r"coupling step \d+", lines[0]) is not None and "try" in lines[0]
-        partial = os.path.exists(os.path.join(out, "series.csv")) and finite_output(out)[1]
-        check(code == 3 and named and partial, f"injection at {factor} x the rate: exit {code}, "
-              f"{'one line naming the step, the quantity and a hint' if named else lines}; output finite {partial}")
+        stopped_with_diagnostic(f"injection at {factor} x the rate", code, lines, out)
 
 # A hydraulic fracture reaching a natural fracture: the kgd block with a cohesionless frictional joint
 # (0.6 m, across the path at x = 0.5 m). The fluid enters the joint at about 0.016 s and the right wing
