@@ -182,6 +182,39 @@ def kgd_viscous_error(out):
     return worst
 
 
+# ---------------------------------------------------------------- KGD with Carter leak-off
+L_Q0, L_CL = 0.02, 5.3e-3  # input/kgd_leakoff.yaml (M~ vertex)
+KL_Q0, KL_CL = 1e-3, 2.1e-4  # the kgd scene with Carter leak-off (K~ vertex)
+
+
+def kgd_leakoff_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd_leakoff.yaml")]
+
+
+def kgd_leakoff_k_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd.yaml"), "-effects_leakoff", "carter",
+            "-flow_carter_coefficient", str(KL_CL), "-time_end", "0.16"]
+
+
+def leakoff_error(out, q0, c_l):
+    """Worst |l / (Q0 sqrt(t) / (pi C')) - 1| at t = 0.12, 0.14, 0.16 s, C' = 2 C_L."""
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    worst = 0.0
+    for t in (0.12, 0.14, 0.16):
+        r = min(rows, key=lambda r: abs(float(r["time"]) - t))
+        exact = q0 * math.sqrt(float(r["time"])) / (math.pi * 2 * c_l)
+        worst = max(worst, abs(0.5 * float(r["fracture_length"]) / exact - 1))
+    return worst
+
+
+LEAKOFF_KNOBS = [
+    ("mesh size (path h)", [("h = 2 cm", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6"]),
+                            ("h = 1 cm", [])]),
+    ("mass scaling", [("to 1.4e-6 s", ["-mech_mass_scaling_dt", "1.4e-6"]), ("to 7e-7 s", [])]),
+    ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", []), ("dt = 1e-4 s", ["-couple_dt", "1e-4"])]),
+]
+
+
 # Each knob: (name, [(rung label, options)]), coarse to fine; NOT_LIMITING names the knobs that do not
 # limit the error at the problem's base setting (recorded, but --quick does not expect them to help). The first rung of --quick is the first
 # rung, the second the last but one (the last rungs are the expensive ones).
@@ -241,6 +274,16 @@ PROBLEMS = {
             ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", []),
                                ("dt = 1e-4 s", ["-couple_dt", "1e-4"])]),
         ],
+    },
+    "kgd_leakoff": {
+        "title": "KGD, Carter leak-off, M~ vertex (kgd_leakoff scene); error: worst of l at t = 0.12, 0.14, 0.16 s",
+        "options": kgd_leakoff_options, "error": lambda out: leakoff_error(out, L_Q0, L_CL), "quick": False,
+        "knobs": LEAKOFF_KNOBS,
+    },
+    "kgd_leakoff_k": {
+        "title": "KGD, Carter leak-off, K~ vertex (kgd scene, C_L 2.1e-4); error: worst of l at t = 0.12, 0.14, 0.16 s",
+        "options": kgd_leakoff_k_options, "error": lambda out: leakoff_error(out, KL_Q0, KL_CL), "quick": False,
+        "knobs": LEAKOFF_KNOBS,
     },
 }
 

@@ -37,6 +37,7 @@ hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydr
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
 hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification kgd_viscosity 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd_viscous.yaml)
+hydrofrac_script_test(verification kgd_leakoff 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd_leakoff.yaml)
 hydrofrac_script_test(verification hubbert_willis 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/borehole_breakdown.yaml)
 hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofrac>
                       ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)

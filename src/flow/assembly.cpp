@@ -309,6 +309,10 @@ double FlowSolver::leakoff_sink_volume(int e, double t0, double t1) const {
   return 0.0;
 }
 
+double FlowSolver::sink_share(int e) const {
+  return 0.5 * (sink_active_[dof_of_vertex_[edges_.vertex0[e]]] + sink_active_[dof_of_vertex_[edges_.vertex1[e]]]);
+}
+
 // Uniform and Carter leak-off are sinks that do not ask whether there is fluid to take (a fracture
 // exposed at t = 0 leaks at a rate that starts infinite): over a step they take at most what is pumped
 // in, plus what a deformable fracture holds at the step start, shared in proportion. The factor on
@@ -318,7 +322,7 @@ double FlowSolver::leakoff_limit(double t0, double t1) const {
   // A prescribed aperture cannot give fluid up; a deformable (coupled) fracture can close onto its fluid.
   const bool deformable = aperture_source_ != scene_aperture_.get();
   double sinks = 0.0, available = deformable ? fracture_fluid_start_ + volumes_.fracture : 0.0;
-  for (int e = 0; e < edges_.count(); ++e) sinks += leakoff_sink_volume(e, t0, t1);
+  for (int e = 0; e < edges_.count(); ++e) sinks += sink_share(e) * leakoff_sink_volume(e, t0, t1);
   for (const FlowWell& well : options_.wells)
     if (well.kind == FlowWell::Kind::Rate) available += well.volume(t0, t1);
   return sinks > available && sinks > 0.0 ? std::max(0.0, available) / sinks : 1.0;
@@ -350,8 +354,8 @@ void FlowSolver::compute_sources(double t0, double t1) {
                                ? edges_.faces[e] * edges_.length[e] * options_.leakoff_rate
                                : 0.0);
     const double opening = aperture_rate_[e] * edges_.length[e];
-    sources_[a] -= 0.5 * (sink + opening);
-    sources_[b] -= 0.5 * (sink + opening);
+    sources_[a] -= 0.5 * (sink * sink_active_[a] + opening);
+    sources_[b] -= 0.5 * (sink * sink_active_[b] + opening);
     if (options_.gravity_on) {
       const double w = aperture_[e];
       const double along = rho * (options_.gravity[0] * edges_.tangent_x[e] + options_.gravity[1] * edges_.tangent_y[e]);

@@ -25,7 +25,7 @@ void FlowSolver::account_step(double t0, double t1) {
   }
   const double limit = leakoff_limit(t0, t1);
   for (int e = 0; e < edges_.count(); ++e) {
-    v.leaked += limit * leakoff_sink_volume(e, t0, t1);
+    v.leaked += limit * sink_share(e) * leakoff_sink_volume(e, t0, t1);
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
   for (int d = 0; d < dof_count_; ++d) {
@@ -146,7 +146,7 @@ void FlowSolver::leakoff_rate(std::vector<double>& rate) const {
   const double t0 = step_start_, t1 = time_;
   if (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) {
     for (int e = 0; e < edges_.count(); ++e)
-      rate[e] = t1 > t0 ? leakoff_sink_volume(e, t0, t1) / ((t1 - t0) * edges_.length[e]) : 0.0;
+      rate[e] = t1 > t0 ? sink_share(e) * leakoff_sink_volume(e, t0, t1) / ((t1 - t0) * edges_.length[e]) : 0.0;
     return;
   }
   if (options_.leakoff != Leakoff::Darcy) return;

@@ -44,6 +44,7 @@ FlowSolver::~FlowSolver() {
   VecDestroy(&pressure_all_);
   VecScatterDestroy(&to_all_);
   VecDestroy(&checkpoint_.solution);
+  VecDestroy(&step_start_solution_);
 }
 
 void FlowSolver::set_aperture_source(const ApertureSource* source) {
@@ -341,6 +342,12 @@ void FlowSolver::set_initial_pressure() {
   HF_PETSC(VecRestoreArray(solution_, &p));
   gather_pressure();
   pressure_old_ = pressure_;
+  sink_active_.assign(dof_count_, 1);
+  formation_pressure_.resize(dof_count_);
+  for (int d = 0; d < dof_count_; ++d) {
+    const int v = vertex_of_dof_[d];
+    formation_pressure_[d] = options_.initial_pressure(mesh_.vertex_x[v], mesh_.vertex_y[v], 0.0);
+  }
 }
 
 void FlowSolver::create_time_stepper() {
@@ -507,6 +514,50 @@ void FlowSolver::step() {
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
   start_mechanics_pressure_ = fetched_mechanics_pressure_;
   if (!poro_storage_.empty()) strain_old_ = strain_fetched_, poro_start_pressure_ = poro_fetched_pressure_;
+  std::fill(sink_active_.begin(), sink_active_.end(), 1);
+  const bool driven_sinks = (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) &&
+                            one_step_scheme();
+  if (driven_sinks) {
+    if (!step_start_solution_) HF_PETSC(VecDuplicate(solution_, &step_start_solution_));
+    HF_PETSC(VecCopy(solution_, step_start_solution_));
+  }
+  solve_step();
+  // Each pass only switches sinks off, so it ends; a handful of passes settles it in practice.
+  for (int pass = 0; driven_sinks && pass < 20 && sinks_without_drive(); ++pass) {
+    redo_step(last_dt_);
+    solve_step();
+  }
+  // Exposure starts when the fluid pushes: a fracture edge wetted in this step whose ends took no sink
+  // starts its Carter clock later, and so loses none of the leak-off that a fresh face takes first.
+  if (driven_sinks)
+    for (int e = 0; e < edges_.count(); ++e)
+      if (edge_open_[e] && edge_open_time_[e] == step_start_ && sink_share(e) == 0.0) edge_open_[e] = 0;
+  account_step(step_start_, time_);
+}
+
+void FlowSolver::redo_step(double dt) {
+  HF_PETSC(VecCopy(step_start_solution_, solution_));
+  time_ = step_start_;
+  --steps_;
+  HF_PETSC(TSSetTime(ts_, time_));
+  HF_PETSC(TSSetStepNumber(ts_, steps_));
+  HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));
+  HF_PETSC(TSSetTimeStep(ts_, dt));
+}
+
+bool FlowSolver::sinks_without_drive() {
+  bool changed = false;
+  for (int e = 0; e < edges_.count(); ++e) {
+    if (leakoff_sink_volume(e, step_start_, time_) <= 0.0) continue;
+    for (int v : {edges_.vertex0[e], edges_.vertex1[e]}) {
+      const int d = dof_of_vertex_[v];
+      if (sink_active_[d] && pressure_[d] < formation_pressure_[d]) sink_active_[d] = 0, changed = true;
+    }
+  }
+  return changed;
+}
+
+void FlowSolver::solve_step() {
   HF_PETSC(TSStep(ts_));
   SNES snes;
   SNESConvergedReason reason;
@@ -532,7 +583,6 @@ void FlowSolver::step() {
       throw InstabilityError("flow step " + std::to_string(steps_) + " at t = " + format_number(time_) +
                              " s: the pressure at vertex " + std::to_string(vertex_of_dof_[d]) + " is not finite; "
                              "try a smaller -flow_dt, -flow_ts_type beuler or -flow_min_aperture");
-  account_step(step_start_, time_);
 }
 
 double FlowSolver::vertex_pressure(int vertex) const { return pressure_[dof_of_vertex_[vertex]]; }

@@ -8,30 +8,21 @@ with K_Ic^2 = E' G_Ic from the path's cohesive law, compared once l / l_ch > 20 
 20 elements. The same run must keep its balances while it propagates: the flow's mass balance, the
 energy balance with the fluid's work, the crack volume against the fluid injected; no NaN, no
 negative aperture; and the pressure falls after breakdown."""
-import csv
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import check, failures  # noqa: E402
+from checks import check, check_balances, failures, run_scene  # noqa: E402
 
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 E, NU, G, FT, Q0, MU, H = 10e9, 0.25, 2.81, 1e6, 1e-3, 1e-9, 0.01  # as in input/kgd.yaml
 
 
-out = tempfile.mkdtemp(prefix="hydrofrac_kgd_")
-done = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-output_progress_interval", "0",
-                       "-output_plots", "0"], capture_output=True, text=True, timeout=900)
-print(done.stdout[-1500:], done.stderr[-1500:])
-assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
-rows = list(csv.DictReader(open(f"{out}/series.csv")))
-col = lambda name: np.array([float(r[name]) for r in rows])
+out, rows, col = run_scene(hydrofrac, scene, prefix="hydrofrac_kgd_", tail=1500)
 time, injected = col("time"), col("injected_volume")
 
 e_prime = E / (1 - NU * NU)
@@ -57,14 +48,10 @@ for t in (0.03, 0.035, 0.04):
 
 pressure, broken = col("injection_pressure"), col("broken_length")
 peak = int(np.argmax(pressure))
-check(np.all(np.isfinite(np.array([[float(v) for v in r.values()] for r in rows]))), "every series value is finite")
 check(pressure[-1] < 0.5 * pressure[peak],
       f"the pressure fell after breakdown: {pressure[peak]:.4e} Pa at t = {time[peak]} s, "
       f"{pressure[-1]:.4e} Pa at the end (< half); {broken[-1]:.3f} m broken")
-mass = np.max(np.abs(col("mass_balance_error")))
-check(mass < 1e-9, f"flow mass balance at every step: worst {mass:.2e} (tolerance 1e-9)")
-energy = np.max(np.abs(col("energy_balance_error")))
-check(energy < 0.05, f"energy balance with the fluid's work: worst {energy:.2e} (tolerance 5e-2)")
+check_balances(rows, col)
 lag = abs(col("crack_volume")[-1] / injected[-1] - 1)
 check(lag < 0.05, f"crack volume against the fluid injected at the end: {lag:.2e} (tolerance 5e-2)")
 with h5py.File(f"{out}/fields.h5", "r") as f:

@@ -9,28 +9,19 @@ K_Ic^2 = E' G_Ic), compared once l is well past the 0.1 m notch and spans at lea
 tolerance 10 % on l and 15 % on w0. The fluid lags the tip (only broken, joined elements carry its
 pressure), and the confinement keeps the lag short, as the closed form assumes. The same run must keep
 the flow's mass balance, the energy balance and the crack volume against the fluid injected."""
-import csv
 import math
 import os
-import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
-from checks import check, failures  # noqa: E402
+from checks import check, check_balances, failures, run_scene  # noqa: E402
 
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 E, NU, G, Q0, MU, H, CONFINEMENT = 10e9, 0.25, 2.81, 0.02, 0.05, 0.01, 20e6  # as in input/kgd_viscous.yaml
 
-out = tempfile.mkdtemp(prefix="hydrofrac_kgd_viscous_")
-done = subprocess.run([hydrofrac, "-scene", scene, "-output_dir", out, "-output_progress_interval", "0",
-                       "-output_plots", "0"], capture_output=True, text=True, timeout=900)
-print(done.stdout[-1200:], done.stderr[-1200:])
-assert done.returncode == 0, f"hydrofrac exited {done.returncode}"
-rows = list(csv.DictReader(open(f"{out}/series.csv")))
-col = lambda name: np.array([float(r[name]) for r in rows])  # noqa: E731
+out, rows, col = run_scene(hydrofrac, scene, prefix="hydrofrac_kgd_viscous_", tail=1200)
 time, injected = col("time"), col("injected_volume")
 
 e_prime, mu_prime = E / (1 - NU * NU), 12 * MU
@@ -55,11 +46,7 @@ for t in (0.03, 0.035, 0.04):
           f"t = {time[k]:.4f} s: well opening {opening:.4e} m against {exact_opening:.4e} m, "
           f"error {opening / exact_opening - 1:+.3f} (tolerance 0.15)")
 
-check(np.all(np.isfinite(np.array([[float(v) for v in r.values()] for r in rows]))), "every series value is finite")
-mass = np.max(np.abs(col("mass_balance_error")))
-check(mass < 1e-9, f"flow mass balance at every step: worst {mass:.2e} (tolerance 1e-9)")
-energy = np.max(np.abs(col("energy_balance_error")))
-check(energy < 0.05, f"energy balance with the fluid's work: worst {energy:.2e} (tolerance 5e-2)")
+check_balances(rows, col)
 held = abs((col("crack_volume")[-1] - col("crack_volume")[0]) / injected[-1] - 1)
 check(held < 0.05, f"crack volume opened against the fluid injected at the end: {held:.2e} (tolerance 5e-2)")
 pressure = col("injection_pressure")

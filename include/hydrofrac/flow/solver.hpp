@@ -128,8 +128,12 @@ class FlowSolver {
   void gather_pressure();
   void account_step(double t_old, double t_new);
   double leakoff_sink_volume(int edge, double t0, double t1) const;  // both faces, m2
+  double sink_share(int edge) const;  // of that volume, what its ends' active sinks take: 0, 1/2, 1
   double flux_weight() const;  // weight of the new pressure in the fluxes of the TS scheme
   double leakoff_limit(double t0, double t1) const;                  // factor on the sinks, <= 1
+  bool sinks_without_drive();  // switches off the sinks of vertices below the formation pressure; any?
+  void redo_step(double dt);   // back to the step start, to solve it again
+  void solve_step();  // one TS step from the state at hand
   double dirichlet_value(int dof, double t) const;
 
   MPI_Comm comm_;
@@ -177,6 +181,11 @@ class FlowSolver {
   std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
   std::vector<char> edge_open_;            // per fracture edge: the scene's aperture has been > 0
   std::vector<char> edge_open_now_;        // per fracture edge: ... and is > 0 at the last fetch
+  // Uniform and Carter sinks need the fluid to push: a vertex whose step-end pressure is below the
+  // formation's (the initial pressure) takes no sink in that step (an active set, reset every step).
+  std::vector<char> sink_active_;           // per dof
+  std::vector<double> formation_pressure_;  // per dof
+  Vec step_start_solution_ = nullptr;       // to solve a step again when the active set shrinks
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
   std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
   std::vector<double> fetched_compliance_;  // per fracture edge: compliance_ at the last aperture fetch
