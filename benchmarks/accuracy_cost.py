@@ -183,17 +183,16 @@ def kgd_viscous_error(out):
 
 
 # ---------------------------------------------------------------- KGD with Carter leak-off
-L_Q0, L_CL = 0.02, 5.3e-3  # input/kgd_leakoff.yaml (M~ vertex)
-KL_Q0, KL_CL = 1e-3, 2.1e-4  # the kgd scene with Carter leak-off (K~ vertex)
+L_Q0, L_CL = 1e-3, 2.1e-4  # input/kgd_leakoff.yaml (K~ vertex)
+LV_Q0, LV_CL = 0.02, 5.3e-3  # input/kgd_leakoff_viscous.yaml (M~ vertex)
 
 
 def kgd_leakoff_options(work):
     return ["-scene", os.path.join(INPUT, "kgd_leakoff.yaml")]
 
 
-def kgd_leakoff_k_options(work):
-    return ["-scene", os.path.join(INPUT, "kgd.yaml"), "-effects_leakoff", "carter",
-            "-flow_carter_coefficient", str(KL_CL), "-time_end", "0.16"]
+def kgd_leakoff_viscous_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd_leakoff_viscous.yaml")]
 
 
 def leakoff_error(out, q0, c_l):
@@ -276,13 +275,13 @@ PROBLEMS = {
         ],
     },
     "kgd_leakoff": {
-        "title": "KGD, Carter leak-off, M~ vertex (kgd_leakoff scene); error: worst of l at t = 0.12, 0.14, 0.16 s",
+        "title": "KGD, Carter leak-off, K~ vertex (kgd_leakoff scene); error: worst of l at t = 0.12, 0.14, 0.16 s",
         "options": kgd_leakoff_options, "error": lambda out: leakoff_error(out, L_Q0, L_CL), "quick": False,
         "knobs": LEAKOFF_KNOBS,
     },
-    "kgd_leakoff_k": {
-        "title": "KGD, Carter leak-off, K~ vertex (kgd scene, C_L 2.1e-4); error: worst of l at t = 0.12, 0.14, 0.16 s",
-        "options": kgd_leakoff_k_options, "error": lambda out: leakoff_error(out, KL_Q0, KL_CL), "quick": False,
+    "kgd_leakoff_viscous": {
+        "title": "KGD, Carter leak-off, M~ vertex (kgd_leakoff_viscous scene); error: worst of l at t = 0.12, 0.14, 0.16 s",
+        "options": kgd_leakoff_viscous_options, "error": lambda out: leakoff_error(out, LV_Q0, LV_CL), "quick": False,
         "knobs": LEAKOFF_KNOBS,
     },
 }

@@ -1,10 +1,9 @@
-# KGD with Carter leak-off (leak-off-dominated, M-tilde vertex): the kgd_viscous scene (50 mPa s,
-# Q0 = 0.02 m2/s into both wings, 20 MPa of confinement, fluid lag) with Carter leak-off of
-# C_L = 5.3e-3 m/s^0.5 per face (C' = 2 C_L). The transition time t_mm~ = mu' Q0^3 / (E' C'^6) is
-# 3.2e-4 s; by 0.12-0.16 s (t / t_mm~ = 380-500) about 8 % of the fluid is still in the fracture, and
-# the half-length approaches l = Q0 sqrt(t) / (pi C'). Leak-off needs the fluid to push: where the
-# fracture pressure falls below the formation's (0 here), that edge leaks nothing in that step.
-# Measured at t = 0.12-0.16 s (tests/verification/kgd_leakoff.py).
+# KGD with Carter leak-off, leak-off-dominated (K-tilde vertex): the kgd scene (a fluid of negligible
+# viscosity pumped at Q0 = 1e-3 m2/s into both wings, toughness-dominated storage) losing its fluid
+# through both faces at q_L = C_L / sqrt(t - t_exposed), C_L = 2.1e-4 m/s^0.5 (C' = 2 C_L). The
+# transition time t_kk~ = K'^4 Q0^2 / (E'^4 C'^6) is 1.3e-3 s; by 0.12-0.16 s (t / t_kk~ = 90-120)
+# about 6 % of the fluid is still in the fracture, and the half-length approaches
+# l = Q0 sqrt(t) / (pi C'). Measured at t = 0.12-0.16 s (tests/verification/kgd_leakoff.py).
 mesh:
   file: kgd.geo
   size: 0.5                     # m far from the path
@@ -28,27 +27,22 @@ mech:
   curve_path_fracture_energy_mode1: 2.81 # J/m2
   curve_path_fracture_energy_mode2: 28.1 # J/m2
   residual_aperture: 1e-7       # m
-  aperture_on_yield: false      # the fluid lags: the process zone stays dry
-  insitu_stress: -20e6,-20e6,0  # Pa, the confining stress (tension positive)
+  aperture_on_yield: true       # the fluid fills the process zone too (no lag)
   mass_scaling_dt: 7e-7         # s: quasi-static propagation (inertia only)
   dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
   damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:
     outer: fixed
 flow:
-  viscosity: 0.05               # Pa s
-  carter_coefficient: 5.3e-3    # m/s^0.5 per face
+  viscosity: 1e-9               # Pa s: toughness-dominated storage
+  carter_coefficient: 2.1e-4    # m/s^0.5 per face
   fluid_compressibility: 5e-10  # 1/Pa
   fractures: notch,path
   aperture: 0                   # m, until the mechanics supplies it
-  well_well: rate 0.02          # m2/s, both wings
+  well_well: rate 1e-3          # m2/s, both wings
 couple:
   dt: 2e-4                      # s
   mode: dynamic
-  wet_on_break: false           # a broken element takes the fluid pressure from the next step (lag)
-  # The notch is held shut by the confinement until the pressure passes 20 MPa: meanwhile the fluid
-  # sits in the fixed-stress storage, which the volume guard would read as a failed split.
-  max_volume_mismatch: 0
 time:
   end: 0.16                     # s
 output:

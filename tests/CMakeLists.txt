@@ -37,7 +37,15 @@ hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydr
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
 hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification kgd_viscosity 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd_viscous.yaml)
-hydrofrac_script_test(verification kgd_leakoff 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd_leakoff.yaml)
+foreach(regime toughness viscosity)  # one script, the two storage regimes of the leak-off limit
+  set(scene ${HF_INPUT}/kgd_leakoff.yaml)
+  if(regime STREQUAL "viscosity")
+    set(scene ${HF_INPUT}/kgd_leakoff_viscous.yaml)
+  endif()
+  add_test(NAME verification.kgd_leakoff_${regime}
+           COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_leakoff.py $<TARGET_FILE:hydrofrac> ${scene} ${regime})
+  set_tests_properties(verification.kgd_leakoff_${regime} PROPERTIES LABELS verification TIMEOUT 600)
+endforeach()
 hydrofrac_script_test(verification hubbert_willis 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/borehole_breakdown.yaml)
 hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofrac>
                       ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)

@@ -369,8 +369,11 @@ void CoupledLoop::check_volumes() const {
   if (options_.max_volume_mismatch <= 0.0 || steps_ < 3) return;
   const double held = initial_volume_ + flow_.volumes().fracture, opened = crack_volume();
   if (held == 0.0 && opened == 0.0) return;
-  // Relative to the smaller of the two; fluid the fractures hold cannot be negative.
-  const double mismatch = held > 0.0 ? std::abs(opened - held) / std::min(held, std::max(opened, 1e-300)) : INFINITY;
+  // Relative to the smaller of the two, but not below 1 % of the fluid pumped in: where leak-off takes
+  // nearly all of it (a notch exposed at t = 0), what the fractures hold is within the split's lag of
+  // zero. Fluid the fractures hold cannot be negative.
+  const double scale = std::max(std::min(held, std::max(opened, 1e-300)), 0.01 * flow_.volumes().injected);
+  const double mismatch = held > 0.0 ? std::abs(opened - held) / scale : INFINITY;
   if (mismatch > options_.max_volume_mismatch || !std::isfinite(opened))
     throw InstabilityError(
         "coupling step " + std::to_string(steps_) + " at t = " + format_number(time_) + " s: the crack volume the " +

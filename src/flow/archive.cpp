@@ -12,7 +12,7 @@ void FlowSolver::archive(StateArchive& a) {
   using Named = std::pair<const char*, std::vector<double>*>;
   for (auto [name, values] : {Named{"flow.pressure", &pressure_}, Named{"flow.pressure_old", &pressure_old_},
                               Named{"flow.aperture", &aperture_}, Named{"flow.aperture_old", &aperture_old_},
-                              Named{"flow.aperture_rate", &aperture_rate_}, Named{"flow.open_time", &edge_open_time_},
+                              Named{"flow.aperture_rate", &aperture_rate_}, Named{"flow.carter_exposure", &carter_exposure_}, Named{"flow.sink_rate", &sink_rate_},
                               Named{"flow.assembled_aperture", &assembled_aperture_},
                               Named{"flow.anticipated", &anticipated_},
                               Named{"flow.mechanics_pressure", &mechanics_pressure_},

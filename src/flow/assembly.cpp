@@ -133,10 +133,7 @@ void FlowSolver::update_apertures(double t) {
       throw InputError("the aperture (-flow_aperture = \"" + options_.aperture.text() + "\") is not finite at (" +
                        format_number(edges_.mid_x[e]) + ", " + format_number(edges_.mid_y[e]) + ") m, t = " +
                        format_number(t) + " s");
-    if (raw > 0.0 && !edge_open_[e] && (wet.empty() || wet[e])) {  // leak-off starts with the fluid
-      edge_open_[e] = 1;
-      edge_open_time_[e] = step_start_;
-    }
+    if (raw > 0.0 && !edge_open_[e] && (wet.empty() || wet[e])) edge_open_[e] = 1;  // leak-off starts with the fluid
     aperture_[e] = std::max(raw, options_.min_aperture);  // never negative
     aperture_rate_[e] = span > 0.0 ? (aperture_[e] - aperture_old_[e] - anticipated_[e]) / span : 0.0;
     changed |= aperture_[e] != assembled_aperture_[e];
@@ -296,38 +293,6 @@ void FlowSolver::wet_edges(std::vector<char>& wet) const {
     wet[e] = edge_open_now_[e] && fed[find_root(parent, dof_of_vertex_[edges_.vertex0[e]])];
 }
 
-double FlowSolver::leakoff_sink_volume(int e, double t0, double t1) const {
-  if (!edge_open_[e] || t1 <= t0) return 0.0;
-  const double faces_length = edges_.faces[e] * edges_.length[e];
-  if (options_.leakoff == Leakoff::Uniform) return faces_length * options_.leakoff_rate * (t1 - t0);
-  if (options_.leakoff == Leakoff::Carter) {
-    const double opened = edge_open_time_[e];
-    if (t1 <= opened) return 0.0;
-    const double from = std::max(t0, opened);
-    return faces_length * 2.0 * options_.carter_coefficient * (std::sqrt(t1 - opened) - std::sqrt(from - opened));
-  }
-  return 0.0;
-}
-
-double FlowSolver::sink_share(int e) const {
-  return 0.5 * (sink_active_[dof_of_vertex_[edges_.vertex0[e]]] + sink_active_[dof_of_vertex_[edges_.vertex1[e]]]);
-}
-
-// Uniform and Carter leak-off are sinks that do not ask whether there is fluid to take (a fracture
-// exposed at t = 0 leaks at a rate that starts infinite): over a step they take at most what is pumped
-// in, plus what a deformable fracture holds at the step start, shared in proportion. The factor on
-// every sink.
-double FlowSolver::leakoff_limit(double t0, double t1) const {
-  if (options_.leakoff != Leakoff::Uniform && options_.leakoff != Leakoff::Carter) return 1.0;
-  // A prescribed aperture cannot give fluid up; a deformable (coupled) fracture can close onto its fluid.
-  const bool deformable = aperture_source_ != scene_aperture_.get();
-  double sinks = 0.0, available = deformable ? fracture_fluid_start_ + volumes_.fracture : 0.0;
-  for (int e = 0; e < edges_.count(); ++e) sinks += sink_share(e) * leakoff_sink_volume(e, t0, t1);
-  for (const FlowWell& well : options_.wells)
-    if (well.kind == FlowWell::Kind::Rate) available += well.volume(t0, t1);
-  return sinks > available && sinks > 0.0 ? std::max(0.0, available) / sinks : 1.0;
-}
-
 // Step averages over [t0, t1] of the wells, flux conditions, sinks, opening rate and gravity, per unknown.
 void FlowSolver::compute_sources(double t0, double t1) {
   std::copy(gravity_source_.begin(), gravity_source_.end(), sources_.begin());
@@ -354,8 +319,8 @@ void FlowSolver::compute_sources(double t0, double t1) {
                                ? edges_.faces[e] * edges_.length[e] * options_.leakoff_rate
                                : 0.0);
     const double opening = aperture_rate_[e] * edges_.length[e];
-    sources_[a] -= 0.5 * (sink * sink_active_[a] + opening);
-    sources_[b] -= 0.5 * (sink * sink_active_[b] + opening);
+    sources_[a] -= 0.5 * (sink * sink_fraction_[a] + opening);
+    sources_[b] -= 0.5 * (sink * sink_fraction_[b] + opening);
     if (options_.gravity_on) {
       const double w = aperture_[e];
       const double along = rho * (options_.gravity[0] * edges_.tangent_x[e] + options_.gravity[1] * edges_.tangent_y[e]);

@@ -25,7 +25,14 @@ void FlowSolver::account_step(double t0, double t1) {
   }
   const double limit = leakoff_limit(t0, t1);
   for (int e = 0; e < edges_.count(); ++e) {
-    v.leaked += limit * sink_share(e) * leakoff_sink_volume(e, t0, t1);
+    const double taken = limit * sink_share(e), sunk = taken * leakoff_sink_volume(e, t0, t1);
+    v.leaked += sunk;
+    sink_rate_[e] = dt > 0.0 ? sunk / (dt * edges_.length[e]) : 0.0;
+    if (options_.leakoff == Leakoff::Carter && edge_open_[e] && taken > 0.0) {  // the clock runs by what was taken
+      const double root = std::sqrt(carter_exposure_[e]);
+      const double advanced = root + taken * (std::sqrt(carter_exposure_[e] + dt) - root);
+      carter_exposure_[e] = advanced * advanced;
+    }
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
   for (int d = 0; d < dof_count_; ++d) {
@@ -143,10 +150,8 @@ void FlowSolver::fracture_pressure(std::vector<double>& p) const {
 
 void FlowSolver::leakoff_rate(std::vector<double>& rate) const {
   rate.assign(edges_.count(), 0.0);
-  const double t0 = step_start_, t1 = time_;
   if (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) {
-    for (int e = 0; e < edges_.count(); ++e)
-      rate[e] = t1 > t0 ? sink_share(e) * leakoff_sink_volume(e, t0, t1) / ((t1 - t0) * edges_.length[e]) : 0.0;
+    rate = sink_rate_;
     return;
   }
   if (options_.leakoff != Leakoff::Darcy) return;

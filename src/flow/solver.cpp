@@ -44,7 +44,7 @@ FlowSolver::~FlowSolver() {
   VecDestroy(&pressure_all_);
   VecScatterDestroy(&to_all_);
   VecDestroy(&checkpoint_.solution);
-  VecDestroy(&step_start_solution_);
+  VecDestroy(&step_start_state_.solution);
 }
 
 void FlowSolver::set_aperture_source(const ApertureSource* source) {
@@ -99,7 +99,8 @@ void FlowSolver::build_fractures() {
   mechanics_pressure_.assign(n, 0.0);
   fetched_mechanics_pressure_.assign(n, 0.0);
   start_mechanics_pressure_.assign(n, 0.0);
-  edge_open_time_.assign(n, -1.0);
+  carter_exposure_.assign(n, 0.0);
+  sink_rate_.assign(n, 0.0);
   cubic_pc_.assign(n, -1.0);
 }
 
@@ -342,7 +343,7 @@ void FlowSolver::set_initial_pressure() {
   HF_PETSC(VecRestoreArray(solution_, &p));
   gather_pressure();
   pressure_old_ = pressure_;
-  sink_active_.assign(dof_count_, 1);
+  sink_fraction_.assign(dof_count_, 1.0);
   formation_pressure_.resize(dof_count_);
   for (int d = 0; d < dof_count_; ++d) {
     const int v = vertex_of_dof_[d];
@@ -467,8 +468,14 @@ void FlowSolver::mechanics_followed() {
         0.5 * (pressure_[dof_of_vertex_[edges_.vertex0[e]]] + pressure_[dof_of_vertex_[edges_.vertex1[e]]]);
 }
 
-void FlowSolver::save_checkpoint() {
-  Checkpoint& c = checkpoint_;
+void FlowSolver::save_checkpoint() { save_state(checkpoint_); }
+
+void FlowSolver::restore_checkpoint() {
+  if (!checkpoint_.solution) throw Error("restore_checkpoint: no checkpoint was saved");
+  restore_state(checkpoint_);
+}
+
+void FlowSolver::save_state(Checkpoint& c) {
   if (!c.solution) HF_PETSC(VecDuplicate(solution_, &c.solution));
   HF_PETSC(VecCopy(solution_, c.solution));
   PetscReal ts_dt = 0.0;
@@ -476,18 +483,16 @@ void FlowSolver::save_checkpoint() {
   c.ts_dt = ts_dt;
   c.time = time_, c.last_dt = last_dt_, c.step_start = step_start_, c.steps = steps_, c.volumes = volumes_;
   c.pressure = pressure_, c.pressure_old = pressure_old_, c.aperture = aperture_, c.aperture_old = aperture_old_;
-  c.anticipated = anticipated_, c.open_time = edge_open_time_, c.open = edge_open_, c.open_now = edge_open_now_,
+  c.anticipated = anticipated_, c.carter_exposure = carter_exposure_, c.open = edge_open_, c.open_now = edge_open_now_,
   c.fetched_compliance = fetched_compliance_, c.fetched = fetched_mechanics_pressure_;
   c.strain_fetched = strain_fetched_, c.poro_fetched_pressure = poro_fetched_pressure_;
 }
 
-void FlowSolver::restore_checkpoint() {
-  const Checkpoint& c = checkpoint_;
-  if (!c.solution) throw Error("restore_checkpoint: no checkpoint was saved");
+void FlowSolver::restore_state(const Checkpoint& c) {
   HF_PETSC(VecCopy(c.solution, solution_));
   time_ = c.time, last_dt_ = c.last_dt, step_start_ = c.step_start, steps_ = c.steps, volumes_ = c.volumes;
   pressure_ = c.pressure, pressure_old_ = c.pressure_old, aperture_ = c.aperture, aperture_old_ = c.aperture_old;
-  anticipated_ = c.anticipated, edge_open_time_ = c.open_time, edge_open_ = c.open, edge_open_now_ = c.open_now,
+  anticipated_ = c.anticipated, carter_exposure_ = c.carter_exposure, edge_open_ = c.open, edge_open_now_ = c.open_now,
   fetched_compliance_ = c.fetched_compliance, fetched_mechanics_pressure_ = c.fetched;
   strain_fetched_ = c.strain_fetched, poro_fetched_pressure_ = c.poro_fetched_pressure;
   HF_PETSC(TSSetTime(ts_, time_));
@@ -505,6 +510,16 @@ bool FlowSolver::finished() const { return time_ >= t_end_ * (1.0 - 1e-12); }
 void FlowSolver::step() {
   if (finished()) return;
   check_well_posed();
+  const bool driven_sinks = (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) &&
+                            one_step_scheme();
+  std::fill(sink_fraction_.begin(), sink_fraction_.end(), 1.0);
+  if (driven_sinks) save_state(step_start_state_);
+  begin_and_solve();
+  if (driven_sinks) settle_sinks();
+  account_step(step_start_, time_);
+}
+
+void FlowSolver::begin_and_solve() {
   PetscReal dt = 0.0;
   HF_PETSC(TSGetTimeStep(ts_, &dt));
   const double limit = stop_time_ > time_ * (1.0 + 1e-12) ? std::min(stop_time_, t_end_) : t_end_;
@@ -514,47 +529,36 @@ void FlowSolver::step() {
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
   start_mechanics_pressure_ = fetched_mechanics_pressure_;
   if (!poro_storage_.empty()) strain_old_ = strain_fetched_, poro_start_pressure_ = poro_fetched_pressure_;
-  std::fill(sink_active_.begin(), sink_active_.end(), 1);
-  const bool driven_sinks = (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) &&
-                            one_step_scheme();
-  if (driven_sinks) {
-    if (!step_start_solution_) HF_PETSC(VecDuplicate(solution_, &step_start_solution_));
-    HF_PETSC(VecCopy(solution_, step_start_solution_));
-  }
   solve_step();
-  // Each pass only switches sinks off, so it ends; a handful of passes settles it in practice.
-  for (int pass = 0; driven_sinks && pass < 20 && sinks_without_drive(); ++pass) {
-    redo_step(last_dt_);
-    solve_step();
-  }
-  // Exposure starts when the fluid pushes: a fracture edge wetted in this step whose ends took no sink
-  // starts its Carter clock later, and so loses none of the leak-off that a fresh face takes first.
-  if (driven_sinks)
-    for (int e = 0; e < edges_.count(); ++e)
-      if (edge_open_[e] && edge_open_time_[e] == step_start_ && sink_share(e) == 0.0) edge_open_[e] = 0;
-  account_step(step_start_, time_);
 }
 
-void FlowSolver::redo_step(double dt) {
-  HF_PETSC(VecCopy(step_start_solution_, solution_));
-  time_ = step_start_;
-  --steps_;
-  HF_PETSC(TSSetTime(ts_, time_));
-  HF_PETSC(TSSetStepNumber(ts_, steps_));
-  HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));
-  HF_PETSC(TSSetTimeStep(ts_, dt));
-}
-
-bool FlowSolver::sinks_without_drive() {
-  bool changed = false;
-  for (int e = 0; e < edges_.count(); ++e) {
-    if (leakoff_sink_volume(e, step_start_, time_) <= 0.0) continue;
-    for (int v : {edges_.vertex0[e], edges_.vertex1[e]}) {
-      const int d = dof_of_vertex_[v];
-      if (sink_active_[d] && pressure_[d] < formation_pressure_[d]) sink_active_[d] = 0, changed = true;
+// A linear complementarity problem per step: at every vertex with a sink, p >= p_formation, and the
+// sink is cut below its full value only where p = p_formation. The step is solved with every sink
+// full; each vertex that this leaves below the formation pressure is held there: the pressure is
+// affine in the sinks, so one more solve per held vertex gives its response, a small dense problem
+// the fractions, and a last solve the step with them.
+void FlowSolver::settle_sinks() {
+  constexpr size_t most_held = 64;  // beyond, the rest are switched off without their responses
+  const std::vector<double> base = pressure_;
+  std::vector<double> predicted = base;
+  std::vector<int> held;
+  std::vector<std::vector<double>> rise;  // per held vertex: the pressure rise, per dof, without its sink
+  for (int round = 0; round < 16; ++round) {
+    const std::vector<int> fresh = undriven_sinks(predicted, held);
+    if (fresh.empty()) break;
+    for (int d : fresh) {
+      if (held.size() == most_held) {
+        sink_fraction_[d] = 0.0;
+        continue;
+      }
+      rise.push_back(response_without_sink(d, base));
+      held.push_back(d);
     }
+    hold_at_formation(held, rise, base, predicted);
   }
-  return changed;
+  if (held.empty()) return;
+  restore_state(step_start_state_);
+  begin_and_solve();
 }
 
 void FlowSolver::solve_step() {

@@ -188,7 +188,8 @@ TEST(FlowRobustness, LeakoffNeedsThePressureToPush) {
   // The 35 m fracture, narrow (50 um) and rigid, in rock at a formation pressure of 1 MPa, pumped at
   // one end; Carter leak-off 22 x what the pump can feed. Leak-off is driven by the fracture pressure
   // over the formation's: the fracture leaks what is pumped and no more, and no sink pulls it below the
-  // formation pressure (the sinks scaled to the supply alone gave 0.32 MPa of suction at the far end).
+  // formation pressure (the sinks scaled to the supply alone gave 0.32 MPa of suction at the far end;
+  // switching a short sink off instead of cutting it to the supply let the pressure climb 44 MPa).
   ContinuumMesh mesh = block();
   FlowOptions o = base_options(mesh, 5e-5, 0.0, 0.0);
   o.leakoff = Leakoff::Carter;
@@ -198,23 +199,25 @@ TEST(FlowRobustness, LeakoffNeedsThePressureToPush) {
   o.initial_pressure = Expression::parse("1e6", "-flow_initial_pressure");
   resolve_flow_options(o, mesh);
   FlowSolver flow(PETSC_COMM_WORLD, mesh, o, 10 * o.dt);
-  double lowest = INFINITY, balance = 0.0;
+  double lowest = INFINITY, highest = -INFINITY, balance = 0.0;
   while (!flow.finished()) {
     flow.step();
     balance = std::max(balance, flow.volumes().balance_error);
-    for (int e = 0; e < flow.fractures().count(); ++e)
-      lowest = std::min(lowest, flow.vertex_pressure(flow.fractures().vertex1[e]) - formation);
+    for (int e = 0; e < flow.fractures().count(); ++e) {
+      const double over = flow.vertex_pressure(flow.fractures().vertex1[e]) - formation;
+      lowest = std::min(lowest, over), highest = std::max(highest, over);
+    }
   }
   const FlowVolumes& v = flow.volumes();
   std::vector<double> rate;
   flow.leakoff_rate(rate);
   int leaking = 0;
   for (double r : rate) leaking += r > 0.0;
-  std::printf("Carter leak-off without the pressure to feed it: lowest p - p_formation %.3e Pa (>= -1e-6 p), "
-              "leaked %.4e of %.4e m2 pumped (> 1/2, <= 1); %d of %d edges leak at the end; mass balance %.2e\n",
-              lowest, v.leaked, v.injected, leaking, static_cast<int>(rate.size()), balance);
+  std::printf("Carter leak-off without the pressure to feed it: p - p_formation from %.3e (>= -1e-6 p) to %.3e Pa "
+              "(the flow's drive), leaked %.4e of %.4e m2 pumped (> 0.99, <= 1); %d of %d edges leak at the end; mass "
+              "balance %.2e\n", lowest, highest, v.leaked, v.injected, leaking, static_cast<int>(rate.size()), balance);
   EXPECT_GE(lowest, -1e-6 * formation);
-  EXPECT_GT(v.leaked, 0.5 * v.injected);
+  EXPECT_GT(v.leaked, 0.99 * v.injected);
   EXPECT_LE(v.leaked, v.injected * (1.0 + 1e-9));
   EXPECT_GT(leaking, 0);
   EXPECT_LT(balance, 1e-8);

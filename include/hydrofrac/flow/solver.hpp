@@ -131,9 +131,13 @@ class FlowSolver {
   double sink_share(int edge) const;  // of that volume, what its ends' active sinks take: 0, 1/2, 1
   double flux_weight() const;  // weight of the new pressure in the fluxes of the TS scheme
   double leakoff_limit(double t0, double t1) const;                  // factor on the sinks, <= 1
-  bool sinks_without_drive();  // switches off the sinks of vertices below the formation pressure; any?
-  void redo_step(double dt);   // back to the step start, to solve it again
-  void solve_step();  // one TS step from the state at hand
+  void begin_and_solve();  // one TS step from the state at hand
+  void solve_step();       // the TS step itself, checked
+  void settle_sinks();     // uniform/Carter: cut the sinks that would pull a vertex below the formation pressure
+  std::vector<int> undriven_sinks(const std::vector<double>& pressure, const std::vector<int>& held) const;
+  std::vector<double> response_without_sink(int dof, const std::vector<double>& base);
+  void hold_at_formation(const std::vector<int>& held, const std::vector<std::vector<double>>& rise,
+                         const std::vector<double>& base, std::vector<double>& predicted);
   double dirichlet_value(int dof, double t) const;
 
   MPI_Comm comm_;
@@ -145,7 +149,11 @@ class FlowSolver {
   std::unique_ptr<ExpressionAperture> scene_aperture_;
 
   FractureEdges edges_;
-  std::vector<double> aperture_, aperture_old_, aperture_rate_, edge_open_time_;  // per fracture edge
+  std::vector<double> aperture_, aperture_old_, aperture_rate_;  // per fracture edge
+  // Per fracture edge: the time it has leaked for (Carter), s. A face has lost 2 C_L sqrt of it; the
+  // clock runs only while the fluid pushes and as far as the supply lets it, so leak-off is delayed, not lost.
+  std::vector<double> carter_exposure_;
+  std::vector<double> sink_rate_;  // per fracture edge: what the uniform/Carter sink took in the last step, m/s
   std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
   double dt_pc_ = -1.0;  // time step when the preconditioner was last built
   // What the preconditioner in use was built from (the Jacobian's inputs at that step), so that a
@@ -181,11 +189,10 @@ class FlowSolver {
   std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
   std::vector<char> edge_open_;            // per fracture edge: the scene's aperture has been > 0
   std::vector<char> edge_open_now_;        // per fracture edge: ... and is > 0 at the last fetch
-  // Uniform and Carter sinks need the fluid to push: a vertex whose step-end pressure is below the
-  // formation's (the initial pressure) takes no sink in that step (an active set, reset every step).
-  std::vector<char> sink_active_;           // per dof
+  // Uniform and Carter sinks need the fluid to push: a vertex takes at most what keeps its step-end
+  // pressure at the formation's (the initial pressure); the fraction of its full sink it takes, per dof.
+  std::vector<double> sink_fraction_;
   std::vector<double> formation_pressure_;  // per dof
-  Vec step_start_solution_ = nullptr;       // to solve a step again when the active set shrinks
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
   std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
   std::vector<double> fetched_compliance_;  // per fracture edge: compliance_ at the last aperture fetch
@@ -197,11 +204,13 @@ class FlowSolver {
     double time = 0.0, last_dt = 0.0, step_start = 0.0, ts_dt = 0.0;
     long steps = 0;
     FlowVolumes volumes;
-    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, open_time, fetched;
+    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, carter_exposure, fetched;
     std::vector<char> open, open_now;
     std::vector<double> fetched_compliance;
     std::vector<double> strain_fetched, poro_fetched_pressure;
-  } checkpoint_;
+  } checkpoint_, step_start_state_;  // the coupling's; the step's own, to solve it again (settle_sinks)
+  void save_state(Checkpoint& c);
+  void restore_state(const Checkpoint& c);
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   // Poroelastic, per dof (empty when off): alpha^2/K_dr A/3; alpha eps_v A/3 given, fetched, at the step
   // start; the source this step; the pressure the mechanics answers, at the fetch, at the step start.
