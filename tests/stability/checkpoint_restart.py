@@ -9,7 +9,8 @@ kind of loop and state:
 - borehole_breakdown: the cavity model (explicit mechanics only, in-situ stress, wet region);
 - brazilian_disc with -effects_contact full: contact surfaces of broken elements;
 - ghassemi_poroelastic: the quasi-static coupling with fixed-point passes and Biot's coupling;
-- ghassemi_leakoff on 2 MPI ranks: flow only, the pressure distributed.
+- ghassemi_leakoff on 2 MPI ranks: flow only, the pressure distributed;
+- kgd_leakoff: Carter leak-off, its clocks and the sinks held at the formation pressure.
 
 A stopped run must leave valid output (summary status, readable fields.h5 and series.csv), exit
 130 + 13 for SIGTERM. Checkpoints from another mesh, scene or rank count, truncated or incomplete
@@ -113,6 +114,8 @@ stop_and_restart("contact", ["-scene", scene("brazilian_disc"), "-effects_contac
 stop_and_restart("poroelastic", ["-scene", scene("ghassemi_poroelastic"), "-time_end", "493087.5"], 2)
 FLOW = ["-scene", scene("ghassemi_leakoff"), "-output_fields_interval", "3.1556e6"]
 _, flow_stopped = stop_and_restart("flow_2_ranks", FLOW, 4, ranks=2)
+stop_and_restart("carter", ["-scene", scene("kgd_leakoff"), "-time_end", "0.02",
+                            "-output_fields_interval", "0.005"], 50)
 
 # SIGTERM part-way through the kgd run: valid output, exit 143, and the restart ends as the full run.
 stopped = os.path.join(work, "kgd_signal")
