@@ -512,8 +512,10 @@ void FlowSolver::step() {
   check_well_posed();
   const bool driven_sinks = (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) &&
                             one_step_scheme();
-  std::fill(sink_fraction_.begin(), sink_fraction_.end(), 1.0);
-  if (driven_sinks) save_state(step_start_state_);
+  if (driven_sinks) {
+    std::fill(sink_fraction_.begin(), sink_fraction_.end(), 1.0);
+    save_state(step_start_state_);
+  }
   begin_and_solve();
   if (driven_sinks) settle_sinks();
   account_step(step_start_, time_);
