@@ -208,7 +208,8 @@ def leakoff_error(out, q0, c_l):
 
 LEAKOFF_KNOBS = [
     ("mesh size (path h)", [("h = 2 cm", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6"]),
-                            ("h = 1 cm", [])]),
+                            ("h = 1 cm", []),
+                            ("h = 5 mm", ["-mesh_refine_size", "0.005", "-mech_mass_scaling_dt", "3.5e-7"])]),
     ("mass scaling", [("to 1.4e-6 s", ["-mech_mass_scaling_dt", "1.4e-6"]), ("to 7e-7 s", [])]),
     ("coupling step", [("dt = 4e-4 s", ["-couple_dt", "4e-4"]), ("dt = 2e-4 s", []), ("dt = 1e-4 s", ["-couple_dt", "1e-4"])]),
 ]
