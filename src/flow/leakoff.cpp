@@ -23,10 +23,10 @@ double FlowSolver::sink_share(int e) const {
   return 0.5 * (sink_fraction_[dof_of_vertex_[edges_.vertex0[e]]] + sink_fraction_[dof_of_vertex_[edges_.vertex1[e]]]);
 }
 
-// Uniform and Carter leak-off are sinks that do not ask whether there is fluid to take (a fracture
-// exposed at t = 0 leaks at a rate that starts infinite): over a step they take at most what is pumped
-// in, plus what a deformable fracture holds at the step start, shared in proportion. The factor on
-// every sink.
+// The global cap on the sinks (a fracture exposed at t = 0 leaks at a rate that starts infinite): over a
+// step they take at most what is pumped in, plus what a deformable fracture holds at the step start,
+// shared in proportion. The factor on every sink; the complementarity (settle_sinks) then keeps each
+// vertex at or above the formation pressure, with the one-step schemes.
 double FlowSolver::leakoff_limit(double t0, double t1) const {
   if (options_.leakoff != Leakoff::Uniform && options_.leakoff != Leakoff::Carter) return 1.0;
   // A prescribed aperture cannot give fluid up; a deformable (coupled) fracture can close onto its fluid.
