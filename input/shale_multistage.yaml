@@ -1,10 +1,10 @@
 # Simultaneous multistage fracturing from a horizontal well in shale (seed 002), plan view: four
-# clusters 20 m apart (shale_multistage_tight.geo: 10 m) fed by one wellbore at one pressure (a shared
-# well) in a 180 m x 180 m block under the Table 1 stresses, with matrix leak-off and a natural
-# fracture across each outer path at y = 15 m. Modelled as the quarter x, y >= 0 (symmetry planes:
-# the wellbore, y = 0, and the middle of the stage, x = 0): the inner cluster at x = S/2, the outer
-# at 3S/2, and a quarter of the rate. The stress shadow: the outer fractures grow longer than the
-# inner ones, and more so at the tighter spacing.
+# clusters 20 m apart (shale_multistage_tight.geo: 10 m) fed by one wellbore through perforations with
+# entry friction (limited entry) in a 180 m x 180 m block under the Table 1 stresses, with matrix
+# leak-off and a natural fracture across each outer path at y = 15 m. Modelled as the quarter x, y >= 0
+# (symmetry planes: the wellbore, y = 0, and the middle of the stage, x = 0): the inner cluster at
+# x = S/2, the outer at 3S/2, and a quarter of the rate. The stress shadow: the outer fractures grow
+# longer than the inner ones, and the inner ones are shorter at the tighter spacing.
 # Table 1: E = 40.49 GPa, nu = 0.20, porosity 2.7 %, k = 0.014 mD, pore pressure 61 MPa,
 # sigma_v = 75.55 (out of plane, not used in plane strain), sigma_h = 86.14 (x), sigma_H = 95.14 MPa (y).
 # The rock is not poroelastic here, so the scene works in effective stress: every pressure is counted
@@ -19,9 +19,12 @@
 # which no element of a 180 m block can follow; net pressures measured in the field also ask for
 # tens of MPa m^0.5. The fluid lags the tip: a broken element takes the fluid from the next coupling
 # step, and the process zone stays dry. Water (1 mPa s), 0.1 m2/s into the four clusters (per unit
-# height), 30 s. Measured (tests/verification/shale_shadow.py, at 20 s): the outer fractures break
-# 12 m past their notches, are 41 mm wide at the well and are arrested at the natural fractures; the
-# inner ones never break out and are squeezed from 10 mm to 1.8 mm (20 m apart) and shut (10 m).
+# height), 30 s. The perforations: dp = K q^2 with K = 1.5e11 Pa s2/m4, 23 MPa at an even split; it
+# holds the wellbore above the inner notches' breakdown after the outer ones break (a frictionless
+# wellbore, 'rate 0.025 shared', gives the inner fractures nothing once the outer ones run).
+# Measured (tests/verification/shale_shadow.py, at 20 s): 20 m apart, the outer fractures break
+# 7.8 m past their notches and the inner 5.0 m, the inner taking 38 % of the rate at the end; 10 m
+# apart, the outer break 12.2 m and the inner stop at 0.8 m after 10 s, taking nothing at the end.
 mesh:
   file: shale_multistage.geo
   size: 10                      # m far from the paths
@@ -63,7 +66,8 @@ flow:
   storage: 1.2e-11              # 1/Pa: porosity x fluid compressibility
   initial_pressure: 0           # Pa, over the pore pressure (61 MPa)
   bc_outer: pressure 0          # Pa, over the pore pressure
-  well_perforations: rate 0.025 shared  # m2/s per unit height: a quarter of 0.1, into two clusters
+  well_perforations: rate 0.025 shared friction 1.5e11  # m2/s per unit height (a quarter of 0.1, into two
+                                # clusters); entry loss dp = K q^2, K in Pa s2/m4
 couple:
   dt: 0.04                      # s: about the fractures' mass-scaled response time
   mode: dynamic

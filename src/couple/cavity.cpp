@@ -38,6 +38,22 @@ double polygon_area(const double* x, const double* y, const int* node, int count
 }
 }  // namespace
 
+std::vector<int> wall_edges(const FdemTopology& topology, int group) {
+  std::vector<int> wall;
+  for (int b = 0; b < topology.boundary_edge_count(); ++b)
+    if (topology.boundary_group[b] == group) wall.push_back(b);
+  return wall;
+}
+
+double hole_volume(const NodeState& nodes, const FdemTopology& topology, const std::vector<int>& wall) {
+  double twice = 0.0;
+  for (int b : wall) {
+    const int p = topology.boundary_node0[b], q = topology.boundary_node1[b];
+    twice -= nodes.x[p] * nodes.y[q] - nodes.x[q] * nodes.y[p];
+  }
+  return 0.5 * twice;
+}
+
 CavityOptions read_cavity_options(MPI_Comm comm) {
   CavityOptions o;
   char borehole[256] = "";
@@ -59,12 +75,11 @@ CavityModel::CavityModel(ExplicitSolver& mechanics, const ContinuumMesh& mesh, c
     : mechanics_(mechanics), mesh_(mesh), topology_(topology), options_(std::move(options)) {
   const int group = mesh.curve_group_index(options_.borehole, "cavity_borehole");
   wet_vertex_.assign(mesh.vertex_count(), 0);
-  for (int b = 0; b < topology.boundary_edge_count(); ++b)
-    if (topology.boundary_group[b] == group) {
-      wall_.push_back(b);
-      wet_vertex_[mesh.triangle_vertices[topology.boundary_node0[b]]] = 1;
-      wet_vertex_[mesh.triangle_vertices[topology.boundary_node1[b]]] = 1;
-    }
+  wall_ = wall_edges(topology, group);
+  for (int b : wall_) {
+    wet_vertex_[mesh.triangle_vertices[topology.boundary_node0[b]]] = 1;
+    wet_vertex_[mesh.triangle_vertices[topology.boundary_node1[b]]] = 1;
+  }
   if (wall_.empty())
     throw InputError("option -cavity_borehole = " + options_.borehole + ": the curve has no boundary edge (it must be "
                      "the wall of a hole in the mesh)");
@@ -101,12 +116,7 @@ void CavityModel::grow_wet_region() {
 // (the solid's boundary is counter-clockwise), plus the gap between the two faces of each wet crack element.
 double CavityModel::current_volume() const {
   const NodeState& n = mechanics_.nodes();
-  double twice = 0.0;
-  for (int b : wall_) {
-    const int p = topology_.boundary_node0[b], q = topology_.boundary_node1[b];
-    twice -= n.x[p] * n.y[q] - n.x[q] * n.y[p];
-  }
-  double volume = 0.5 * twice;
+  double volume = hole_volume(n, topology_, wall_);
   for (int c : wet_) {  // a0 -> a1 -> b1 -> b0 runs clockwise around an open gap
     const int gap[4] = {topology_.crack_a0[c], topology_.crack_a1[c], topology_.crack_b1[c], topology_.crack_b0[c]};
     volume += std::max(0.0, -polygon_area(n.x.data(), n.y.data(), gap, 4));

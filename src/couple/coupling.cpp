@@ -5,6 +5,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
+#include "hydrofrac/couple/cavity.hpp"
 
 namespace hydrofrac {
 
@@ -93,6 +94,35 @@ void CoupledLoop::MechanicsApertures::apertures(double, const FractureEdges& edg
   for (int e = 0; e < edges.count(); ++e) w[e] = mechanics_.crack_aperture(crack_[e]);
 }
 
+double CoupledLoop::MechanicsApertures::hole_volume(int well) const {
+  for (const BoreholeWall& wall : walls_)
+    if (wall.well == well) return hydrofrac::hole_volume(mechanics_.nodes(), topology_, wall.edges);
+  return -1.0;
+}
+
+// A borehole well's wall is a boundary of the solid: its fluid loads it, and its volume feeds the flow.
+void CoupledLoop::find_borehole_walls() {
+  for (int well : flow_.borehole_wells()) {
+    const std::string& name = flow_.options().wells[well].name;
+    if (!borehole_walls_.empty())
+      throw InputError("option -flow_well_" + name + ": one borehole well per coupled run (the mechanics holds one "
+                       "wall pressure); -flow_well_" + flow_.options().wells[borehole_walls_[0].well].name +
+                       " is one already");
+    BoreholeWall wall{well, wall_edges(topology_, mesh_.curve_group_index(name, ("flow_well_" + name).c_str()))};
+    if (wall.edges.empty())
+      throw InputError("option -flow_well_" + name + ": 'borehole' needs the curve '" + name + "' to be the wall "
+                       "of a hole in the mesh (a boundary); it has no boundary edge");
+    borehole_walls_.push_back(wall);
+  }
+}
+
+void CoupledLoop::load_borehole_walls() {
+  for (const BoreholeWall& wall : borehole_walls_) {
+    const int vertex = mesh_.triangle_vertices[topology_.boundary_node0[wall.edges.front()]];
+    mechanics_.set_boundary_pressure(wall.edges, flow_.vertex_pressure(vertex));
+  }
+}
+
 CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
                          const FdemTopology& topology, CouplingOptions options)
     : mechanics_(mechanics),
@@ -100,7 +130,7 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
       mesh_(mesh),
       topology_(topology),
       options_(options),
-      apertures_(mechanics, crack_of_edge_) {
+      apertures_(mechanics, topology, crack_of_edge_, borehole_walls_) {
   std::vector<int> crack_of_mesh_edge(mesh.edge_count(), -1);
   for (int c = 0; c < topology.crack_count(); ++c) crack_of_mesh_edge[topology.crack_edge[c]] = c;
   const FractureEdges& edges = flow.fractures();
@@ -111,7 +141,9 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
     crack_of_edge_.push_back(c);
     a0_is_vertex0_.push_back(mesh.triangle_vertices[topology.crack_a0[c]] == edges.vertex0[e]);
   }
+  find_borehole_walls();
   flow_.set_aperture_source(&apertures_);
+  load_borehole_walls();
   dt_ = options_.dt;
   if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
@@ -157,6 +189,7 @@ double CoupledLoop::crack_volume() const {
   const FractureEdges& edges = flow_.fractures();
   double volume = 0.0;
   for (int e = 0; e < edges.count(); ++e) volume += edges.length[e] * mechanics_.crack_aperture(crack_of_edge_[e]);
+  for (const BoreholeWall& wall : borehole_walls_) volume += apertures_.hole_volume(wall.well);
   return volume;
 }
 
@@ -193,6 +226,7 @@ void CoupledLoop::apply_pressure() {
   }
   volume_expected_ = volume_start_ + anticipated;
   load_faces();
+  load_borehole_walls();
   if (options_.poroelastic) {  // the change from the in-situ pore pressure loads the rock
     std::vector<double> change(mesh_.vertex_count());
     for (int v = 0; v < mesh_.vertex_count(); ++v) change[v] = flow_.vertex_pressure(v) - initial_pore_pressure_[v];

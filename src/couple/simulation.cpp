@@ -205,6 +205,8 @@ std::vector<std::string> Simulation::flow_series_columns() const {
   if (injection_vertex_ >= 0) columns.push_back("injection_pressure");
   columns.insert(columns.end(), {"injected_volume", "fracture_volume", "matrix_volume", "leaked_volume",
                                  "outflow_volume", "mass_balance_error", "linear_iterations"});
+  const size_t perforations = flow_->perforation_rates().size();  // wells with friction: each one's rate
+  for (size_t k = 0; k < perforations; ++k) columns.push_back("perforation_rate_" + std::to_string(k + 1));
   return columns;
 }
 
@@ -515,11 +517,13 @@ std::vector<double> Simulation::flow_row(double time, long step) {
   const FlowVolumes& v = flow_->volumes();
   std::vector<double> row{time, static_cast<double>(step), flow_->last_dt()};
   if (injection_vertex_ >= 0) {
-    row.push_back(flow_->vertex_pressure(injection_vertex_));
+    row.push_back(flow_->injection_pressure());
     note_pressure(time, row.back());
   }
   row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
                          static_cast<double>(flow_->linear_iterations())});
+  const std::vector<double> perforations = flow_->perforation_rates();
+  row.insert(row.end(), perforations.begin(), perforations.end());
   return row;
 }
 
@@ -548,6 +552,17 @@ void Simulation::print_flow_line() {
   PetscPrintf(comm_, "flow: %d pressure unknowns on %d rank(s), %d fracture edges, leak-off %s, t_end = %.4g s\n",
               flow_->unknowns(), size, flow_->fractures().count(), leakoff_name(flow_->options().leakoff),
               run_.time_end);
+  int column = 0;  // the series' perforation_rate_<k> columns
+  for (const FlowWell& well : flow_->options().wells) {
+    if (well.perforation_friction <= 0.0) continue;
+    std::vector<int> vertices;
+    std::vector<double> shares;
+    well_vertices(well, mesh_, vertices, shares);
+    PetscPrintf(comm_, "well %s: perforation friction %.4g Pa s2/m4;", well.name.c_str(), well.perforation_friction);
+    for (int v : vertices)
+      PetscPrintf(comm_, " perforation_rate_%d at (%.4g, %.4g) m", ++column, mesh_.vertex_x[v], mesh_.vertex_y[v]);
+    PetscPrintf(comm_, "\n");
+  }
   if (coupling_)
     PetscPrintf(comm_, "coupling: staggered, step %.4g s, mechanics %s, stabilisation %s (dw/dp = %.4g m/Pa)\n",
                 couple_options_.dt, couple_options_.mode.c_str(), couple_options_.stabilise ? "on" : "off",

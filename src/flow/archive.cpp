@@ -30,6 +30,19 @@ void FlowSolver::archive(StateArchive& a) {
                               Named{"flow.poro_start_pressure", &poro_start_pressure_},
                               Named{"flow.poro_anticipated", &poro_anticipated_}})
     a.item(name, *values);
+  for (PerforatedWell& p : perforated_) {
+    const std::string name = "flow.perforations." + options_.wells[p.well].name;
+    a.item(name + ".rate", p.rate, true);
+    a.item(name + ".conductance", p.conductance, true);
+    a.item(name + ".offset", p.offset, true);
+    a.item(name + ".pressure", p.pressure);
+  }
+  for (Borehole& b : boreholes_) {
+    double volumes[3] = {b.volume, b.volume_old, b.rate};
+    a.item("flow.borehole." + options_.wells[b.well].name, volumes, 3);
+    b.volume = volumes[0], b.volume_old = volumes[1], b.rate = volumes[2];
+  }
+  if (a.loading()) perforations_moved_ = !perforated_.empty();
   a.item("flow.edge_open", edge_open_, true);
   a.item("flow.edge_open_now", edge_open_now_, true);
   double scalars[6] = {time_, last_dt_, step_start_, stop_time_, fracture_fluid_start_, dirichlet_scale_};

@@ -118,6 +118,7 @@ void FlowSolver::update_apertures(double t) {
     if (!wet.empty() && edge_open_now_[e] && !wet[e]) aperture_[e] = aperture_old_[e], anticipated_[e] = 0.0;
   }
   fetched_compliance_ = compliance_;
+  fetch_hole_volumes(span);
   // The same for the matrix (poroelastic), per vertex, with a constant alpha^2/K_dr.
   if (!poro_storage_.empty()) {
     for (int d = 0; d < dof_count_; ++d) {
@@ -138,7 +139,8 @@ void FlowSolver::update_apertures(double t) {
     aperture_rate_[e] = span > 0.0 ? (aperture_[e] - aperture_old_[e] - anticipated_[e]) / span : 0.0;
     changed |= aperture_[e] != assembled_aperture_[e];
   }
-  if (changed || operator_dirty_) assemble_operator();
+  for (const Borehole& b : boreholes_) changed |= b.volume != b.volume_old;  // its storage V c_f
+  if (changed || operator_dirty_ || perforations_moved_) assemble_operator();
 }
 
 void FlowSolver::assemble_operator() {
@@ -160,6 +162,7 @@ void FlowSolver::assemble_operator() {
       fracture_storage_[dof_of_vertex_[v]] += storage;
     }
   }
+  for (const Borehole& b : boreholes_) fracture_storage_[b.dof] += b.volume * options_.fluid_compressibility;
   if (options_.leakoff == Leakoff::Darcy && matrix_diagonal_.empty()) {
     matrix_diagonal_.assign(dof_count_, 0.0);
     for (int t = 0; t < mesh_.triangle_count(); ++t) {
@@ -217,6 +220,7 @@ void FlowSolver::assemble_operator() {
   }
   for (int d = first_; d < last_; ++d)
     if (is_dirichlet(d)) HF_PETSC(MatSetValue(operator_, d, d, dirichlet_scale_, ADD_VALUES));
+  add_perforation_operator();
   HF_PETSC(MatAssemblyBegin(operator_, MAT_FINAL_ASSEMBLY));
   HF_PETSC(MatAssemblyEnd(operator_, MAT_FINAL_ASSEMBLY));
   find_floating_parts(edge_conductance);
@@ -241,6 +245,8 @@ std::vector<int> FlowSolver::connected_parts(const std::vector<char>& edge_joins
   auto unite = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
   for (int e = 0; e < edges_.count(); ++e)
     if (edge_joins[e]) unite(dof_of_vertex_[edges_.vertex0[e]], dof_of_vertex_[edges_.vertex1[e]]);
+  for (const PerforatedWell& p : perforated_)  // joined through the wellbore
+    for (int d : well_dofs_[p.well]) unite(d, well_dofs_[p.well].front());
   if (options_.leakoff == Leakoff::Darcy)
     for (int t = 0; t < mesh_.triangle_count(); ++t) {
       const MatrixProperties& m = options_.properties_of(t);
@@ -299,16 +305,18 @@ void FlowSolver::compute_sources(double t0, double t1) {
   const double span = t1 - t0, limit = leakoff_limit(t0, t1);
   for (size_t w = 0; w < options_.wells.size(); ++w) {
     const FlowWell& well = options_.wells[w];
-    if (well.kind != FlowWell::Kind::Rate) continue;
+    if (well.kind != FlowWell::Kind::Rate || well.perforation_friction > 0.0) continue;
     const double rate = span > 0.0 ? well.volume(t0, t1) / span : well.rate(t1);
     for (size_t k = 0; k < well_dofs_[w].size(); ++k) sources_[well_dofs_[w][k]] += rate * well_shares_[w][k];
   }
+  add_perforation_sources(t0, t1);
   for (size_t k = 0; k < flux_vertex_.size(); ++k) {
     const int v = flux_vertex_[k];
     sources_[dof_of_vertex_[v]] +=
         options_.boundaries[flux_condition_[k]].value(mesh_.vertex_x[v], mesh_.vertex_y[v], t1) * flux_weight_[k];
   }
   for (size_t d = 0; d < strain_rate_.size(); ++d) sources_[d] -= strain_rate_[d];
+  for (const Borehole& b : boreholes_) sources_[b.dof] -= b.rate;  // a hole that grows takes fluid
   const double rho = options_.fluid_density, twelve_mu = 12.0 * options_.viscosity;
   for (int e = 0; e < edges_.count(); ++e) {
     const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];

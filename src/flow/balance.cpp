@@ -35,6 +35,7 @@ void FlowSolver::account_step(double t0, double t1) {
     }
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   }
+  for (const Borehole& b : boreholes_) v.fracture += b.volume - b.volume_old;
   for (int d = 0; d < dof_count_; ++d) {
     // alpha eps_v (poroelastic): what the strain made, everywhere (at a held vertex it leaves as outflow),
     // plus what the fixed-stress storage anticipated
@@ -98,6 +99,7 @@ void FlowSolver::account_step(double t0, double t1) {
   const double scale = std::max({std::abs(v.injected), std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) +
                                                            std::abs(v.outflow), 1e-300});
   v.balance_error = std::abs(residual) / scale;
+  account_perforations(t0, t1);
 }
 
 // The weight of the new pressure in the scheme's fluxes: 1 for backward Euler, theta for the theta

@@ -50,8 +50,10 @@ const MatrixProperties& FlowOptions::properties_of(int triangle) const {
 
 namespace {
 const char* kWellGrammar =
-    "allowed: 'rate Q [T1 Q1 T2 Q2 ...] [shared] [at X Y]' (m2/s per unit thickness, from each time T on; "
-    "shared: the well's points are perforations of one wellbore, at one pressure) or "
+    "allowed: 'rate Q [T1 Q1 T2 Q2 ...] [shared [friction K] | borehole] [at X Y]' (m2/s per unit thickness, "
+    "from each time T on; shared: the well's points are perforations of one wellbore, at one pressure; "
+    "friction: each perforation's entry loss dp = K q|q|, K in Pa s2/m4; borehole: the well's curve is the "
+    "wall of a hole that holds the fluid and takes its pressure) or "
     "'pressure EXPR [at X Y]' (Pa); without 'at', the well name is a physical point or curve";
 const char* kBoundaryGrammar = "allowed: noflow | pressure EXPR (Pa) | flux EXPR (m2/s per m of curve, into the domain)";
 
@@ -91,9 +93,20 @@ FlowWell parse_well(const std::string& name, std::string text) {
   std::vector<double> numbers;
   std::string word;
   while (words >> word) {
-    if (word == "shared") {
+    if (word == "shared" || word == "borehole") {
       well.shared = true;
-      if (words >> word) return fail("'shared' comes last (before 'at')");
+      well.borehole = word == "borehole";
+      if (words >> word) {
+        if (well.borehole) return fail("'borehole' comes last (before 'at')");
+        if (word != "friction") return fail("only 'friction K' may follow 'shared'");
+        std::string value, extra;
+        char* end = nullptr;
+        if (!(words >> value)) return fail("'friction' needs a value K (Pa s2/m4)");
+        well.perforation_friction = std::strtod(value.c_str(), &end);
+        if (*end != '\0' || !(well.perforation_friction > 0.0) || !std::isfinite(well.perforation_friction))
+          return fail("the friction '" + value + "' must be a number > 0 (Pa s2/m4)");
+        if (words >> extra) return fail("'shared friction K' comes last (before 'at')");
+      }
       break;
     }
     char* end = nullptr;
@@ -128,6 +141,40 @@ FlowBoundary parse_boundary(const std::string& curve, const std::string& text) {
     return bc;
   }
   throw InputError("option -" + option + " = '" + text + "': " + kBoundaryGrammar);
+}
+
+// The hole a borehole well's curve walls in: the curve must close on itself; its area by the shoelace
+// formula along the loop.
+void resolve_borehole(FlowWell& well, const FlowOptions& o, const ContinuumMesh& mesh) {
+  const std::string option = "flow_well_" + well.name;
+  if (well.curve_group < 0)
+    throw InputError("option -" + option + ": 'borehole' needs a physical curve named '" + well.name +
+                     "', the wall of a hole (not a point or 'at X Y')");
+  if (!(o.fluid_compressibility > 0.0))
+    throw InputError("option -" + option + ": a borehole stores its fluid by compression, V c_f; set "
+                     "-flow_fluid_compressibility > 0 (1/Pa)");
+  std::vector<std::vector<int>> next(mesh.vertex_count());
+  const std::vector<int>& edges = mesh.curve_groups[well.curve_group].edges;
+  for (int e : edges) {
+    const int a = mesh.edge_vertices[2 * e], b = mesh.edge_vertices[2 * e + 1];
+    next[a].push_back(b), next[b].push_back(a);
+  }
+  const int start = mesh.edge_vertices[2 * edges.front()];
+  double twice_area = 0.0;
+  size_t walked = 0;
+  for (int previous = -1, at = start; walked == 0 || at != start; ++walked) {
+    if (next[at].size() != 2 || walked > edges.size())
+      throw InputError("option -" + option + ": 'borehole' needs the curve '" + well.name + "' to be one closed loop "
+                       "(the wall of a hole); it is not closed at (" + format_number(mesh.vertex_x[at]) + ", " +
+                       format_number(mesh.vertex_y[at]) + ") m");
+    const int to = next[at][0] != previous ? next[at][0] : next[at][1];
+    twice_area += mesh.vertex_x[at] * mesh.vertex_y[to] - mesh.vertex_x[to] * mesh.vertex_y[at];
+    previous = at, at = to;
+  }
+  if (walked != edges.size())
+    throw InputError("option -" + option + ": 'borehole' needs the curve '" + well.name + "' to be one closed loop; "
+                     "it has " + std::to_string(edges.size()) + " edges, the loop " + std::to_string(walked));
+  well.hole_area = 0.5 * std::abs(twice_area);
 }
 
 PetscErrorCode read_matrix(PetscOptionItems* PetscOptionsObject, const std::string& prefix, MatrixProperties& m,
@@ -375,6 +422,7 @@ void resolve_flow_options(FlowOptions& o, const ContinuumMesh& mesh) {
       throw InputError("option -" + option + ": the physical point '" + well.name + "' has no mesh vertex");
     if (well.curve_group >= 0 && mesh.curve_groups[well.curve_group].edges.empty())
       throw InputError("option -" + option + ": the physical curve '" + well.name + "' has no mesh edge");
+    if (well.borehole) resolve_borehole(well, o, mesh);
   }
 }
 

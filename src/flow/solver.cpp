@@ -51,6 +51,7 @@ void FlowSolver::set_aperture_source(const ApertureSource* source) {
   aperture_source_ = source ? source : scene_aperture_.get();
   update_apertures(time_);
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  for (Borehole& b : boreholes_) b.volume_old = b.volume, b.rate = 0.0;
   fracture_fluid_start_ = 0.0;  // the fluid the fractures hold when the bookkeeping starts
   for (int e = 0; e < edges_.count(); ++e) fracture_fluid_start_ += edges_.length[e] * aperture_[e];
 }
@@ -130,6 +131,14 @@ void FlowSolver::build_dofs() {
     const FlowWell& well = options_.wells[w];
     std::vector<double> shares;
     well_vertices(well, mesh_, well_vertex_lists[w], shares);
+    if (well.borehole) {  // the wall's vertices that meet a fracture (or the matrix) hold the hole's one pressure
+      std::vector<int>& wall = well_vertex_lists[w];
+      wall.erase(std::remove_if(wall.begin(), wall.end(), [&](int v) { return !active[v]; }), wall.end());
+      if (wall.empty())
+        throw InputError("option -flow_well_" + well.name + ": no fracture meets the hole's wall, and with leakoff " +
+                         leakoff_name(options_.leakoff) + " the matrix carries no flow");
+      shares.assign(wall.size(), 1.0 / wall.size());
+    }
     well_shares_.push_back(shares);
     for (int v : well_vertex_lists[w]) {
       if (!active[v])
@@ -143,10 +152,18 @@ void FlowSolver::build_dofs() {
       if (well.kind == FlowWell::Kind::Pressure) vertex_dirichlet[v] = -2 - static_cast<int>(w);
     }
   }
-  // The perforations of a shared well are one unknown, numbered at its first vertex.
+  // The perforations of a shared well are one unknown, numbered at its first vertex; with friction,
+  // each keeps its own, and the wellbore pressure is eliminated (perforations.cpp).
   std::vector<int> same_as(nv, -1);
   for (size_t w = 0; w < options_.wells.size(); ++w)
-    if (options_.wells[w].shared) {
+    if (options_.wells[w].shared && options_.wells[w].perforation_friction > 0.0) {
+      PerforatedWell perforated;
+      perforated.well = static_cast<int>(w);
+      for (double share : well_shares_[w]) perforated.rate.push_back(share * options_.wells[w].rate(0.0));
+      perforated.conductance.assign(well_shares_[w].size(), 0.0);
+      perforated.offset = perforated.conductance;
+      perforated_.push_back(perforated);
+    } else if (options_.wells[w].shared) {
       const std::vector<int>& points = well_vertex_lists[w];
       for (int v : points) {
         if (same_as[v] != -1)
@@ -259,6 +276,11 @@ void FlowSolver::partition_dofs() {
     if (d >= 0) d = new_of_old[d];
   for (auto& dofs : well_dofs_)
     for (int& v : dofs) v = dof_of_vertex_[v];
+  for (size_t w = 0; w < options_.wells.size(); ++w)
+    if (options_.wells[w].borehole) {
+      const double area = options_.wells[w].hole_area;
+      boreholes_.push_back({static_cast<int>(w), well_dofs_[w].front(), area, area, 0.0});
+    }
 }
 
 void FlowSolver::build_element_lists() {
@@ -296,6 +318,13 @@ void FlowSolver::create_petsc_objects() {
   };
   // Every mesh edge between two unknowns is in the pattern, so a fracture that opens later never reallocates.
   for (int e = 0; e < mesh_.edge_count(); ++e) couple(mesh_.edge_vertices[2 * e], mesh_.edge_vertices[2 * e + 1]);
+  for (const PerforatedWell& p : perforated_)  // every pair of perforations of a well with friction
+    for (int a : well_dofs_[p.well])
+      for (int b : well_dofs_[p.well])
+        if (a != b && a >= first_ && a < last_) {
+          (b >= first_ && b < last_ ? diagonal : off_diagonal)[a - first_]++;
+          pattern.emplace_back(a, b);
+        }
   HF_PETSC(MatCreate(comm_, &operator_));
   HF_PETSC(MatSetSizes(operator_, local, local, dof_count_, dof_count_));
   HF_PETSC(MatSetType(operator_, MATAIJ));
@@ -343,6 +372,7 @@ void FlowSolver::set_initial_pressure() {
   HF_PETSC(VecRestoreArray(solution_, &p));
   gather_pressure();
   pressure_old_ = pressure_;
+  for (PerforatedWell& well : perforated_) well.pressure = pressure_[well_dofs_[well.well].front()];
   sink_fraction_.assign(dof_count_, 1.0);
   formation_pressure_.resize(dof_count_);
   for (int d = 0; d < dof_count_; ++d) {
@@ -486,6 +516,8 @@ void FlowSolver::save_state(Checkpoint& c) {
   c.anticipated = anticipated_, c.carter_exposure = carter_exposure_, c.open = edge_open_, c.open_now = edge_open_now_,
   c.fetched_compliance = fetched_compliance_, c.fetched = fetched_mechanics_pressure_;
   c.strain_fetched = strain_fetched_, c.poro_fetched_pressure = poro_fetched_pressure_;
+  c.perforated = perforated_;
+  c.boreholes = boreholes_;
 }
 
 void FlowSolver::restore_state(const Checkpoint& c) {
@@ -495,6 +527,9 @@ void FlowSolver::restore_state(const Checkpoint& c) {
   anticipated_ = c.anticipated, carter_exposure_ = c.carter_exposure, edge_open_ = c.open, edge_open_now_ = c.open_now,
   fetched_compliance_ = c.fetched_compliance, fetched_mechanics_pressure_ = c.fetched;
   strain_fetched_ = c.strain_fetched, poro_fetched_pressure_ = c.poro_fetched_pressure;
+  perforated_ = c.perforated;
+  boreholes_ = c.boreholes;
+  perforations_moved_ = !perforated_.empty();
   HF_PETSC(TSSetTime(ts_, time_));
   HF_PETSC(TSSetStepNumber(ts_, steps_));
   HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));  // it may have reached its end time before
@@ -527,8 +562,10 @@ void FlowSolver::begin_and_solve() {
   const double limit = stop_time_ > time_ * (1.0 + 1e-12) ? std::min(stop_time_, t_end_) : t_end_;
   if (time_ + dt > limit * (1.0 - 1e-12)) HF_PETSC(TSSetTimeStep(ts_, limit - time_));
   step_start_ = time_;
+  linearise_perforations();
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
+  for (Borehole& b : boreholes_) b.volume_old = b.volume;
   start_mechanics_pressure_ = fetched_mechanics_pressure_;
   if (!poro_storage_.empty()) strain_old_ = strain_fetched_, poro_start_pressure_ = poro_fetched_pressure_;
   solve_step();

@@ -24,6 +24,23 @@ ContinuumMesh mesh_from_geo(const std::string& geo, double size, const std::stri
   return mesh;
 }
 
+ContinuumMesh borehole(double half_width, double radius) {
+  const std::string geo =
+      "W = " + std::to_string(half_width) + "; R = " + std::to_string(radius) + ";\n"
+      "Point(1) = {-W, -W, 0}; Point(2) = {W, -W, 0}; Point(3) = {W, W, 0}; Point(4) = {-W, W, 0};\n"
+      "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
+      "Point(5) = {0, 0, 0}; Point(6) = {R, 0, 0}; Point(7) = {0, R, 0}; Point(8) = {-R, 0, 0}; Point(9) = {0, -R, 0};\n"
+      "Circle(5) = {6, 5, 7}; Circle(6) = {7, 5, 8}; Circle(7) = {8, 5, 9}; Circle(8) = {9, 5, 6};\n"
+      "Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6, 7, 8}; Plane Surface(1) = {1, 2};\n"
+      "Field[1] = Distance; Field[1].CurvesList = {5, 6, 7, 8}; Field[1].NumPointsPerCurve = 100;\n"
+      "Field[2] = Threshold; Field[2].InField = 1; Field[2].SizeMin = 0.15 * R; Field[2].SizeMax = 0.15 * W;\n"
+      "Field[2].DistMin = 0.2 * R; Field[2].DistMax = 0.8 * W; Background Field = 2;\n"
+      "Mesh.CharacteristicLengthExtendFromBoundary = 0;\n"
+      "Physical Curve(\"wall\") = {5, 6, 7, 8}; Physical Curve(\"outer\") = {1, 2, 3, 4};\n"
+      "Physical Surface(\"rock\") = {1};\n";
+  return mesh_from_geo(geo, 0.15 * half_width, "borehole");
+}
+
 ContinuumMesh rectangle(double width, double height, double size) {
   std::string geo = "Point(1) = {0, 0, 0};\nPoint(2) = {" + std::to_string(width) + ", 0, 0};\nPoint(3) = {" +
                     std::to_string(width) + ", " + std::to_string(height) + ", 0};\nPoint(4) = {0, " +

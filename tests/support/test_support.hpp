@@ -18,6 +18,10 @@ ContinuumMesh mesh_from_geo(const std::string& geo, double size, const std::stri
 // A width x height rectangle with physical curves left, right, bottom, top and surface "rock".
 ContinuumMesh rectangle(double width, double height, double size);
 
+// A 2 W x 2 W square (physical curve "outer") with a hole of radius R at its centre (curve "wall"),
+// refined to 0.15 R at the wall; surface "rock".
+ContinuumMesh borehole(double half_width, double radius);
+
 MechOptions elastic_options(double youngs_modulus, double poisson_ratio, double density);
 
 // Crack strength of the default material, fracturing on (the softening curve prepared).

@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """The stress shadow of simultaneous fractures (the shale_multistage scene, seed 002): four clusters
-from one wellbore at one pressure, 20 m and 10 m apart, in the quarter model (inner cluster at S/2,
-outer at 3S/2). Seed 002: the outer fractures grow longer and wider than the inner ones, the inner
-ones stop growing, and more so at the tighter spacing. Checked at 20 s of the 30 s scene:
-  - the outer fracture breaks well past its notch, the inner one grows less than half as far;
-  - the outer one is wider at the well, and the inner one is squeezed: its opening at the well falls
-    after the outer fracture breaks, and is smaller at 10 m than at 20 m;
+from one wellbore through perforations with entry friction, 20 m and 10 m apart, in the quarter model
+(inner cluster at S/2, outer at 3S/2). Seed 002: the outer fractures grow longer than the inner ones,
+and the inner ones stop growing; the tighter spacing gives the shorter inner fractures. Checked at
+20 s of the 30 s scene:
+  - the outer fracture breaks well past its notch and at least 1.3 times as far as the inner one;
+  - the outer perforation takes more than half of the rate at the end, and the rates add up to it;
+  - the inner fracture 10 m apart is less than half as long as 20 m apart, and has stopped;
   - the flow's mass balance, the energy balance and the crack volume against the fluid held."""
 import os
 import sys
@@ -38,7 +39,8 @@ def fractures(out, spacing):
     return frames
 
 
-end_opening = {}
+RATE = 0.025  # m2/s into the two clusters of the quarter
+inner_reach_at, inner_frames = {}, {}
 for spacing, layout in layouts.items():
     out, rows, col = run_scene(hydrofrac, scene, "-mesh_file", layout, "-time_end", str(END),
                                "-output_fields_interval", "5", prefix=f"hydrofrac_shale_{spacing:g}_", tail=600)
@@ -46,21 +48,29 @@ for spacing, layout in layouts.items():
     (inner_reach, inner_w), (outer_reach, outer_w) = frames[-1][1]
     print(f"S = {spacing:g} m, per frame (inner reach, opening | outer reach, opening): " +
           "; ".join(f"{i[0]:.1f} m {i[1] * 1e3:.2f} mm | {o[0]:.1f} m {o[1] * 1e3:.2f} mm" for _, (i, o) in frames))
-    check(outer_reach > 10.0 and inner_reach < 0.5 * outer_reach,
-          f"S = {spacing:g} m, t = {END:g} s: the outer fracture reaches {outer_reach:.1f} m past its notch (> 10), "
-          f"the inner {inner_reach:.1f} m (< half)")
-    check(outer_w > 2.0 * inner_w,
-          f"S = {spacing:g} m: opening at the well, outer {outer_w * 1e3:.2f} mm against inner {inner_w * 1e3:.2f} mm "
-          f"(> 2x)")
-    widest = max(i[1] for _, (i, o) in frames)
-    check(inner_w < 0.5 * widest, f"S = {spacing:g} m: the inner fracture is squeezed: {inner_w * 1e3:.3f} mm at the "
-          f"end, {widest * 1e3:.2f} mm at its widest (< half)")
-    end_opening[spacing] = inner_w
+    check(outer_reach > 5.0 and outer_reach > 1.3 * inner_reach,
+          f"S = {spacing:g} m, t = {END:g} s: the outer fracture reaches {outer_reach:.1f} m past its notch (> 5), "
+          f"the inner {inner_reach:.1f} m (outer > 1.3 x inner)")
+    inner_rate, outer_rate = col("perforation_rate_1"), col("perforation_rate_2")
+    late = col("time") > END - 2.0
+    outer_share = np.mean(outer_rate[late]) / RATE
+    check(outer_share > 0.5, f"S = {spacing:g} m: the outer perforation takes {outer_share:.3f} of the rate over the "
+          f"last 2 s (> 0.5)")
+    added = np.max(np.abs(inner_rate + outer_rate - RATE)) / RATE
+    check(added < 1e-9, f"S = {spacing:g} m: the perforation rates add up to the well's: worst {added:.1e} (tolerance 1e-9)")
+    inner_reach_at[spacing], inner_frames[spacing] = inner_reach, frames
     check_balances(rows, col, mass_tolerance=1e-6)
     held = abs(col("crack_volume")[-1] - col("crack_volume")[0] - col("fracture_volume")[-1]) / col("fracture_volume")[-1]
     check(held < 0.05, f"S = {spacing:g} m: crack volume opened against the fluid the fractures hold: {held:.2e} "
           f"(tolerance 5e-2)")
-check(end_opening[10.0] < end_opening[20.0],
-      f"the tighter spacing squeezes the inner fracture more: {end_opening[10.0] * 1e3:.3f} mm at 10 m against "
-      f"{end_opening[20.0] * 1e3:.3f} mm at 20 m")
+    if spacing == 10.0:
+        share = np.mean(np.abs(inner_rate[late])) / RATE
+        check(share < 0.05, f"S = 10 m: the inner perforation takes {share:.4f} of the rate at the end (< 0.05)")
+check(inner_reach_at[10.0] < 0.5 * inner_reach_at[20.0],
+      f"the tighter spacing gives the shorter inner fracture: {inner_reach_at[10.0]:.1f} m at 10 m against "
+      f"{inner_reach_at[20.0]:.1f} m at 20 m (< half)")
+halfway = [reach for t, ((reach, _), _) in inner_frames[10.0] if abs(t - 0.5 * END) < 0.5]
+check(len(halfway) == 1 and inner_reach_at[10.0] == halfway[0],
+      f"S = 10 m: the inner fracture has stopped: {halfway[0] if halfway else float('nan'):.1f} m at {0.5 * END:g} s, "
+      f"{inner_reach_at[10.0]:.1f} m at {END:g} s")
 sys.exit(1 if failures else 0)

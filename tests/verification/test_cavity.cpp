@@ -13,23 +13,6 @@ using namespace hydrofrac;
 namespace {
 constexpr double kE = 30e9, kNu = 0.25, kRadius = 0.1;
 
-ContinuumMesh borehole_mesh() {
-  const std::string geo =
-      "W = 1; R = 0.1;\n"
-      "Point(1) = {-W, -W, 0}; Point(2) = {W, -W, 0}; Point(3) = {W, W, 0}; Point(4) = {-W, W, 0};\n"
-      "Line(1) = {1, 2}; Line(2) = {2, 3}; Line(3) = {3, 4}; Line(4) = {4, 1};\n"
-      "Point(5) = {0, 0, 0}; Point(6) = {R, 0, 0}; Point(7) = {0, R, 0}; Point(8) = {-R, 0, 0}; Point(9) = {0, -R, 0};\n"
-      "Circle(5) = {6, 5, 7}; Circle(6) = {7, 5, 8}; Circle(7) = {8, 5, 9}; Circle(8) = {9, 5, 6};\n"
-      "Curve Loop(1) = {1, 2, 3, 4}; Curve Loop(2) = {5, 6, 7, 8}; Plane Surface(1) = {1, 2};\n"
-      "Field[1] = Distance; Field[1].CurvesList = {5, 6, 7, 8}; Field[1].NumPointsPerCurve = 100;\n"
-      "Field[2] = Threshold; Field[2].InField = 1; Field[2].SizeMin = 0.015; Field[2].SizeMax = 0.15;\n"
-      "Field[2].DistMin = 0.02; Field[2].DistMax = 0.8; Background Field = 2;\n"
-      "Mesh.CharacteristicLengthExtendFromBoundary = 0;\n"
-      "Physical Curve(\"wall\") = {5, 6, 7, 8}; Physical Curve(\"outer\") = {1, 2, 3, 4};\n"
-      "Physical Surface(\"rock\") = {1};\n";
-  return test::mesh_from_geo(geo, 0.15, "borehole");
-}
-
 MechOptions rock(const ContinuumMesh& mesh, double damping) {
   MechOptions o = test::elastic_options(kE, kNu, 2700.0);
   test::enable_fracture(o, {1e8, 3e8, 30.0, 30.0, 1e5, 1e6});  // strong: nothing breaks here
@@ -52,7 +35,7 @@ double hole_area(const ExplicitSolver& solver, const ContinuumMesh& mesh, const 
 }  // namespace
 
 TEST(Cavity, BoreholePressureFollowsMassAndCompliance) {
-  ContinuumMesh mesh = borehole_mesh();
+  ContinuumMesh mesh = test::borehole(1.0, kRadius);
   FdemTopology topology = build_fdem_topology(mesh);
   // The hole's compliance in this model: one quasi-static solve at 1 MPa on the wall.
   ExplicitSolver probe(PETSC_COMM_WORLD, mesh, topology, rock(mesh, -1.0));

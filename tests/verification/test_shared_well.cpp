@@ -2,7 +2,9 @@
 // splits between their fractures by conductance. Two fractures of one aperture from two perforations,
 // 16 m and 8 m long, each ending at a pressure outlet p = 0: at steady state the cubic law gives the
 // short one 2/3 of the rate and both perforations the pressure Q_A 12 mu L_A / w^3. In fixed shares
-// (not shared) each takes half and the perforation pressures differ by a factor 2.
+// (not shared) each takes half and the perforation pressures differ by a factor 2. With perforation
+// friction dp = K q^2 the wellbore pressure p_w = R q + K q^2 on both branches (R = 12 mu L / w^3) and
+// the split moves towards halves: the rates and p_w follow from that pair of equations.
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
@@ -40,10 +42,11 @@ FlowWell outlet(const std::string& name) {
 }
 
 struct Split {
-  double long_rate, short_rate, long_pressure, short_pressure, balance;
+  double long_rate, short_rate, long_pressure, short_pressure, balance, well_pressure;
+  std::vector<double> perforation_rates;
 };
 
-Split run(const ContinuumMesh& mesh, bool shared) {
+Split run(const ContinuumMesh& mesh, bool shared, double friction = 0.0) {
   FlowOptions o;
   o.viscosity = kViscosity;
   o.fluid_compressibility = 4.5e-10;
@@ -54,6 +57,7 @@ Split run(const ContinuumMesh& mesh, bool shared) {
   perforations.schedule_time = {0.0};
   perforations.schedule_rate = {kRate};
   perforations.shared = shared;
+  perforations.perforation_friction = friction;
   o.wells = {perforations, outlet("outlet_long"), outlet("outlet_short")};
   o.dt = 100.0;
   resolve_flow_options(o, mesh);
@@ -67,7 +71,20 @@ Split run(const ContinuumMesh& mesh, bool shared) {
     throw Error("no vertex at the point");
   };
   return {-inflow[at(18, 3)], -inflow[at(10, 7)], flow.vertex_pressure(at(2, 3)), flow.vertex_pressure(at(2, 7)),
-          flow.volumes().balance_error};
+          flow.volumes().balance_error, flow.injection_pressure(), flow.perforation_rates()};
+}
+
+// The long branch's rate with friction: R_L q + K q^2 = R_S (Q - q) + K (Q - q)^2, by bisection.
+double long_rate_with_friction(double friction) {
+  const double resistance_long = 12.0 * kViscosity * kLongLength / std::pow(kAperture, 3);
+  const double resistance_short = 12.0 * kViscosity * kShortLength / std::pow(kAperture, 3);
+  double low = 0.0, high = kRate;
+  for (int k = 0; k < 200; ++k) {
+    const double q = 0.5 * (low + high), rest = kRate - q;
+    const double excess = resistance_long * q + friction * q * q - resistance_short * rest - friction * rest * rest;
+    (excess > 0.0 ? high : low) = q;
+  }
+  return 0.5 * (low + high);
 }
 }  // namespace
 
@@ -94,4 +111,31 @@ TEST(SharedWell, RateSplitsByConductance) {
               fixed.long_pressure / fixed.short_pressure);
   EXPECT_LT(std::abs(fixed.long_rate / kRate - 0.5), 1e-3);
   EXPECT_LT(std::abs(fixed.long_pressure / fixed.short_pressure - 2.0), 1e-3);
+}
+
+TEST(SharedWell, PerforationFrictionEvensTheSplit) {
+  const ContinuumMesh mesh = two_fractures();
+  constexpr double kFriction = 4e16;  // Pa s2/m4: 1 MPa at half the rate, as much as the long branch's drop
+  const double long_rate = long_rate_with_friction(kFriction);
+  const double well_pressure =
+      12.0 * kViscosity * kLongLength / std::pow(kAperture, 3) * long_rate + kFriction * long_rate * long_rate;
+  const Split split = run(mesh, true, kFriction);
+  const double share_error = std::abs(split.long_rate - long_rate) / long_rate;
+  const double pressure_error = std::abs(split.well_pressure - well_pressure) / well_pressure;
+  const double reported_error = std::abs(split.perforation_rates.at(0) - split.long_rate) / split.long_rate;
+  const double loss = split.well_pressure - split.long_pressure;
+  const double law_error = std::abs(loss - kFriction * split.long_rate * split.long_rate) / loss;
+  std::printf("friction %.1e Pa s2/m4: long fracture takes %.6f of the rate (exact %.6f, error %.2e; frictionless "
+              "0.333333); wellbore %.6e Pa (exact %.6e, error %.2e); entry loss %.4e Pa against K q^2 (error %.2e); "
+              "reported perforation rate error %.2e; mass balance %.1e\n",
+              kFriction, split.long_rate / kRate, long_rate / kRate, share_error, split.well_pressure, well_pressure,
+              pressure_error, loss, law_error, reported_error, split.balance);
+  ASSERT_EQ(split.perforation_rates.size(), 2u);
+  EXPECT_LT(share_error, 1e-3);
+  EXPECT_LT(pressure_error, 1e-3);
+  EXPECT_LT(law_error, 1e-3);
+  EXPECT_LT(reported_error, 1e-3);
+  EXPECT_LT(std::abs(split.perforation_rates[0] + split.perforation_rates[1] - kRate) / kRate, 1e-12);
+  EXPECT_GT(split.long_rate / kRate, 0.34);  // friction moves the split towards halves
+  EXPECT_LT(split.balance, 1e-9);
 }

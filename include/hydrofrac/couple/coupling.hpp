@@ -51,7 +51,8 @@ class CoupledLoop {
   double compliance() const { return compliance_; }
   double dt() const { return dt_; }  // the next coupling step, s
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
-  // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges, m2.
+  // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges,
+  // and the hole of a borehole well, m2.
   double crack_volume() const;
   // Length of the wet fracture edges (open and joined to the fluid's source) at the last exchange, m.
   double wet_length() const { return wet_length_; }
@@ -61,16 +62,26 @@ class CoupledLoop {
   void archive(StateArchive& a);
 
  private:
+  struct BoreholeWall {
+    int well = -1;           // the flow's borehole well
+    std::vector<int> edges;  // the mechanics' boundary edges of its wall
+  };
   class MechanicsApertures : public ApertureSource {
    public:
-    MechanicsApertures(const ExplicitSolver& mechanics, const std::vector<int>& crack)
-        : mechanics_(mechanics), crack_(crack) {}
+    MechanicsApertures(const ExplicitSolver& mechanics, const FdemTopology& topology, const std::vector<int>& crack,
+                       const std::vector<BoreholeWall>& walls)
+        : mechanics_(mechanics), topology_(topology), crack_(crack), walls_(walls) {}
     void apertures(double t, const FractureEdges& edges, double* w) const override;
+    double hole_volume(int well) const override;
 
    private:
     const ExplicitSolver& mechanics_;
+    const FdemTopology& topology_;
     const std::vector<int>& crack_;  // crack element of each fracture edge
+    const std::vector<BoreholeWall>& walls_;
   };
+  void find_borehole_walls();
+  void load_borehole_walls();
   void apply_pressure();
   void update_compliance();
   void advance_mechanics(double t_end);
@@ -88,6 +99,7 @@ class CoupledLoop {
   CouplingOptions options_;
   std::vector<int> crack_of_edge_;
   std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
+  std::vector<BoreholeWall> borehole_walls_;  // at most one: the mechanics holds one wall pressure
   MechanicsApertures apertures_;
   double time_ = 0.0, compliance_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
   void adapt_step(const std::vector<double>& before, long broken_before);

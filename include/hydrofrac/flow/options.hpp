@@ -44,6 +44,14 @@ struct FlowWell {
   // Rate wells: the points are perforations of one wellbore with no friction, at one pressure (one
   // unknown); the rate splits between them by what each fracture takes, not in fixed shares.
   bool shared = false;
+  // Shared wells: the entry friction of each perforation, dp = K q|q| between the wellbore and the
+  // fracture (Pa s2/m4, q in m2/s per unit thickness; limited entry). 0: none, one pressure.
+  double perforation_friction = 0.0;
+  // The well's curve is the wall of a hole that holds the fluid (shared): the hole stores V c_f per
+  // unit pressure and gives up what it shrinks (the mechanics' volume, coupled), and its pressure
+  // loads the wall. hole_area: the mesh's hole, m2 (resolved).
+  bool borehole = false;
+  double hole_area = 0.0;
   double rate(double t) const;                        // the schedule's value at t
   double volume(double t0, double t1) const;          // exact integral of the schedule over [t0, t1]
 };

@@ -26,6 +26,8 @@ class ApertureSource {
   virtual ~ApertureSource() = default;
   // w (m) of every fracture edge at time t (before the minimum aperture is applied).
   virtual void apertures(double t, const FractureEdges& edges, double* w) const = 0;
+  // Volume (m2) of the hole of borehole well number `well`; negative: the mesh's, a rigid hole.
+  virtual double hole_volume(int /*well*/) const { return -1.0; }
 };
 
 // w(x, y, t) from an expression, evaluated at the edge midpoints.
@@ -41,7 +43,7 @@ class ExpressionAperture : public ApertureSource {
 // Cumulative volumes per unit thickness (m2) since the start, and the mass balance.
 struct FlowVolumes {
   double injected = 0.0;  // wells and flux conditions (net, into the domain)
-  double fracture = 0.0;  // change of fluid stored in the fractures: opening and compression
+  double fracture = 0.0;  // change of fluid stored in the fractures and boreholes: opening and compression
   double matrix = 0.0;    // change of fluid stored in the matrix
   double leaked = 0.0;    // uniform/carter: removed by the sink; darcy: passed from fractures into the matrix
   double outflow = 0.0;   // out through pressure conditions and pressure wells
@@ -90,6 +92,13 @@ class FlowSolver {
   bool has_matrix_flow() const { return options_.leakoff == Leakoff::Darcy; }
   bool one_step_scheme() const;  // the TS keeps no earlier steps (not bdf): a step can be restarted
   double vertex_pressure(int vertex) const;  // Pa; only for vertices in the solve
+  // Pressure in the first rate well: in its wellbore when its perforations have friction (Pa).
+  double injection_pressure() const;
+  // Wells with perforation friction, in well order: what each perforation took in the last step (m2/s).
+  std::vector<double> perforation_rates() const;
+  // Borehole wells (index into options().wells), and the volume of each one's hole at the last fetch (m2).
+  std::vector<int> borehole_wells() const;
+  double borehole_volume(int well) const;
   bool in_solve(int vertex) const { return dof_of_vertex_[vertex] >= 0; }
   void darcy_flux(std::vector<double>& flux) const;         // 2 per triangle (m/s)
   void fracture_pressure(std::vector<double>& p) const;     // per fracture edge, mean of its ends (Pa)
@@ -139,6 +148,27 @@ class FlowSolver {
   void hold_at_formation(const std::vector<int>& held, const std::vector<std::vector<double>>& rise,
                          const std::vector<double>& base, std::vector<double>& predicted);
   double dirichlet_value(int dof, double t) const;
+  // Perforation friction (perforations.cpp): the entry law dp = K q|q| of each perforation is
+  // linearised about its last rate, q = G (p_well - p) + c; the wellbore pressure is eliminated with
+  // sum q = Q, which couples the perforations through a symmetric term in the operator.
+  void linearise_perforations();                   // at a step start, from the rates of the last step
+  void add_perforation_operator();                 // G_i delta_ij - G_i G_j / sum G, owned rows
+  void add_perforation_sources(double t0, double t1);  // G_i / sum G (Q - sum c) + c_i
+  void account_perforations(double t0, double t1);     // the rates the step delivered, the well pressure
+  struct PerforatedWell {
+    int well = -1;                                  // index into options_.wells
+    std::vector<double> rate, conductance, offset;  // per perforation: m2/s; m2/(Pa s); m2/s
+    double pressure = 0.0;                          // in the wellbore at the end of the last step, Pa
+  };
+  std::vector<PerforatedWell> perforated_;
+  // Borehole wells: the hole's volume at the last fetch and at the step start (m2), on one unknown.
+  struct Borehole {
+    int well = -1, dof = -1;
+    double volume = 0.0, volume_old = 0.0, rate = 0.0;  // m2, m2, m2/s (what it grew by, per second)
+  };
+  std::vector<Borehole> boreholes_;
+  void fetch_hole_volumes(double span);
+  bool perforations_moved_ = false;  // the linearisation changed since the operator was assembled
 
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
@@ -208,6 +238,8 @@ class FlowSolver {
     std::vector<char> open, open_now;
     std::vector<double> fetched_compliance;
     std::vector<double> strain_fetched, poro_fetched_pressure;
+    std::vector<PerforatedWell> perforated;
+    std::vector<Borehole> boreholes;
   } checkpoint_, step_start_state_;  // the coupling's; the step's own, to solve it again (settle_sinks)
   void save_state(Checkpoint& c);
   void restore_state(const Checkpoint& c);
