@@ -56,6 +56,8 @@ hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/src
                       ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification leakoff_scene 300 $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
 hydrofrac_script_test(verification granite_disc 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc.yaml)
+hydrofrac_script_test(verification granite_lubrication 600 $<TARGET_FILE:hydrofrac>
+                      ${HF_INPUT}/granite_disc_lubrication.yaml)
 hydrofrac_script_test(verification effects_cost 300 $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(stability unstable_run 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(stability coupled_split_failure 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)

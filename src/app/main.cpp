@@ -1,6 +1,7 @@
 // hydrofrac: fluid-driven fracture of rock, explicit FDEM + implicit flow. Driven by PETSc options.
 #include <petscsys.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
 #include "hydrofrac/couple/simulation.hpp"
 #include "hydrofrac/flow/options.hpp"
 
@@ -18,7 +20,8 @@ namespace {
 const char kHelp[] =
     "hydrofrac: 2D plane-strain hydraulic fracturing (explicit FDEM + implicit PETSc flow).\n"
     "Usage: hydrofrac -scene input/<name>.yaml [-option value ...]\n"
-    "A scene is a YAML file of PETSc options (nested keys join with '_'); the command line overrides it.\n";
+    "A scene is a YAML file of PETSc options (nested keys join with '_'); the command line overrides it.\n"
+    "A scene with 'based_on: other.yaml' starts from that scene (in its folder) and overrides it.\n";
 
 struct CommandLine {
   std::string scene;
@@ -94,23 +97,55 @@ void print_help(MPI_Comm comm) {
 }
 
 // File names inside a scene are relative to the scene's folder; on the command line, to the cwd.
-void resolve_scene_paths(const std::string& scene) {
+// A base scene's are made absolute, so that the scene built on it does not resolve them again.
+void resolve_scene_paths(const std::string& scene, bool absolute = false) {
   const std::string folder = std::filesystem::path(scene).parent_path().string();
   for (const char* option : {"-mesh_file"}) {
     char value[PETSC_MAX_PATH_LEN];
     PetscBool set = PETSC_FALSE;
     HF_PETSC(PetscOptionsGetString(nullptr, nullptr, option, value, sizeof value, &set));
-    if (!set || value[0] == '/' || folder.empty()) continue;
-    HF_PETSC(PetscOptionsSetValue(nullptr, option, (std::filesystem::path(folder) / value).string().c_str()));
+    if (!set || value[0] == '/' || (folder.empty() && !absolute)) continue;
+    std::filesystem::path path = std::filesystem::path(folder) / value;
+    if (absolute) path = std::filesystem::absolute(path);
+    HF_PETSC(PetscOptionsSetValue(nullptr, option, path.string().c_str()));
   }
+}
+
+// A scene's options over those of the scene it is based on ('based_on: FILE', relative to its folder):
+// the scene, then its base, then the scene again, so that the scene wins. Options that only a base sets
+// are marked used: a variant that turns an effect off leaves the base's block for it unread, and that
+// is no misspelling.
+void insert_scene(MPI_Comm comm, const std::string& scene, int depth = 0) {
+  using hydrofrac::InputError;
+  HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, scene.c_str(), PETSC_TRUE));
+  char base[PETSC_MAX_PATH_LEN];
+  PetscBool based = PETSC_FALSE;
+  HF_PETSC(PetscOptionsGetString(nullptr, nullptr, "-based_on", base, sizeof base, &based));
+  if (based) {
+    HF_PETSC(PetscOptionsClearValue(nullptr, "-based_on"));
+    std::filesystem::path path = base;
+    if (path.is_relative()) path = std::filesystem::path(scene).parent_path() / path;
+    if (depth >= 8) throw InputError("scene " + scene + ": 'based_on' is nested more than 8 deep (a cycle?)");
+    if (!std::ifstream(path).good())
+      throw InputError("scene " + scene + ": based_on = " + base + ": " + path.string() + " not found or not readable");
+    const std::vector<std::string> own = hydrofrac::all_option_names();
+    insert_scene(comm, path.string(), depth + 1);
+    for (const std::string& name : hydrofrac::all_option_names()) {
+      if (std::find(own.begin(), own.end(), name) != own.end()) continue;
+      PetscBool set = PETSC_FALSE;  // reading it marks it used
+      HF_PETSC(PetscOptionsHasName(nullptr, nullptr, ("-" + name).c_str(), &set));
+    }
+    HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, scene.c_str(), PETSC_TRUE));
+    HF_PETSC(PetscOptionsClearValue(nullptr, "-based_on"));
+  }
+  resolve_scene_paths(scene, depth > 0);
 }
 
 int run(const CommandLine& command, hydrofrac::PetscErrorCapture& capture) {
   using namespace hydrofrac;
   MPI_Comm comm = PETSC_COMM_WORLD;
   if (!command.scene.empty()) {
-    HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, command.scene.c_str(), PETSC_TRUE));
-    resolve_scene_paths(command.scene);
+    insert_scene(comm, command.scene);
     // The command line overrides the scene.
     HF_PETSC(PetscOptionsInsertArgs(nullptr, static_cast<int>(command.argv.size()) - 2,
                                     const_cast<char**>(command.argv.data()) + 1));

@@ -20,6 +20,9 @@ with open(bad_msh, "w") as f:
 empty_group = os.path.join(work, "empty_group.geo")
 with open(empty_group, "w") as f:  # the scene's disc with a physical curve that holds nothing
     f.write(open(os.path.join(os.path.dirname(scene), "brazilian_disc.geo")).read() + '\nPhysical Curve("empty") = {};\n')
+based_on_nothing = os.path.join(work, "based.yaml")
+with open(based_on_nothing, "w") as f:
+    f.write("based_on: no_such_scene.yaml\ntime:\n  end: 1\n")
 truncated_checkpoint = os.path.join(work, "truncated.h5")
 with open(truncated_checkpoint, "wb") as f:
     f.write(b"\x89HDF\r\n\x1a\n" + bytes(100))  # an HDF5 signature and nothing after it
@@ -29,6 +32,7 @@ cases = [
     ("missing scene", ["-scene", os.path.join(work, "none.yaml")], ["-scene", "none.yaml", "not found"]),
     ("missing .geo", ["-mesh_file", os.path.join(work, "none.geo")], ["-mesh_file", "none.geo"]),
     ("malformed YAML", ["-scene", bad_yaml], ["bad.yaml", "YAML"]),
+    ("missing base scene", ["-scene", based_on_nothing], ["based.yaml", "based_on = no_such_scene.yaml", "not found"]),
     ("negative E", ["-mech_youngs_modulus", "-3e9"], ["-mech_youngs_modulus", "-3000000000", "> 0"]),
     ("nu = 0.5", ["-mech_poisson_ratio", "0.5"], ["-mech_poisson_ratio", "0.5", "(-1, 0.5)"]),
     ("zero density", ["-mech_density", "0"], ["-mech_density", "> 0"]),
