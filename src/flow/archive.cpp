@@ -63,6 +63,8 @@ void FlowSolver::archive(StateArchive& a) {
   a.item("flow.pc_cubic_aperture", cubic_pc_, true);
   a.item("flow.pc_aperture", pc_source_.aperture);
   a.item("flow.pc_compliance", pc_source_.compliance);
+  a.item("flow.pc_hole_volume", pc_source_.hole_volume);
+  a.item("flow.pc_perforation_conductance", pc_source_.perforation_conductance);
   double pc[3] = {dt_pc_, pc_source_.dirichlet_scale, pc_source_.shift};
   a.item("flow.pc_scalars", pc, 3);
   dt_pc_ = pc[0], pc_source_.dirichlet_scale = pc[1], pc_source_.shift = pc[2];
@@ -87,8 +89,10 @@ void FlowSolver::archive(StateArchive& a) {
 // compliance, row scale and shift of the step that built it; then the current operator is restored.
 void FlowSolver::rebuild_preconditioner() {
   std::vector<double> aperture = aperture_, compliance = compliance_;
+  const std::vector<double> hole_volume = hole_volumes(), conductance = perforation_conductances();
   const double scale = dirichlet_scale_;
   aperture_ = pc_source_.aperture, compliance_ = pc_source_.compliance, dirichlet_scale_ = pc_source_.dirichlet_scale;
+  set_well_terms(pc_source_.hole_volume, pc_source_.perforation_conductance);
   assemble_operator();
   HF_PETSC(MatCopy(operator_, jacobian_, SAME_NONZERO_PATTERN));
   HF_PETSC(VecCopy(storage_, work_));
@@ -101,6 +105,7 @@ void FlowSolver::rebuild_preconditioner() {
   HF_PETSC(KSPSetOperators(ksp, jacobian_, jacobian_));
   HF_PETSC(KSPSetUp(ksp));
   aperture_ = std::move(aperture), compliance_ = std::move(compliance), dirichlet_scale_ = scale;
+  set_well_terms(hole_volume, conductance);
   assemble_operator();
 }
 

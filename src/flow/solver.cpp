@@ -471,7 +471,8 @@ PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat
   PetscFunctionBeginUser;
   if (flow->pc_source_.pending) {
     FlowSolver::PreconditionerSource& source = flow->pc_source_;
-    source = {flow->aperture_, flow->compliance_, flow->dirichlet_scale_, shift, false};
+    source = {flow->aperture_, flow->compliance_, flow->dirichlet_scale_, shift, false, flow->hole_volumes(),
+              flow->perforation_conductances()};
   }
   PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
   PetscCall(VecCopy(flow->storage_, flow->work_));

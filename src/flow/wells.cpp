@@ -116,6 +116,29 @@ void FlowSolver::fetch_hole_volumes(double span) {
   }
 }
 
+std::vector<double> FlowSolver::hole_volumes() const {
+  std::vector<double> volumes;
+  for (const Borehole& b : boreholes_) volumes.push_back(b.volume);
+  return volumes;
+}
+
+std::vector<double> FlowSolver::perforation_conductances() const {
+  std::vector<double> conductances;
+  for (const PerforatedWell& p : perforated_)
+    conductances.insert(conductances.end(), p.conductance.begin(), p.conductance.end());
+  return conductances;
+}
+
+// The wells' terms of the operator and storage (a preconditioner rebuilt as it stood): the holes'
+// volumes and the perforations' conductances, in the orders above.
+void FlowSolver::set_well_terms(const std::vector<double>& hole_volume, const std::vector<double>& conductance) {
+  for (size_t k = 0; k < boreholes_.size() && k < hole_volume.size(); ++k) boreholes_[k].volume = hole_volume[k];
+  size_t k = 0;
+  for (PerforatedWell& p : perforated_)
+    for (double& g : p.conductance)
+      if (k < conductance.size()) g = conductance[k++];
+}
+
 std::vector<int> FlowSolver::borehole_wells() const {
   std::vector<int> wells;
   for (const Borehole& b : boreholes_) wells.push_back(b.well);

@@ -10,7 +10,10 @@ kind of loop and state:
 - brazilian_disc with -effects_contact full: contact surfaces of broken elements;
 - ghassemi_poroelastic: the quasi-static coupling with fixed-point passes and Biot's coupling;
 - ghassemi_leakoff on 2 MPI ranks: flow only, the pressure distributed;
-- kgd_leakoff: Carter leak-off, its clocks and the sinks held at the formation pressure.
+- kgd_leakoff: Carter leak-off, its clocks and the sinks held at the formation pressure;
+- granite_disc_lubrication: a borehole well (the hole's volume, its wall's load) and the network of
+  grain contacts, broken through;
+- shale_multistage: perforation friction (the linearised entry law of each perforation), breakdown.
 
 A stopped run must leave valid output (summary status, readable fields.h5 and series.csv), exit
 130 + 13 for SIGTERM. Checkpoints from another mesh, scene or rank count, truncated or incomplete
@@ -116,6 +119,11 @@ FLOW = ["-scene", scene("ghassemi_leakoff"), "-output_fields_interval", "3.1556e
 _, flow_stopped = stop_and_restart("flow_2_ranks", FLOW, 4, ranks=2)
 stop_and_restart("carter", ["-scene", scene("kgd_leakoff"), "-time_end", "0.02",
                             "-output_fields_interval", "0.005"], 50)
+stop_and_restart("borehole_well", ["-scene", scene("granite_disc_lubrication"), "-mesh_size", "0.003",
+                                   "-mech_grains", "100", "-mech_mass_scaling_dt", "4e-8", "-time_end", "0.0016",
+                                   "-output_fields_interval", "4e-4"], 900)
+stop_and_restart("perforation_friction", ["-scene", scene("shale_multistage"), "-time_end", "5",
+                                          "-output_fields_interval", "1"], 80)
 
 # SIGTERM part-way through the kgd run: valid output, exit 143, and the restart ends as the full run.
 stopped = os.path.join(work, "kgd_signal")

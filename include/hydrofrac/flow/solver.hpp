@@ -192,7 +192,11 @@ class FlowSolver {
     std::vector<double> aperture, compliance;
     double dirichlet_scale = 0.0, shift = 0.0;  // shift 0: none built yet
     bool pending = false;                       // the next Jacobian rebuilds it
+    std::vector<double> hole_volume, perforation_conductance;  // per borehole; per perforation, in well order
   } pc_source_;
+  std::vector<double> hole_volumes() const;
+  std::vector<double> perforation_conductances() const;
+  void set_well_terms(const std::vector<double>& hole_volume, const std::vector<double>& conductance);
   void rebuild_preconditioner();  // after a restart: from pc_source_
 
   // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
