@@ -14,12 +14,12 @@ flow:
   fractures: all                # every contact between elements can carry flow once it opens
   aperture: 0                   # m, until the mechanics supplies it
   well_hole: rate 5e-4 borehole # m2/s per m of thickness: the cavity's 0.5 kg/s of water
+  # Pressures are counted over the atmosphere: where a contact opens faster than the fluid follows, the
+  # void holds vapour at -0.1 MPa. Without the limit the flow pulled suctions to -1100 MPa after the
+  # breakdown, and held on the opening faces they pumped 8 times the pump's work into the rock.
+  cavitation_pressure: -1e5     # Pa
 couple:
   dt: 1e-6                      # s: 50 mass-scaled mechanics steps
   mode: dynamic
-  # Pressures are counted over the atmosphere: where a contact opens faster than the fluid follows, the
-  # void holds vapour at -0.1 MPa. Without the limit the flow's suction (to -39 MPa) held on opening
-  # faces pumped 8 times the pump's work into the rock (fluid work 349 J/m against 31).
-  cavitation_pressure: -1e5     # Pa
 output:
   dir: output/granite_disc_lubrication

@@ -54,9 +54,6 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
   o.face_pressure = faces;
   PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in [0, 1] (-effects_poroelastic on)", "",
                              o.biot, &o.biot, nullptr));
-  PetscCall(PetscOptionsReal("-cavitation_pressure",
-                             "The crack faces feel no fluid pressure below this (Pa): the void holds vapour; -inf: no "
-                             "limit", "", o.cavitation_pressure, &o.cavitation_pressure, nullptr));
   PetscCall(PetscOptionsReal("-max_volume_mismatch",
                              "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
                              "", o.max_volume_mismatch, &o.max_volume_mismatch, nullptr));
@@ -85,9 +82,6 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
   require_nonnegative("couple_max_volume_mismatch", o.max_volume_mismatch, "");
   require_range("couple_biot_coefficient", o.biot, 0.0, 1.0, true, true, "");  // 0: no coupling, for checks
   require_nonnegative("couple_dt_max", o.dt_max, "s");
-  if (std::isnan(o.cavitation_pressure) || o.cavitation_pressure == INFINITY)
-    throw InputError("option -couple_cavitation_pressure = " + format_number(o.cavitation_pressure) +
-                     ": must be a pressure (Pa) or -inf (no limit)");
   if (o.dt_min == 0.0) o.dt_min = o.dt / 1000.0;
   if (o.dt_max == 0.0) o.dt_max = o.dt * 1000.0;
   if (o.dt_min > o.dt || o.dt > o.dt_max)
@@ -274,8 +268,9 @@ void CoupledLoop::correct_substep_pressure(double t0, double t1) {
 }
 
 void CoupledLoop::felt_pressure(std::vector<double>& ends) const {
-  if (std::isinf(options_.cavitation_pressure)) return;
-  for (double& p : ends) p = std::max(p, options_.cavitation_pressure);
+  const double floor = flow_.options().cavitation_pressure;
+  if (std::isinf(floor)) return;
+  for (double& p : ends) p = std::max(p, floor);
 }
 
 // Within the explicit sub-steps: an element that breaks next to a wet one fills at once (a fluid much

@@ -205,6 +205,7 @@ std::vector<std::string> Simulation::flow_series_columns() const {
   if (injection_vertex_ >= 0) columns.push_back("injection_pressure");
   columns.insert(columns.end(), {"injected_volume", "fracture_volume", "matrix_volume", "leaked_volume",
                                  "outflow_volume", "mass_balance_error", "linear_iterations"});
+  if (std::isfinite(flow_->options().cavitation_pressure)) columns.push_back("vapour_volume");
   const size_t perforations = flow_->perforation_rates().size();  // wells with friction: each one's rate
   for (size_t k = 0; k < perforations; ++k) columns.push_back("perforation_rate_" + std::to_string(k + 1));
   return columns;
@@ -522,6 +523,7 @@ std::vector<double> Simulation::flow_row(double time, long step) {
   }
   row.insert(row.end(), {v.injected, v.fracture, v.matrix, v.leaked, v.outflow, v.balance_error,
                          static_cast<double>(flow_->linear_iterations())});
+  if (std::isfinite(flow_->options().cavitation_pressure)) row.push_back(v.vapour);
   const std::vector<double> perforations = flow_->perforation_rates();
   row.insert(row.end(), perforations.begin(), perforations.end());
   return row;

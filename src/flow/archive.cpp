@@ -42,7 +42,15 @@ void FlowSolver::archive(StateArchive& a) {
     a.item("flow.borehole." + options_.wells[b.well].name, volumes, 3);
     b.volume = volumes[0], b.volume_old = volumes[1], b.rate = volumes[2];
   }
-  if (a.loading()) perforations_moved_ = !perforated_.empty();
+  if (cavitation_on()) {
+    a.item("flow.vapour", vapour_, true);
+    a.item("flow.vapour_rate", vapour_rate_, true);
+    a.item("flow.cavitating", cavitating_, true);
+    double vapour = volumes_.vapour;
+    a.item("flow.vapour_volume", vapour);
+    volumes_.vapour = vapour;
+  }
+  if (a.loading()) operator_terms_moved_ = !perforated_.empty() || cavitation_on();
   a.item("flow.edge_open", edge_open_, true);
   a.item("flow.edge_open_now", edge_open_now_, true);
   double scalars[6] = {time_, last_dt_, step_start_, stop_time_, fracture_fluid_start_, dirichlet_scale_};

@@ -85,6 +85,10 @@ void FlowSolver::build_matrix_terms() {
   }
 }
 
+void FlowSolver::triangle_conductance_of(int triangle, double k[3][3]) const {
+  triangle_conductance(triangle_geometry(mesh_, triangle), options_.properties_of(triangle), options_.viscosity, k);
+}
+
 double FlowSolver::dirichlet_value(int dof, double t) const {
   const int source = dirichlet_source_[dof], v = vertex_of_dof_[dof];
   const Expression& value =
@@ -140,7 +144,7 @@ void FlowSolver::update_apertures(double t) {
     changed |= aperture_[e] != assembled_aperture_[e];
   }
   for (const Borehole& b : boreholes_) changed |= b.volume != b.volume_old;  // its storage V c_f
-  if (changed || operator_dirty_ || perforations_moved_) assemble_operator();
+  if (changed || operator_dirty_ || operator_terms_moved_) assemble_operator();
 }
 
 void FlowSolver::assemble_operator() {
@@ -221,6 +225,9 @@ void FlowSolver::assemble_operator() {
   for (int d = first_; d < last_; ++d)
     if (is_dirichlet(d)) HF_PETSC(MatSetValue(operator_, d, d, dirichlet_scale_, ADD_VALUES));
   add_perforation_operator();
+  if (cavitation_on()) collect_held_rows(edge_conductance);
+  for (int d = first_; d < last_ && cavitation_on(); ++d)
+    if (cavitating_[d] == kHeld) HF_PETSC(MatSetValue(operator_, d, d, cavitation_penalty(), ADD_VALUES));
   HF_PETSC(MatAssemblyBegin(operator_, MAT_FINAL_ASSEMBLY));
   HF_PETSC(MatAssemblyEnd(operator_, MAT_FINAL_ASSEMBLY));
   find_floating_parts(edge_conductance);
@@ -233,7 +240,7 @@ void FlowSolver::assemble_operator() {
                                                 (poro_storage_.empty() ? 0.0 : poro_storage_[d]);
   HF_PETSC(VecRestoreArray(storage_, &storage));
   assembled_aperture_ = aperture_;
-  operator_dirty_ = false;
+  operator_dirty_ = operator_terms_moved_ = false;
 }
 
 // A connected set of unknowns with no storage and no pressure condition has no defined pressure: hold
@@ -267,6 +274,7 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
     int root = find_root(parent, d);
     const double poro = poro_storage_.empty() ? 0.0 : poro_storage_[d];
     if (dirichlet_source_[d] != -1 || matrix_storage_[d] + fracture_storage_[d] + poro > 0.0) held[root] = 1;
+    if (cavitation_on() && cavitating_[d] == kHeld) held[root] = 1;
   }
   for (size_t w = 0; w < well_dofs_.size(); ++w)
     if (options_.wells[w].kind == FlowWell::Kind::Rate)
@@ -310,6 +318,10 @@ void FlowSolver::compute_sources(double t0, double t1) {
     for (size_t k = 0; k < well_dofs_[w].size(); ++k) sources_[well_dofs_[w][k]] += rate * well_shares_[w][k];
   }
   add_perforation_sources(t0, t1);
+  for (int d = 0; d < dof_count_ && cavitation_on(); ++d) {  // the penalty's pull; the vapour filled
+    if (cavitating_[d] == kHeld) sources_[d] += cavitation_penalty() * options_.cavitation_pressure;
+    if (cavitating_[d] == kFilling && span > 0.0) sources_[d] -= vapour_[d] / span;
+  }
   for (size_t k = 0; k < flux_vertex_.size(); ++k) {
     const int v = flux_vertex_[k];
     sources_[dof_of_vertex_[v]] +=

@@ -94,10 +94,12 @@ void FlowSolver::account_step(double t0, double t1) {
         v.leaked += dt * leakoff_vertex_[d];
       }
   }
+  account_cavitation(dt);
   const double sink = options_.leakoff == Leakoff::Darcy ? 0.0 : v.leaked;
-  const double residual = v.injected - v.fracture - v.matrix - sink - v.outflow;
-  const double scale = std::max({std::abs(v.injected), std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) +
-                                                           std::abs(v.outflow), 1e-300});
+  const double residual = v.injected + v.vapour - v.fracture - v.matrix - sink - v.outflow;
+  const double scale = std::max({std::abs(v.injected) + std::abs(v.vapour), std::abs(v.fracture) + std::abs(v.matrix) +
+                                                                                std::abs(sink) + std::abs(v.outflow),
+                                 1e-300});
   v.balance_error = std::abs(residual) / scale;
   account_perforations(t0, t1);
 }

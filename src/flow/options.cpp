@@ -274,6 +274,10 @@ PetscErrorCode read_block(MPI_Comm comm, FlowOptions& o, RawFlowOptions& raw) {
                                aperture, sizeof aperture, nullptr));
   PetscCall(PetscOptionsReal("-min_aperture", "Smallest hydraulic aperture (m)", "", o.min_aperture, &o.min_aperture,
                              nullptr));
+  PetscCall(PetscOptionsReal("-cavitation_pressure",
+                             "The fluid pulls no lower (Pa): an opening it cannot follow holds vapour at this pressure "
+                             "until the fluid fills it; -inf: no limit", "", o.cavitation_pressure,
+                             &o.cavitation_pressure, nullptr));
   PetscCall(PetscOptionsReal("-leakoff_rate", "Uniform leak-off rate qL0 per fracture face (m/s)", "",
                              o.leakoff_rate, &o.leakoff_rate, nullptr));
   PetscCall(PetscOptionsReal("-carter_coefficient", "Carter leak-off C_L per face, qL = C_L/sqrt(t - t_open) (m/s^0.5)",
@@ -321,6 +325,9 @@ FlowOptions read_flow_options(MPI_Comm comm, Leakoff leakoff) {
   require_nonnegative("flow_fluid_compressibility", o.fluid_compressibility, "1/Pa");
   require_positive("flow_fluid_density", o.fluid_density, "kg/m3");
   require_nonnegative("flow_min_aperture", o.min_aperture, "m");
+  if (std::isnan(o.cavitation_pressure) || o.cavitation_pressure == INFINITY)
+    throw InputError("option -flow_cavitation_pressure = " + format_number(o.cavitation_pressure) +
+                     ": must be a pressure (Pa) or -inf (no limit)");
   require_nonnegative("flow_leakoff_rate", o.leakoff_rate, "m/s");
   require_nonnegative("flow_carter_coefficient", o.carter_coefficient, "m/s^0.5");
   require_nonnegative("flow_dt", o.dt, "s");

@@ -349,6 +349,7 @@ void FlowSolver::create_petsc_objects() {
   fracture_storage_.assign(dof_count_, 0.0);
   regularised_.assign(dof_count_, 0.0);
   sources_.assign(dof_count_, 0.0);
+  if (cavitation_on()) cavitating_.assign(dof_count_, 0), vapour_.assign(dof_count_, 0.0), vapour_rate_ = vapour_;
   leakoff_vertex_.assign(dof_count_, 0.0);
   dirichlet_inflow_.assign(dof_count_, 0.0);
   edge_open_.assign(edges_.count(), 0);
@@ -416,6 +417,9 @@ void FlowSolver::create_time_stepper() {
   HF_PETSC(TSSetFromOptions(ts_));
   HF_PETSC(TSSetSolution(ts_, solution_));
   HF_PETSC(TSSetUp(ts_));
+  if (cavitation_on() && !one_step_scheme())
+    throw InputError("option -flow_cavitation_pressure needs a one-step scheme (-flow_ts_type beuler or cn): each "
+                     "step is solved again when the cavitating set changes, and bdf keeps earlier steps");
 }
 
 PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {
@@ -519,6 +523,7 @@ void FlowSolver::save_state(Checkpoint& c) {
   c.strain_fetched = strain_fetched_, c.poro_fetched_pressure = poro_fetched_pressure_;
   c.perforated = perforated_;
   c.boreholes = boreholes_;
+  c.vapour = vapour_;
 }
 
 void FlowSolver::restore_state(const Checkpoint& c) {
@@ -530,7 +535,8 @@ void FlowSolver::restore_state(const Checkpoint& c) {
   strain_fetched_ = c.strain_fetched, poro_fetched_pressure_ = c.poro_fetched_pressure;
   perforated_ = c.perforated;
   boreholes_ = c.boreholes;
-  perforations_moved_ = !perforated_.empty();
+  vapour_ = c.vapour;
+  operator_terms_moved_ = true;  // the wells and the cavitating set may differ from what is assembled
   HF_PETSC(TSSetTime(ts_, time_));
   HF_PETSC(TSSetStepNumber(ts_, steps_));
   HF_PETSC(TSSetConvergedReason(ts_, TS_CONVERGED_ITERATING));  // it may have reached its end time before
@@ -548,12 +554,11 @@ void FlowSolver::step() {
   check_well_posed();
   const bool driven_sinks = (options_.leakoff == Leakoff::Uniform || options_.leakoff == Leakoff::Carter) &&
                             one_step_scheme();
-  if (driven_sinks) {
-    std::fill(sink_fraction_.begin(), sink_fraction_.end(), 1.0);
-    save_state(step_start_state_);
-  }
+  if (driven_sinks) std::fill(sink_fraction_.begin(), sink_fraction_.end(), 1.0);
+  if (driven_sinks || cavitation_on()) save_state(step_start_state_);
   begin_and_solve();
   if (driven_sinks) settle_sinks();
+  if (cavitation_on()) settle_cavitation();
   account_step(step_start_, time_);
 }
 

@@ -42,7 +42,7 @@ void FlowSolver::linearise_perforations() {
       p.conductance[i] = 1.0 / (2.0 * well.perforation_friction * magnitude);
       p.offset[i] = 0.5 * p.rate[i] * std::abs(p.rate[i]) / magnitude;  // q/2 above the floor
     }
-    perforations_moved_ = true;
+    operator_terms_moved_ = true;
   }
 }
 
@@ -57,7 +57,6 @@ void FlowSolver::add_perforation_operator() {
         HF_PETSC(MatSetValue(operator_, dofs[i], dofs[j], -p.conductance[i] * p.conductance[j] / total, ADD_VALUES));
     }
   }
-  perforations_moved_ = false;
 }
 
 void FlowSolver::add_perforation_sources(double t0, double t1) {

@@ -29,10 +29,6 @@ struct CouplingOptions {
   bool substep_pressure = true;       // -couple_substep_pressure: the pressure follows the volume in the sub-steps
   bool wet_on_break = true;           // -couple_wet_on_break: a break next to the fluid is wetted at once (dynamic)
   bool face_pressure = true;          // -couple_face_pressure: the fracture pressure loads the crack faces
-  // -couple_cavitation_pressure: the faces feel no fluid pressure below it (Pa; -inf: no limit). Where a
-  // crack opens faster than the fluid can follow, the flow's pressure falls below it; the void there
-  // holds vapour, and a suction held on opening faces would pump energy into the rock.
-  double cavitation_pressure = -INFINITY;
   bool poroelastic = false;           // -effects_poroelastic on: Biot coupling of the matrix pressure and the rock
   double biot = 1.0;                  // -couple_biot_coefficient: Biot's alpha (-)
 };
@@ -94,7 +90,9 @@ class CoupledLoop {
   double wet_volume() const;
   void correct_substep_pressure(double t0, double t1);
   void load_faces();
-  void felt_pressure(std::vector<double>& ends) const;  // clipped at the cavitation pressure
+  // Clipped at the flow's cavitation pressure (its hold is a penalty, a little below): the faces never
+  // feel a suction the fluid cannot pull; one held on opening faces pumps energy into the rock.
+  void felt_pressure(std::vector<double>& ends) const;
   void check_volumes() const;
   void pass_strain();  // the rock's volumetric strain to the matrix storage (poroelastic)
 

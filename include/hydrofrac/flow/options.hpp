@@ -2,6 +2,7 @@
 #pragma once
 #include <petscsys.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,9 @@ struct FlowOptions {
   std::vector<std::string> fracture_curves;             // -flow_fractures: embedded or boundary curves
   Expression aperture;                   // m, of x, y, t
   double min_aperture = 0.0;             // m
+  // Pa: the fluid does not pull below it; where an opening outruns the fluid, the void holds vapour at
+  // this pressure until the fluid fills it (fluid lag). -inf: no limit.
+  double cavitation_pressure = -INFINITY;
   double leakoff_rate = 0.0;             // m/s per face (uniform)
   double carter_coefficient = 0.0;       // m/s^0.5 per face (carter)
   Expression initial_pressure;           // Pa

@@ -47,7 +47,8 @@ struct FlowVolumes {
   double matrix = 0.0;    // change of fluid stored in the matrix
   double leaked = 0.0;    // uniform/carter: removed by the sink; darcy: passed from fractures into the matrix
   double outflow = 0.0;   // out through pressure conditions and pressure wells
-  double balance_error = 0.0;  // |injected - fracture - matrix - sink - outflow| / max(injected, stored scale)
+  double vapour = 0.0;    // void in the fractures that the fluid has not filled (cavitation), held at the end
+  double balance_error = 0.0;  // |injected + vapour - fracture - matrix - sink - outflow| / the larger side
 };
 
 class FlowSolver {
@@ -110,6 +111,8 @@ class FlowSolver {
   // that is not wet is dry: fluid has not reached it (fluid lag).
   void wet_edges(std::vector<char>& wet) const;
   const std::vector<double>& aperture() const { return aperture_; }
+  // Per vertex: void the fluid has not filled (cavitation), m2; empty when -flow_cavitation_pressure is off.
+  void vapour(std::vector<double>& per_vertex) const;
   const FlowVolumes& volumes() const { return volumes_; }
   const FlowOptions& options() const { return options_; }
   long linear_iterations() const { return linear_iterations_; }
@@ -168,7 +171,19 @@ class FlowSolver {
   };
   std::vector<Borehole> boreholes_;
   void fetch_hole_volumes(double span);
-  bool perforations_moved_ = false;  // the linearisation changed since the operator was assembled
+  bool operator_terms_moved_ = false;  // a well linearisation or the cavitating set changed since the assembly
+  // Cavitation (cavitation.cpp): a primal-dual active set per step. A vertex the fluid would pull below
+  // the cavitation pressure is held there by a stiff penalty; what the penalty injects is void, not
+  // fluid (vapour_ per dof, m2). A held vertex whose vapour the step would more than fill is filling:
+  // free, with its vapour as a sink over the step.
+  enum Cavitation : char { kFree = 0, kHeld = 1, kFilling = 2 };
+  bool cavitation_on() const { return std::isfinite(options_.cavitation_pressure); }
+  void settle_cavitation();
+  void account_cavitation(double dt);
+  double cavitation_penalty() const { return 1e3 * dirichlet_scale_; }
+  std::vector<char> cavitating_;      // per dof: Cavitation state this step
+  std::vector<double> vapour_;        // per dof: void the fluid has not filled, m2
+  std::vector<double> vapour_rate_;   // per dof: void made in the last step, m2/s (negative: filled)
 
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
@@ -215,6 +230,9 @@ class FlowSolver {
   };
   std::vector<Coupling> lift_;           // free row, Dirichlet column, K entry (owned rows)
   std::vector<Coupling> dirichlet_rows_;  // every K entry of a Dirichlet row (all ranks, for the outflow)
+  std::vector<Coupling> held_rows_;       // every K entry of a row held at the cavitation pressure (all ranks)
+  void collect_held_rows(const std::vector<double>& edge_conductance);
+  void triangle_conductance_of(int triangle, double k[3][3]) const;
   std::vector<double> matrix_storage_, fracture_storage_, gravity_source_;  // per dof (all dofs)
   std::vector<double> regularised_;        // per dof: storage added where nothing else holds the pressure
   std::vector<int> dirichlet_triangles_, fracture_triangles_;  // triangles touching a Dirichlet / fracture dof
@@ -244,6 +262,7 @@ class FlowSolver {
     std::vector<double> strain_fetched, poro_fetched_pressure;
     std::vector<PerforatedWell> perforated;
     std::vector<Borehole> boreholes;
+    std::vector<double> vapour;
   } checkpoint_, step_start_state_;  // the coupling's; the step's own, to solve it again (settle_sinks)
   void save_state(Checkpoint& c);
   void restore_state(const Checkpoint& c);
