@@ -78,6 +78,11 @@ std::vector<std::pair<std::string, std::string>> Effects::listing() const {
   if (poroelastic == "on") list.emplace_back("poroelastic: on (Biot)", "-effects_poroelastic");
   if (gravity) list.emplace_back("gravity: on", "-mech_gravity");
   if (insitu_stress) list.emplace_back("in-situ stress: on", "-mech_insitu_stress");
+  if (cavitation) list.emplace_back("cavitation: on (the void holds vapour)", "-flow_cavitation_pressure");
+  for (const std::string& well : wells) {
+    const size_t open = well.rfind(" (");
+    list.emplace_back(well.substr(0, open), well.substr(open + 2, well.size() - open - 3));
+  }
   return list;
 }
 

@@ -131,6 +131,12 @@ void Simulation::setup() {
     if (effects_.fluid == "lubrication") {
       resolve_flow_options(flow_options_, mesh_);
       effects_.gravity = effects_.gravity || flow_options_.gravity_on;
+      effects_.cavitation = std::isfinite(flow_options_.cavitation_pressure);
+      effects_.wells.clear();
+      for (const FlowWell& well : flow_options_.wells)
+        if (well.borehole || well.perforation_friction > 0.0)
+          effects_.wells.push_back(std::string(well.borehole ? "borehole well" : "perforation friction") + " (-flow_well_" +
+                                   well.name + ")");
     }
     std::vector<std::string> unused = report_unused_options(comm_);
     if (run_.error_on_unused && !unused.empty())

@@ -15,6 +15,8 @@ struct Effects {
   std::string poroelastic = "off";    // -effects_poroelastic: off | on (Biot coupling of matrix and rock)
   bool gravity = false;               // on when -mech_gravity is non-zero
   bool insitu_stress = false;         // on when -mech_insitu_stress is non-zero
+  bool cavitation = false;            // on when -flow_cavitation_pressure is finite
+  std::vector<std::string> wells;     // wells beyond a plain rate or pressure: "<kind> (-flow_well_<name>)"
   // Each active effect and the option that switched it on, for the start-up list.
   std::vector<std::pair<std::string, std::string>> listing() const;
 };
