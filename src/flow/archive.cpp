@@ -46,6 +46,7 @@ void FlowSolver::archive(StateArchive& a) {
     a.item("flow.vapour", vapour_, true);
     a.item("flow.vapour_rate", vapour_rate_, true);
     a.item("flow.cavitating", cavitating_, true);
+    a.item("flow.penalty_boost", penalty_boost_, true);
     double vapour = volumes_.vapour;
     a.item("flow.vapour_volume", vapour);
     volumes_.vapour = vapour;
@@ -60,7 +61,8 @@ void FlowSolver::archive(StateArchive& a) {
   double volumes[6] = {volumes_.injected, volumes_.fracture, volumes_.matrix,
                        volumes_.leaked,   volumes_.outflow,  volumes_.balance_error};
   a.item("flow.volumes", volumes, 6);
-  volumes_ = {volumes[0], volumes[1], volumes[2], volumes[3], volumes[4], volumes[5]};
+  volumes_.injected = volumes[0], volumes_.fracture = volumes[1], volumes_.matrix = volumes[2];
+  volumes_.leaked = volumes[3], volumes_.outflow = volumes[4], volumes_.balance_error = volumes[5];
   a.item("flow.steps", steps_);
   a.item("flow.linear_iterations", linear_iterations_);
   a.item("flow.preconditioner_setups", pc_setups_);

@@ -225,9 +225,9 @@ void FlowSolver::assemble_operator() {
   for (int d = first_; d < last_; ++d)
     if (is_dirichlet(d)) HF_PETSC(MatSetValue(operator_, d, d, dirichlet_scale_, ADD_VALUES));
   add_perforation_operator();
-  if (cavitation_on()) collect_held_rows(edge_conductance);
+  if (cavitation_on()) collect_held_rows(edge_conductance), set_cavitation_penalty(diagonal);
   for (int d = first_; d < last_ && cavitation_on(); ++d)
-    if (cavitating_[d] == kHeld) HF_PETSC(MatSetValue(operator_, d, d, cavitation_penalty(), ADD_VALUES));
+    if (cavitating_[d] == kHeld) HF_PETSC(MatSetValue(operator_, d, d, cavitation_penalty_[d], ADD_VALUES));
   HF_PETSC(MatAssemblyBegin(operator_, MAT_FINAL_ASSEMBLY));
   HF_PETSC(MatAssemblyEnd(operator_, MAT_FINAL_ASSEMBLY));
   find_floating_parts(edge_conductance);
@@ -318,10 +318,8 @@ void FlowSolver::compute_sources(double t0, double t1) {
     for (size_t k = 0; k < well_dofs_[w].size(); ++k) sources_[well_dofs_[w][k]] += rate * well_shares_[w][k];
   }
   add_perforation_sources(t0, t1);
-  for (int d = 0; d < dof_count_ && cavitation_on(); ++d) {  // the penalty's pull; the vapour filled
-    if (cavitating_[d] == kHeld) sources_[d] += cavitation_penalty() * options_.cavitation_pressure;
+  for (int d = 0; d < dof_count_ && cavitation_on(); ++d)  // the vapour filled (the hold's pull: assemble_rhs)
     if (cavitating_[d] == kFilling && span > 0.0) sources_[d] -= vapour_[d] / span;
-  }
   for (size_t k = 0; k < flux_vertex_.size(); ++k) {
     const int v = flux_vertex_[k];
     sources_[dof_of_vertex_[v]] +=
@@ -358,6 +356,8 @@ void FlowSolver::assemble_rhs(double t, Vec rhs) {
   HF_PETSC(VecGetArray(rhs, &f));
   for (int d = first_; d < last_; ++d)
     f[d - first_] = dirichlet_source_[d] != -1 ? dirichlet_scale_ * dirichlet_value(d, t) : sources_[d];
+  for (int d = first_; d < last_ && cavitation_on(); ++d)  // kept out of sources_: the void is their balance
+    if (cavitating_[d] == kHeld) f[d - first_] += cavitation_penalty_[d] * options_.cavitation_pressure;
   for (const Coupling& c : lift_) f[c.row - first_] -= c.value * dirichlet_value(c.column, t);
   HF_PETSC(VecRestoreArray(rhs, &f));
 }

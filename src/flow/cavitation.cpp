@@ -5,9 +5,9 @@
 //   p >= p_c,  void made >= -vapour held,  (p - p_c) (vapour after the step) = 0,
 // solved by a primal-dual active set: solve, hold the vertices below p_c and keep those still holding
 // vapour, solve again from the step's start, until the set settles. The hold is a stiff penalty
-// k (p_c - p) (k a thousand typical conductances: the held pressure is off by q / k, 0.1 % in the
-// granite disc; stiffer, the solver tolerance on its large source spoils the balance), and what it
-// injects is booked as vapour, so the fluid's balance stays exact.
+// k (p_c - p), k a thousand times the row's own conductance and storage (the held pressure is off
+// by about a thousandth of the pull), and what it injects is booked as vapour, from the held rows'
+// other terms, so the fluid's balance is exact whatever the solver's tolerance.
 #include <algorithm>
 #include <numeric>
 
@@ -25,19 +25,28 @@ constexpr int kMostPasses = 64;
 // One pass of the active set: held -> filling (the step fills its vapour) or free (it had none);
 // free or filling -> held (pulled below p_c).
 void FlowSolver::settle_cavitation() {
-  const double pc = options_.cavitation_pressure, k = cavitation_penalty();
+  const double pc = options_.cavitation_pressure, tolerance = 1e-3 * std::max(std::abs(pc), 1e3);  // Pa
   for (int pass = 0; pass < kMostPasses; ++pass) {
     const double dt = time_ - step_start_, theta = flux_weight();
     std::vector<char> wanted = cavitating_;
+    bool stiffened = false;
     for (int d = 0; d < dof_count_; ++d) {
       if (dirichlet_source_[d] != -1) continue;
       const double step_pressure = theta * pressure_[d] + (1.0 - theta) * pressure_old_[d];
-      if (cavitating_[d] == kHeld && vapour_[d] + k * (pc - step_pressure) * dt <= 0.0)
+      if (cavitating_[d] == kHeld && vapour_[d] + cavitation_penalty_[d] * (pc - step_pressure) * dt <= 0.0)
         wanted[d] = vapour_[d] > 0.0 ? kFilling : kFree;
       else if (cavitating_[d] != kHeld && pressure_[d] < pc)
         wanted[d] = kHeld;
+      else if (cavitating_[d] == kHeld && pressure_[d] < pc - tolerance) {  // the void's pull outweighs the hold
+        // Stiffer than needed, the hold's large source loosens what the solver's relative tolerance
+        // leaves on the other rows: 2 x what the miss asks, 1e3 at most.
+        const double boost = std::min(1e3, penalty_boost_[d] * 2.0 * (pc - pressure_[d]) / tolerance);
+        stiffened = stiffened || boost > penalty_boost_[d];
+        penalty_boost_[d] = std::max(penalty_boost_[d], boost);
+      }
+      if (wanted[d] != kHeld) penalty_boost_[d] = 1.0;
     }
-    if (wanted == cavitating_) return;
+    if (wanted == cavitating_ && !stiffened) return;
     cavitating_ = std::move(wanted);
     operator_terms_moved_ = true;
     restore_state(step_start_state_);
@@ -49,7 +58,7 @@ void FlowSolver::settle_cavitation() {
 // from the next step on.
 void FlowSolver::account_cavitation(double dt) {
   if (!cavitation_on()) return;
-  const double pc = options_.cavitation_pressure, k = cavitation_penalty(), theta = flux_weight();
+  const double theta = flux_weight();
   std::vector<double> held_flux(dof_count_, 0.0);  // conduction out of each held vertex over the step
   for (const Coupling& c : held_rows_)
     held_flux[c.row] += c.value * (theta * pressure_[c.column] + (1.0 - theta) * pressure_old_[c.column]);
@@ -58,10 +67,24 @@ void FlowSolver::account_cavitation(double dt) {
     if (cavitating_[d] == kHeld)  // what the row's other terms leave: exact, whatever the solver's tolerance
       vapour_rate_[d] = (matrix_storage_[d] + fracture_storage_[d] + regularised_[d] +
                          (poro_storage_.empty() ? 0.0 : poro_storage_[d])) * (pressure_[d] - pressure_old_[d]) / dt -
-                        (sources_[d] - k * pc) + held_flux[d];
+                        sources_[d] + held_flux[d];
     vapour_[d] += vapour_rate_[d] * dt;
     if (cavitating_[d] == kFilling) vapour_[d] = 0.0, cavitating_[d] = kFree, operator_terms_moved_ = true;
     volumes_.vapour += vapour_rate_[d] * dt;
+  }
+}
+
+// A thousand times what else holds the row (its conductance, its storage over the step): the held
+// pressure is off by about a thousandth of the pull, whatever the row's scale.
+void FlowSolver::set_cavitation_penalty(const std::vector<double>& conductance_diagonal) {
+  PetscReal dt = first_dt_;  // before the TS exists (the first assembly), its first step
+  if (ts_) HF_PETSC(TSGetTimeStep(ts_, &dt));
+  if (!(dt > 0.0)) dt = first_dt_;
+  cavitation_penalty_.resize(dof_count_);
+  for (int d = 0; d < dof_count_; ++d) {
+    const double storage = matrix_storage_[d] + fracture_storage_[d] + (poro_storage_.empty() ? 0.0 : poro_storage_[d]);
+    const double own = conductance_diagonal[d] + storage / dt;
+    cavitation_penalty_[d] = 1e3 * (own > 0.0 ? own : dirichlet_scale_) * penalty_boost_[d];
   }
 }
 

@@ -349,7 +349,9 @@ void FlowSolver::create_petsc_objects() {
   fracture_storage_.assign(dof_count_, 0.0);
   regularised_.assign(dof_count_, 0.0);
   sources_.assign(dof_count_, 0.0);
-  if (cavitation_on()) cavitating_.assign(dof_count_, 0), vapour_.assign(dof_count_, 0.0), vapour_rate_ = vapour_;
+  if (cavitation_on())
+    cavitating_.assign(dof_count_, 0), vapour_.assign(dof_count_, 0.0), vapour_rate_ = vapour_,
+        penalty_boost_.assign(dof_count_, 1.0);
   leakoff_vertex_.assign(dof_count_, 0.0);
   dirichlet_inflow_.assign(dof_count_, 0.0);
   edge_open_.assign(edges_.count(), 0);

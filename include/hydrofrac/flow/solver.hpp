@@ -180,7 +180,10 @@ class FlowSolver {
   bool cavitation_on() const { return std::isfinite(options_.cavitation_pressure); }
   void settle_cavitation();
   void account_cavitation(double dt);
-  double cavitation_penalty() const { return 1e3 * dirichlet_scale_; }
+  // Per dof, set at each assembly: a thousand times the row's own conductance and storage over the step.
+  std::vector<double> cavitation_penalty_;
+  std::vector<double> penalty_boost_;  // per dof: the factor a held vertex needed to stay within the tolerance
+  void set_cavitation_penalty(const std::vector<double>& conductance_diagonal);
   std::vector<char> cavitating_;      // per dof: Cavitation state this step
   std::vector<double> vapour_;        // per dof: void the fluid has not filled, m2
   std::vector<double> vapour_rate_;   // per dof: void made in the last step, m2/s (negative: filled)
