@@ -318,6 +318,13 @@ void Simulation::write_frame() {
       for (int i = 0; i < n; ++i) node_pressure.values[i] = flow_->vertex_pressure(mesh_.triangle_vertices[i]);
       frame.node_fields.push_back(std::move(node_pressure));
     }
+    if (std::isfinite(flow_->options().cavitation_pressure)) {  // the void the fluid has not filled, per vertex
+      std::vector<double> per_vertex;
+      flow_->vapour(per_vertex);
+      Field vapour{"vapour", 1, std::vector<double>(n)};
+      for (int i = 0; i < n; ++i) vapour.values[i] = per_vertex[mesh_.triangle_vertices[i]];
+      frame.node_fields.push_back(std::move(vapour));
+    }
   }
   fields_->write(frame);
   wall_output_ += seconds(start);
@@ -509,6 +516,11 @@ void Simulation::write_flow_frame() {
     for (int t = 0; t < mesh_.triangle_count(); ++t) darcy.values[3 * t] = flux[2 * t], darcy.values[3 * t + 1] = flux[2 * t + 1];
     frame.node_fields.push_back(std::move(pressure));
     frame.triangle_fields.push_back(std::move(darcy));
+  }
+  if (std::isfinite(flow_->options().cavitation_pressure)) {
+    Field vapour{"vapour", 1, {}};
+    flow_->vapour(vapour.values);
+    frame.node_fields.push_back(std::move(vapour));
   }
   Field fracture_pressure{"fracture_pressure", 1, {}}, aperture{"aperture", 1, flow_->aperture()};
   Field leakoff{"leakoff_rate", 1, {}};

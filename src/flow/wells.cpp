@@ -144,12 +144,6 @@ std::vector<int> FlowSolver::borehole_wells() const {
   return wells;
 }
 
-double FlowSolver::borehole_volume(int well) const {
-  for (const Borehole& b : boreholes_)
-    if (b.well == well) return b.volume;
-  throw Error("borehole_volume: well " + std::to_string(well) + " is not a borehole");
-}
-
 std::vector<double> FlowSolver::perforation_rates() const {
   std::vector<double> rates;
   for (const PerforatedWell& p : perforated_) rates.insert(rates.end(), p.rate.begin(), p.rate.end());

@@ -97,9 +97,8 @@ class FlowSolver {
   double injection_pressure() const;
   // Wells with perforation friction, in well order: what each perforation took in the last step (m2/s).
   std::vector<double> perforation_rates() const;
-  // Borehole wells (index into options().wells), and the volume of each one's hole at the last fetch (m2).
+  // Borehole wells (index into options().wells).
   std::vector<int> borehole_wells() const;
-  double borehole_volume(int well) const;
   bool in_solve(int vertex) const { return dof_of_vertex_[vertex] >= 0; }
   void darcy_flux(std::vector<double>& flux) const;         // 2 per triangle (m/s)
   void fracture_pressure(std::vector<double>& p) const;     // per fracture edge, mean of its ends (Pa)
