@@ -314,7 +314,7 @@ void FlowSolver::compute_sources(double t0, double t1) {
   for (size_t w = 0; w < options_.wells.size(); ++w) {
     const FlowWell& well = options_.wells[w];
     if (well.kind != FlowWell::Kind::Rate || well.perforation_friction > 0.0) continue;
-    const double rate = span > 0.0 ? well.volume(t0, t1) / span : well.rate(t1);
+    const double rate = well.mean_rate(t0, t1);
     for (size_t k = 0; k < well_dofs_[w].size(); ++k) sources_[well_dofs_[w][k]] += rate * well_shares_[w][k];
   }
   add_perforation_sources(t0, t1);

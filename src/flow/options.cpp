@@ -43,6 +43,8 @@ double FlowWell::volume(double t0, double t1) const {
   return v;
 }
 
+double FlowWell::mean_rate(double t0, double t1) const { return t1 > t0 ? volume(t0, t1) / (t1 - t0) : rate(t1); }
+
 const MatrixProperties& FlowOptions::properties_of(int triangle) const {
   int k = triangle_properties.empty() ? -1 : triangle_properties[triangle];
   return k < 0 ? matrix : region_matrix[k].second;

@@ -62,7 +62,7 @@ void FlowSolver::add_perforation_operator() {
 void FlowSolver::add_perforation_sources(double t0, double t1) {
   for (const PerforatedWell& p : perforated_) {
     const FlowWell& well = options_.wells[p.well];
-    const double span = t1 - t0, rate = span > 0.0 ? well.volume(t0, t1) / span : well.rate(t1);
+    const double rate = well.mean_rate(t0, t1);
     const double total = std::accumulate(p.conductance.begin(), p.conductance.end(), 0.0);
     const double offsets = std::accumulate(p.offset.begin(), p.offset.end(), 0.0);
     for (size_t i = 0; i < p.rate.size(); ++i)
@@ -77,7 +77,7 @@ void FlowSolver::account_perforations(double t0, double t1) {
   for (PerforatedWell& p : perforated_) {
     const FlowWell& well = options_.wells[p.well];
     const std::vector<int>& dofs = well_dofs_[p.well];
-    const double span = t1 - t0, rate = span > 0.0 ? well.volume(t0, t1) / span : well.rate(t1);
+    const double rate = well.mean_rate(t0, t1);
     const double total = std::accumulate(p.conductance.begin(), p.conductance.end(), 0.0);
     const double offsets = std::accumulate(p.offset.begin(), p.offset.end(), 0.0);
     double weighted = 0.0, end = 0.0;

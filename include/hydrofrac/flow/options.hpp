@@ -55,6 +55,7 @@ struct FlowWell {
   double hole_area = 0.0;
   double rate(double t) const;                        // the schedule's value at t
   double volume(double t0, double t1) const;          // exact integral of the schedule over [t0, t1]
+  double mean_rate(double t0, double t1) const;       // its average over [t0, t1]; the rate at t1 if empty
 };
 
 struct FlowOptions {
