@@ -1,4 +1,4 @@
-# Y-Geo style breakdown (seed 000 §7.6): a borehole in impermeable rock under sigma_H = 10 MPa (x)
+# Y-Geo style breakdown (Abuaisha et al. 2015, §7.6): a borehole in impermeable rock under sigma_H = 10 MPa (x)
 # and sigma_h = 5 MPa (y), pressurised through the cavity model until it breaks. Hubbert-Willis:
 # p_b = 3 sigma_h - sigma_H + T = 10 MPa for T = 5 MPa; the cracks run along x, parallel to sigma_H.
 mesh:

@@ -18,7 +18,7 @@ mech:
   residual_friction_angle: 30   # degrees
   fracture_energy_mode1: 60     # J/m2
   fracture_energy_mode2: 600    # J/m2
-  damping_critical: 0.01        # x 2 h sqrt(rho E) (element-critical, seed 002): ~critical for the disc
+  damping_critical: 0.01        # x 2 h sqrt(rho E) (element-critical, Xue and Zhao Eq. 3): ~critical for the disc
   bc:
     top_platen: velocity 0 -0.1 ramp 1e-4     # m/s
     bottom_platen: velocity 0 0.1 ramp 1e-4

@@ -1,4 +1,4 @@
-// Ghassemi et al. (2008) leak-off problem (seed 000 §7.7.2.2): a 1000 m fracture from the injection
+// Ghassemi et al. (2008) leak-off problem (as in Abuaisha et al. 2015, §7.7.2.2): a 1000 m fracture from the injection
 // well (x = 0) to the extraction well (x = L), in a block that reaches 6 diffusion lengths beyond
 // sqrt(cD t) after six months on each side.
 L = 1000;

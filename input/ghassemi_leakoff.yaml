@@ -1,4 +1,4 @@
-# Ghassemi et al. (2008), seed 000 §7.7.2.2, Table 1: injection q0 = 1e-4 m2/s into a 1000 m fracture
+# Ghassemi et al. (2008), as in Abuaisha et al. 2015, §7.7.2.2, Table 1: injection q0 = 1e-4 m2/s into a 1000 m fracture
 # of aperture 1 mm, extraction well at p = 0, uniform leak-off qL0 = m q0 / (2L) with m = 0.5.
 # Closed form: p/p0 = (1 - x/L)(1 - m(1 + x/L)/2), p0 = 12 mu L q0 / w0^3 = 1.2 MPa.
 # Variants: -effects_leakoff darcy (the matrix solve itself, cD = 2.2e-5 m2/s) with

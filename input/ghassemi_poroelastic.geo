@@ -1,4 +1,4 @@
-// Ghassemi et al. (2008), seed 000 §7.7.2.2, with the rock: the half x >= 0 of a 2000 m fracture
+// Ghassemi et al. (2008), as in Abuaisha et al. 2015, §7.7.2.2, with the rock: the half x >= 0 of a 2000 m fracture
 // (injection at its centre x = 0, a symmetry line; extraction at the tip x = L) in a 3000 m x 4000 m
 // block. A structured band of +-B around the fracture line resolves the pore pressure next to it
 // (h along x, h/8 across at the fracture, graded by r); the rest is unstructured.

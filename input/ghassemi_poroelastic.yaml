@@ -1,4 +1,5 @@
-# Ghassemi et al. (2008) Table 1 with the rock (seed 000 §7.7.2.2): water injected at q0 = 1e-4 m2/s into
+# Ghassemi et al. (2008) Table 1 with the rock (as in Abuaisha et al. 2015, §7.7.2.2): water injected at q0 = 1e-4
+# m2/s into
 # each wing of an open 2000 m fracture of aperture w0 = 1 mm, drawn off at the tips (p = 0); it leaks
 # into the matrix (Darcy, cD = 2.2e-5 m2/s), and the pore pressure it raises swells the rock, which
 # closes the fracture (Biot alpha = 1, G = 27.5 GPa, nu = 0.185). The fracture is held open by the

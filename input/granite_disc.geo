@@ -1,4 +1,5 @@
-// Granite disc of seed 001: 75 mm diameter with a 6 mm injection hole at its centre. The grains
+// Granite disc of the heterogeneous-granite DEM study ("Hydraulic fracturing simulation for heterogeneous granite
+// by discrete element method"): 75 mm diameter with a 6 mm injection hole at its centre. The grains
 // (-mech_grains) are Voronoi cells over the triangles; the mesh size sets how finely they are drawn.
 R = 0.0375; r = 0.003;
 Point(1) = {0, 0, 0};

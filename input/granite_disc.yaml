@@ -1,4 +1,5 @@
-# Granite disc of seed 001: 75 mm across, about 2000 Voronoi grains of biotite (10 %), quartz (35 %)
+# Granite disc of the heterogeneous-granite DEM study ("Hydraulic fracturing simulation for heterogeneous granite by
+# discrete element method"): 75 mm across, about 2000 Voronoi grains of biotite (10 %), quartz (35 %)
 # and feldspar (55 %), six mineral contact types with their own strengths (the biotite contacts the
 # weakest, quartz/quartz the strongest), pressurised from a central 6 mm hole through the cavity model
 # until it breaks. Variants by options: confining stress -mech_insitu_stress sxx,syy,0 (with

@@ -1,4 +1,5 @@
-// Granite disc of seed 001 with a weak layer through the hole at 30 degrees, out to 30 mm on both sides
+// Granite disc of the heterogeneous-granite DEM study ("Hydraulic fracturing simulation for heterogeneous granite
+// by discrete element method") with a weak layer through the hole at 30 degrees, out to 30 mm on both sides
 // (give it its strength with -mech_curve_layer_...). Otherwise as granite_disc.geo: 75 mm diameter,
 // a 6 mm injection hole at its centre.
 R = 0.0375; r = 0.003; L = 0.030; c = Cos(Pi / 6); s = Sin(Pi / 6);

@@ -1,4 +1,5 @@
-// Granite disc of seed 001 with a pre-existing crack: a 10 mm joint from the hole wall at 45 degrees.
+// Granite disc of the heterogeneous-granite DEM study ("Hydraulic fracturing simulation for heterogeneous granite
+// by discrete element method") with a pre-existing crack: a 10 mm joint from the hole wall at 45 degrees.
 // Otherwise as granite_disc.geo: 75 mm diameter, a 6 mm injection hole at its centre.
 R = 0.0375; r = 0.003; L = 0.010; c = Cos(Pi / 4); s = Sin(Pi / 4);
 Point(1) = {0, 0, 0};

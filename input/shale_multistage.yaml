@@ -1,4 +1,5 @@
-# Simultaneous multistage fracturing from a horizontal well in shale (seed 002), plan view: four
+# Simultaneous multistage fracturing from a horizontal well in shale (after Xue and Zhao, FDEM analysis of
+# simultaneous fracturing in shale), plan view: four
 # clusters 20 m apart (shale_multistage_tight.geo: 10 m) fed by one wellbore through perforations with
 # entry friction (limited entry) in a 180 m x 180 m block under the Table 1 stresses, with matrix
 # leak-off and a natural fracture across each outer path at y = 15 m. Modelled as the quarter x, y >= 0

@@ -12,8 +12,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
-#include "hydrofrac/couple/simulation.hpp"
-#include "hydrofrac/flow/options.hpp"
+#include "hydrofrac/couple/driver.hpp"
 
 namespace {
 
@@ -72,31 +71,6 @@ std::string petsc_message(const hydrofrac::PetscErrorCapture& capture, const std
   return name_the_option(m);
 }
 
-void print_help(MPI_Comm comm) {
-  using namespace hydrofrac;
-  auto quietly = [](auto&& read) {
-    try {
-      read();
-    } catch (const InputError&) {  // help lists options with their defaults; their values may be unset
-    }
-  };
-  quietly([&] { read_effects(comm); });
-  quietly([&] { read_run_options(comm, ""); });
-  quietly([&] { read_mesh_options(comm); });
-  quietly([&] { read_mech_options(comm, true); });
-  quietly([&] { read_flow_options(comm, Leakoff::Darcy); });
-  PetscPrintf(comm,
-              "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V"
-              " | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
-              "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n"
-              "Flow wells: -flow_well_<point|curve> \"rate Q [T1 Q1 ...] [shared [friction K] | borehole] [at X Y] | "
-              "pressure EXPR [at X Y]\" (m2/s, Pa; K in Pa s2/m4)\n"
-              "Flow conditions: -flow_bc_<curve> \"noflow | pressure EXPR | flux EXPR\" (Pa, m2/s per m); EXPR is a "
-              "formula of x, y, t (m, s)\n"
-              "Per-region matrix: -flow_region_<surface>_permeability|storage|biot_modulus\n"
-              "Flow time stepping and solvers: -flow_ts_type beuler|bdf|cn, -flow_ksp_type, -flow_pc_type (PETSc TS/KSP)\n");
-}
-
 // File names inside a scene are relative to the scene's folder; on the command line, to the cwd.
 // A base scene's are made absolute, so that the scene built on it does not resolve them again.
 void resolve_scene_paths(const std::string& scene, bool absolute = false) {
@@ -152,10 +126,10 @@ int run(const CommandLine& command, hydrofrac::PetscErrorCapture& capture) {
                                     const_cast<char**>(command.argv.data()) + 1));
   }
   if (command.help) {
-    print_help(comm);
+    print_option_help(comm);
     return 0;
   }
-  Simulation simulation(comm, command.scene);
+  Driver simulation(comm, command.scene);
   try {
     simulation.setup();
     simulation.run();

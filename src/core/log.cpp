@@ -23,7 +23,9 @@ PetscLogEvent event(const char* name) {
 }
 }  // namespace
 
-LogStages log_stages() { return {stage("Mesh"), stage("Setup"), stage("Mechanics"), stage("Flow"), stage("Output")}; }
+LogStages log_stages() {
+  return {stage("Mesh"), stage("Setup"), stage("Mechanics"), stage("Flow"), stage("Coupling"), stage("Output")};
+}
 
 LogEvents log_events() {
   LogEvents e{};

@@ -93,14 +93,14 @@ CavityModel::CavityModel(ExplicitSolver& mechanics, const ContinuumMesh& mesh, c
   mechanics_.set_boundary_pressure(wall_, pressure_);
 }
 
-// A broken crack element touching a wet vertex fills, and wets its other end (seed 000 §7.6).
+// A broken crack element touching a wet vertex fills, and wets its other end (Abuaisha et al. 2015, §7.6).
 void CavityModel::grow_wet_region() {
   if (mechanics_.broken_count() == broken_seen_) return;
   broken_seen_ = mechanics_.broken_count();
   for (bool grown = true; grown;) {
     grown = false;
     for (int c = 0; c < topology_.crack_count(); ++c) {
-      if (is_wet_[c] || mechanics_.crack_state(c) != 2) continue;
+      if (is_wet_[c] || mechanics_.crack_state(c) != CrackState::Broken) continue;
       const int v0 = mesh_.triangle_vertices[topology_.crack_a0[c]], v1 = mesh_.triangle_vertices[topology_.crack_a1[c]];
       if (!wet_vertex_[v0] && !wet_vertex_[v1]) continue;
       is_wet_[c] = 1;

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "hydrofrac/core/choice.hpp"
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/couple/cavity.hpp"
@@ -10,6 +11,8 @@
 namespace hydrofrac {
 
 namespace {
+const Choice<CouplingMode> kModes[] = {{"quasistatic", CouplingMode::Quasistatic}, {"dynamic", CouplingMode::Dynamic}};
+
 PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t length) {
   PetscBool stabilise = o.stabilise ? PETSC_TRUE : PETSC_FALSE;
   PetscFunctionBeginUser;
@@ -63,17 +66,17 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
 }
 }  // namespace
 
+const char* coupling_mode_name(CouplingMode mode) { return choice_name(mode, kModes); }
+
 CouplingOptions read_coupling_options(MPI_Comm comm) {
   CouplingOptions o;
   char mode[64] = "quasistatic";
   HF_PETSC(read_block(comm, o, mode, sizeof mode));
-  o.mode = mode;
+  o.mode = parse_choice("couple_mode", mode, kModes, "mode");
   require_positive("couple_dt", o.dt, "s");
-  if (o.mode != "quasistatic" && o.mode != "dynamic")
-    throw InputError("option -couple_mode = " + o.mode + ": allowed: quasistatic, dynamic");
   require_positive("couple_stabilisation_factor", o.stabilisation_factor, "");
   if (o.iterations < 1) throw InputError("option -couple_iterations = " + std::to_string(o.iterations) + " must be >= 1");
-  if (o.iterations > 1 && o.mode == "dynamic")
+  if (o.iterations > 1 && o.mode == CouplingMode::Dynamic)
     throw InputError("option -couple_iterations = " + std::to_string(o.iterations) +
                      ": fixed-point passes need -couple_mode quasistatic (the explicit mechanics cannot step back)");
   require_positive("couple_tolerance", o.tolerance, "");
@@ -131,11 +134,9 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
       topology_(topology),
       options_(options),
       apertures_(mechanics, topology, crack_of_edge_, borehole_walls_) {
-  std::vector<int> crack_of_mesh_edge(mesh.edge_count(), -1);
-  for (int c = 0; c < topology.crack_count(); ++c) crack_of_mesh_edge[topology.crack_edge[c]] = c;
   const FractureEdges& edges = flow.fractures();
   for (int e = 0; e < edges.count(); ++e) {
-    const int c = crack_of_mesh_edge[edges.mesh_edge[e]];
+    const int c = topology.edge_crack[edges.mesh_edge[e]];
     if (c < 0)
       throw InputError("a flow fracture edge lies on the boundary, not on a crack element: couple only embedded curves");
     crack_of_edge_.push_back(c);
@@ -173,7 +174,7 @@ void CoupledLoop::update_compliance() {
   double length = 0.0;
   int open = 0;
   for (int e = 0; e < edges.count(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == 2) length += edges.length[e], ++open;
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) length += edges.length[e], ++open;
   if (open == open_edges_ && !compliance_by_edge_.empty()) return;
   open_edges_ = open;
   const Material& m = mechanics_.options().materials[0];
@@ -181,7 +182,7 @@ void CoupledLoop::update_compliance() {
   compliance_ = options_.stabilisation_factor * M_PI * 0.5 * length / plane_strain_modulus;
   compliance_by_edge_.assign(edges.count(), 0.0);
   for (int e = 0; e < edges.count(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == 2) compliance_by_edge_[e] = compliance_;
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) compliance_by_edge_[e] = compliance_;
   flow_.set_fracture_compliance(compliance_by_edge_);
 }
 
@@ -315,7 +316,7 @@ double CoupledLoop::vertex_opening(int vertex) const {
 }
 
 void CoupledLoop::advance_mechanics(double t_end) {
-  if (options_.mode == "quasistatic") {
+  if (options_.mode == CouplingMode::Quasistatic) {
     mechanics_.solve_quasistatic();
     pass_strain();
     return;

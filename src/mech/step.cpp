@@ -310,14 +310,13 @@ void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<do
   if (cracks) crack_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
 }
 
-int ExplicitSolver::crack_state(int c) const {
-  if (!options_.fracturing) return 0;
-  const bool broken = fracture_.broken[2 * c] && fracture_.broken[2 * c + 1];
-  if (broken) return 2;
+CrackState ExplicitSolver::crack_state(int c) const {
+  if (!options_.fracturing) return CrackState::Intact;
+  if (fracture_.broken[2 * c] && fracture_.broken[2 * c + 1]) return CrackState::Broken;
   return fracture_.broken[2 * c] || fracture_.broken[2 * c + 1] || fracture_.damage[2 * c] > 0 ||
                  fracture_.damage[2 * c + 1] > 0
-             ? 1
-             : 0;
+             ? CrackState::Yielded
+             : CrackState::Intact;
 }
 
 double ExplicitSolver::crack_damage(int c) const {
@@ -327,8 +326,8 @@ double ExplicitSolver::crack_damage(int c) const {
 }
 
 double ExplicitSolver::crack_aperture(int c) const {
-  const int state = crack_state(c);
-  if (state == 0 || (state == 1 && !options_.aperture_on_yield)) return 0.0;
+  const CrackState state = crack_state(c);
+  if (state == CrackState::Intact || (state == CrackState::Yielded && !options_.aperture_on_yield)) return 0.0;
   double opening, slip;
   crack_opening_slip(c, opening, slip);
   return std::max(opening, 0.0) + options_.residual_aperture;

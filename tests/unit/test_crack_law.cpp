@@ -1,4 +1,4 @@
-// One crack element point driven through mode I, mode II and mixed-mode paths (seed 000, 7.1-7.10).
+// One crack element point driven through mode I, mode II and mixed-mode paths (Abuaisha et al. 2015, Eqs. 7.1-7.10).
 #include <gtest/gtest.h>
 
 #include <cmath>

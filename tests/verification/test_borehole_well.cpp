@@ -80,7 +80,7 @@ TEST(BoreholeWell, ElasticHoleTakesThePressure) {
   FlowSolver flow(PETSC_COMM_WORLD, mesh, borehole_flow(mesh, rate, 2e-4), kEnd);
   CouplingOptions c;
   c.dt = 2e-4;
-  c.mode = "dynamic";
+  c.mode = CouplingMode::Dynamic;
   CoupledLoop loop(mechanics, flow, mesh, topology, c);
   loop.set_end_time(kEnd);
   while (loop.time() < kEnd * (1 - 1e-12)) loop.step();

@@ -41,7 +41,7 @@ TensionRun pull(const ContinuumMesh& mesh, const FdemTopology& topology, MechOpt
     if (solver.broken_count() > 0 && -rx / kHeight < 0.05 * run.peak) separated_at = std::min(separated_at, solver.time());
   }
   for (int c = 0; c < topology.crack_count(); ++c)
-    if (solver.crack_state(c) == 2) run.broken.push_back(c);
+    if (solver.crack_state(c) == CrackState::Broken) run.broken.push_back(c);
   return run;
 }
 
@@ -51,7 +51,7 @@ double edge_angle(const ContinuumMesh& mesh, const FdemTopology& topology, int c
 }
 }  // namespace
 
-// Bedding (seed 000 Fig. 9): strength and G scale linearly from `ratio` (parallel) to 1
+// Bedding (Abuaisha et al. 2015, Fig. 9): strength and G scale linearly from `ratio` (parallel) to 1
 // (perpendicular). A tensile crack across the bar is weak when the bedding runs across it.
 TEST(FractureTension, BeddingChangesThePeakByTheLinearLaw) {
   ContinuumMesh mesh = test::rectangle(kLength, kHeight, kSize);
@@ -193,9 +193,9 @@ TEST(FractureTension, PeakStressIsTensileStrength) {
   for (int c = 0; c < topology.crack_count(); ++c) {
     double opening, slip;
     solver.crack_opening_slip(c, opening, slip);
-    if (solver.crack_state(c) == 2)
+    if (solver.crack_state(c) == CrackState::Broken)
       worst_aperture = std::max(worst_aperture, std::abs(solver.crack_aperture(c) - (std::max(opening, 0.0) + 1e-5)));
-    else if (solver.crack_state(c) == 0)
+    else if (solver.crack_state(c) == CrackState::Intact)
       intact_aperture = std::max(intact_aperture, solver.crack_aperture(c));
   }
   std::printf("apertures: broken elements within %.1e m of opening + residual, intact ones %.1e m (tolerance 0)\n",

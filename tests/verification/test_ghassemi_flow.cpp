@@ -1,4 +1,4 @@
-// Ghassemi et al. (2008) leak-off problem, seed 000 §7.7.2.2: lubrication flow in a 1000 m fracture
+// Ghassemi et al. (2008) leak-off problem (Abuaisha et al. 2015, §7.7.2.2): lubrication flow in a 1000 m fracture
 // between an injection well (x = 0) and an extraction well at p = 0 (x = L).
 #include <gtest/gtest.h>
 

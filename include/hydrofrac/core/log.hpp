@@ -5,7 +5,7 @@
 namespace hydrofrac {
 
 struct LogStages {
-  PetscLogStage mesh, setup, mechanics, flow, output;
+  PetscLogStage mesh, setup, mechanics, flow, coupling, output;
 };
 
 struct LogEvents {

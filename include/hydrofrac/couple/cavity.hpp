@@ -1,4 +1,4 @@
-// The Y-Geo cavity (pump) model, seed 000 Eq. 7.20-7.24: an impermeable, inviscid fluid fills the
+// The Y-Geo cavity (pump) model (Abuaisha et al. 2015, Eqs. 7.20-7.24): an impermeable, inviscid fluid fills the
 // borehole and every broken crack element connected to it; its pressure follows from the injected
 // mass and the cavity volume, p = p0 + Kf ln(m / (V rho0)), and acts on every wet edge.
 #pragma once

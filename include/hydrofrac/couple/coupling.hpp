@@ -14,9 +14,12 @@
 
 namespace hydrofrac {
 
+enum class CouplingMode { Quasistatic, Dynamic };
+const char* coupling_mode_name(CouplingMode mode);
+
 struct CouplingOptions {
   double dt = 0.0;                    // -couple_dt: coupling step, s
-  std::string mode = "quasistatic";   // -couple_mode: quasistatic (implicit solve) | dynamic (explicit sub-steps)
+  CouplingMode mode = CouplingMode::Quasistatic;  // -couple_mode: quasistatic (implicit solve) | dynamic (explicit sub-steps)
   bool stabilise = true;              // -couple_stabilise: fixed-stress-style fracture storage
   double stabilisation_factor = 1.0;  // -couple_stabilisation_factor: times the estimated dw/dp
   int iterations = 1;                 // -couple_iterations: fixed-point passes per step (quasistatic), at most

@@ -1,4 +1,5 @@
-// The crack-element law of Y-Geo (seed 000, Eq. 7.1-7.10): a pre-peak penalty branch, Evans-Marthe
+// The crack-element law of Y-Geo (Munjiza 2004; Abuaisha et al. 2015, Eqs. 7.1-7.10): a pre-peak penalty branch,
+// Evans-Marthe
 // softening f(D), elliptical mixed-mode damage, and a broken element that stays as a frictional joint.
 // Evaluated at one point (an end of a crack element) per call; tension and opening are positive.
 #pragma once

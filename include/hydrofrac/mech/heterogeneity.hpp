@@ -1,5 +1,6 @@
-// Heterogeneity of the rock: grain-based minerals (seed 001), Weibull scatter of strength, and
-// bedding anisotropy (seed 000 Fig. 9). Pure functions of the mesh and the options, seeded.
+// Heterogeneity of the rock: grain-based minerals (after the heterogeneous-granite DEM study, "Hydraulic fracturing
+// simulation for heterogeneous granite by discrete element method"), Weibull scatter of strength, and
+// bedding anisotropy (Abuaisha et al. 2015, Fig. 9). Pure functions of the mesh and the options, seeded.
 #pragma once
 #include <vector>
 

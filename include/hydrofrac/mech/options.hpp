@@ -54,7 +54,8 @@ void resolve_boundary_condition(BoundaryCondition& bc, const ContinuumMesh& mesh
 BoundaryCondition parse_boundary_condition(const std::string& boundary, const std::string& text,
                                            const ContinuumMesh& mesh);
 
-// Crack-element strength of the interface between two materials (seed 001's contact types).
+// Crack-element strength of the interface between two materials (the six contact types of the heterogeneous-granite
+// DEM study ("Hydraulic fracturing simulation for heterogeneous granite by discrete element method")).
 // NaN fields fall back to the weaker side's value.
 struct PairStrength {
   std::string first, second;  // material names (regions or minerals)

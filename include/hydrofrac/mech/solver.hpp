@@ -17,6 +17,8 @@
 
 namespace hydrofrac {
 
+enum class CrackState : int { Intact = 0, Yielded = 1, Broken = 2 };  // yielded: damaged, not broken
+
 struct EnergyTerms {
   double time = 0.0;                 // s, the step at which they were evaluated
   double kinetic = 0.0;              // J/m (per unit thickness)
@@ -76,8 +78,8 @@ class ExplicitSolver {
   void triangle_stress(int t, double stress[4]) const;
   // Opening (normal) and slip (tangential) at the crack element's midpoint, m.
   void crack_opening_slip(int c, double& opening, double& slip) const;
-  // Crack-element state: 0 intact, 1 yielded (damaged), 2 broken; damage = the larger of its two ends.
-  int crack_state(int c) const;
+  // Crack-element state (its number is what fields.h5 stores); damage = the larger of its two ends.
+  CrackState crack_state(int c) const;
   double crack_damage(int c) const;
   // Hydraulic aperture, m: opening (never negative) plus the residual aperture on broken elements
   // (and yielded ones with -mech_aperture_on_yield); 0 on intact rock. The flow will read it.
@@ -88,7 +90,7 @@ class ExplicitSolver {
   double crack_length(int c) const { return crack_.length[c]; }  // reference length, m
   bool fracturing() const { return options_.fracturing; }
   const ContactTotals* contact() const { return contact_ ? &last_contact_ : nullptr; }
-  // Process-zone sizes of seed 000 Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
+  // Process-zone sizes of Abuaisha et al. 2015, Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
   // pi E dc / 32 ft) of the material with the lowest ft, with dc on an element of length h.
   void process_zone(double h, double& short_crack, double& long_crack) const;
   // Total reaction force on a boundary with a displacement condition, N/m.

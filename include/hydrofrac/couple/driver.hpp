@@ -1,19 +1,17 @@
-// The driver: builds the rooms the scene asks for and runs the time loop.
+// The driver: builds the physics the scene asks for (through the registry), runs one stepping loop
+// for any combination of them, and writes what each reports.
 #pragma once
 #include <petscsys.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/core/interrupt.hpp"
-#include "hydrofrac/couple/cavity.hpp"
-#include "hydrofrac/couple/coupling.hpp"
+#include "hydrofrac/core/physics.hpp"
 #include "hydrofrac/couple/effects.hpp"
-#include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/io/output.hpp"
-#include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 #include "hydrofrac/mesh/topology.hpp"
 
@@ -36,73 +34,62 @@ struct RunOptions {
 
 RunOptions read_run_options(MPI_Comm comm, const std::string& scene);
 
-class Simulation {
+// -help: every module's options with their units and defaults.
+void print_option_help(MPI_Comm comm);
+
+class Driver {
  public:
-  Simulation(MPI_Comm comm, const std::string& scene);
-  ~Simulation();
-  void setup();  // reads and validates every option, meshes, builds the solver and writers
+  Driver(MPI_Comm comm, const std::string& scene);
+  ~Driver();
+  void setup();  // reads and validates every option, meshes, builds the physics and the writers
   void run();    // the time loop; writes the summary (status complete or failed)
   void fail(const std::string& message);  // marks the run failed in summary.json, if it exists
 
  private:
+  struct Wall {  // wall seconds
+    double mesh = 0, setup = 0, steps = 0, output = 0;
+  };
+  struct Peak {  // the largest watched (injection or cavity) pressure so far
+    double pressure = 0, time = 0;
+    bool seen = false;
+    std::string what = "injection";
+  };
+  void build_physics();
   void setup_output(StateArchive* restart);
-  void setup_flow_output(StateArchive* restart);
-  // Checkpoints: the run's identity (scene, effects, mesh, ranks), its own marks and every module's state.
+  bool finished() const;
+  void write_frame();
+  void write_row();
+  void print_start() const;
+  void print_end() const;
+  // Checkpoints (run_record.cpp): the run's identity (scene, effects, mesh, ranks), its marks and every
+  // physics' state; after each step, a checkpoint when one is due and the stop a signal asked for.
   void archive_identity(StateArchive& a);
   void archive_state(StateArchive& a);
   void write_checkpoint();
-  // After each step: a checkpoint when one is due, and the stop a signal asked for.
   void after_step(double time, const StopSignals& signals);
-  void finish_checkpoint(bool stopped_early);  // at the end of the loop, before its last frame
-  void write_last_frame();
-  void run_mechanics();
-  void run_flow();
-  void run_coupled();
-  void write_coupled_series_row();
-  std::vector<std::string> coupled_series_columns() const;
-  void write_frame();
-  void write_flow_frame();
-  void write_series_row();
-  void write_flow_series_row();
-  void print_flow_start();
-  void print_flow_end();
-  void print_flow_line();
-  void write_plots();
-  std::vector<std::string> flow_series_columns() const;
-  std::vector<double> flow_row(double time, long step);
-  int injection_vertex_ = -1;  // where the first rate well injects, or -1
+  void finish_checkpoint(bool stopped_early);
   void write_summary(const std::string& status, const std::string& message);
-  void print_start();
-  void print_end();
+  void write_plots();
 
   MPI_Comm comm_;
   std::string scene_;
+  int rank_ = 0;
   Effects effects_;
   RunOptions run_;
-  MeshOptions mesh_options_;
-  MechOptions mech_options_;  // read before meshing, resolved against the mesh after
   ContinuumMesh mesh_;
   FdemTopology topology_;
-  std::unique_ptr<ExplicitSolver> solver_;   // only with mechanics
-  FlowOptions flow_options_;
-  std::unique_ptr<FlowSolver> flow_;         // only with a fluid
-  CouplingOptions couple_options_;
-  std::unique_ptr<CoupledLoop> coupling_;    // only with mechanics and a fluid
-  CavityOptions cavity_options_;
-  std::unique_ptr<CavityModel> cavity_;      // only with -effects_fluid cavity
-  int rank_ = 0;
+  std::vector<std::unique_ptr<Physics>> physics_;  // in registry order
+  Stepper* clock_ = nullptr;                       // the physics that keeps the run's time
+  OutputLayout layout_;
   std::unique_ptr<FieldWriter> fields_;
   std::unique_ptr<SeriesWriter> series_;
-  double wall_mesh_ = 0, wall_setup_ = 0, wall_mech_ = 0, wall_flow_ = 0, wall_output_ = 0;
-  bool output_ready_ = false;
-  double peak_pressure_ = 0.0, peak_time_ = 0.0;  // largest injection or cavity pressure so far
-  bool has_peak_ = false;
+  Wall wall_;
+  Peak peak_;
+  bool output_ready_ = false, restarted_ = false;
   double next_frame_ = 0.0, next_row_ = 0.0, next_checkpoint_ = 0.0;  // simulated s
-  bool restarted_ = false;
   double restart_time_ = 0.0;
   std::string restart_series_;  // series.csv as the checkpoint kept it
-  void note_pressure(double time, double pressure);
-  void print_peak();
+  std::string restart_file_;    // the checkpoint of -restart, while it is read
 };
 
 }  // namespace hydrofrac

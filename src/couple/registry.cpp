@@ -1,0 +1,131 @@
+// The registry of physics: one builder each, in build order.
+#include "hydrofrac/couple/registry.hpp"
+
+#include <cmath>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/couple/coupled_physics.hpp"
+#include "hydrofrac/flow/physics.hpp"
+#include "hydrofrac/mech/physics.hpp"
+
+namespace hydrofrac {
+
+namespace {
+template <class Read>
+void quietly(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {  // help lists options with their defaults; their values may be unset
+  }
+}
+
+class MechanicsBuilder : public PhysicsBuilder {
+ public:
+  bool wanted(const Effects& e) const override { return e.has_mechanics(); }
+  void help(MPI_Comm comm) override {
+    quietly([&] { read_mech_options(comm, true, true); });
+    PetscPrintf(comm, "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | "
+                "velocity_x V | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
+                "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
+  }
+  void read_options(SceneSetup& scene) override {
+    int size = 1;
+    MPI_Comm_size(scene.comm, &size);
+    if (size > 1)
+      throw InputError("the explicit mechanics runs on one MPI rank in this version; run without mpiexec "
+                       "(flow-only scenes, -effects_mechanics none, run on several)");
+    options_ = read_mech_options(scene.comm, scene.effects.mechanics == Mechanics::Fdem,
+                                 scene.effects.contact == ContactModel::Full);
+  }
+  bool needs_topology() const override { return true; }
+  void resolve(SceneSetup& scene) override {
+    resolve_mech_options(options_, *scene.mesh);
+    if (options_.gravity_on) scene.effects.note("gravity", "on", "-mech_gravity");
+    if (options_.insitu_on) scene.effects.note("in-situ stress", "on", "-mech_insitu_stress");
+  }
+  std::unique_ptr<Physics> build(SceneSetup& scene) override {
+    return std::make_unique<MechanicsPhysics>(scene.comm, *scene.mesh, *scene.topology, std::move(options_),
+                                              scene.time_end);
+  }
+
+ private:
+  MechOptions options_;
+};
+
+class FlowBuilder : public PhysicsBuilder {
+ public:
+  bool wanted(const Effects& e) const override { return e.fluid == Fluid::Lubrication; }
+  void help(MPI_Comm comm) override {
+    quietly([&] { read_flow_options(comm, Leakoff::Darcy); });
+    PetscPrintf(comm, "Flow wells: -flow_well_<point|curve> \"rate Q [T1 Q1 ...] [shared [friction K] | borehole] "
+                "[at X Y] | pressure EXPR [at X Y]\" (m2/s, Pa; K in Pa s2/m4)\n"
+                "Flow conditions: -flow_bc_<curve> \"noflow | pressure EXPR | flux EXPR\" (Pa, m2/s per m); EXPR is "
+                "a formula of x, y, t (m, s)\n"
+                "Per-region matrix: -flow_region_<surface>_permeability|storage|biot_modulus\n"
+                "Flow time stepping and solvers: -flow_ts_type beuler|bdf|cn, -flow_ksp_type, -flow_pc_type "
+                "(PETSc TS/KSP)\n");
+  }
+  void read_options(SceneSetup& scene) override { options_ = read_flow_options(scene.comm, scene.effects.leakoff); }
+  void resolve(SceneSetup& scene) override {
+    if (scene.coupling_step > 0.0) options_.dt = scene.coupling_step;  // one flow step per coupling step
+    resolve_flow_options(options_, *scene.mesh);
+    if (options_.gravity_on && !scene.effects.noted("gravity")) scene.effects.note("gravity", "on", "-mech_gravity");
+    if (std::isfinite(options_.cavitation_pressure))
+      scene.effects.note("cavitation", "on (the void holds vapour)", "-flow_cavitation_pressure");
+    for (const FlowWell& well : options_.wells)
+      if (well.borehole || well.perforation_friction > 0.0)
+        scene.effects.note(well.borehole ? "borehole well" : "perforation friction", "", "-flow_well_" + well.name);
+  }
+  std::unique_ptr<Physics> build(SceneSetup& scene) override {
+    return std::make_unique<FlowPhysics>(scene.comm, *scene.mesh, options_, scene.time_end);
+  }
+
+ private:
+  FlowOptions options_;
+};
+
+class CouplingBuilder : public PhysicsBuilder {
+ public:
+  bool wanted(const Effects& e) const override { return e.fluid == Fluid::Lubrication && e.has_mechanics(); }
+  void help(MPI_Comm comm) override { quietly([&] { read_coupling_options(comm); }); }
+  void read_options(SceneSetup& scene) override {
+    options_ = read_coupling_options(scene.comm);
+    options_.poroelastic = scene.effects.poroelastic;
+    scene.coupling_step = options_.dt;
+  }
+  std::unique_ptr<Physics> build(SceneSetup& scene) override {
+    auto* mechanics = scene.find<MechanicsPhysics>();
+    auto* flow = scene.find<FlowPhysics>();
+    return std::make_unique<CoupledPhysics>(mechanics->solver(), flow->solver(), *scene.mesh, *scene.topology,
+                                            options_, flow->injection_vertex(), scene.time_end);
+  }
+
+ private:
+  CouplingOptions options_;
+};
+
+class CavityBuilder : public PhysicsBuilder {
+ public:
+  bool wanted(const Effects& e) const override { return e.fluid == Fluid::Cavity; }
+  void help(MPI_Comm comm) override { quietly([&] { read_cavity_options(comm); }); }
+  void read_options(SceneSetup& scene) override { options_ = read_cavity_options(scene.comm); }
+  std::unique_ptr<Physics> build(SceneSetup& scene) override {
+    return std::make_unique<CavityPhysics>(scene.find<MechanicsPhysics>()->solver(), *scene.mesh, *scene.topology,
+                                           options_);
+  }
+
+ private:
+  CavityOptions options_;
+};
+}  // namespace
+
+std::vector<std::unique_ptr<PhysicsBuilder>> physics_builders() {
+  std::vector<std::unique_ptr<PhysicsBuilder>> registry;
+  registry.push_back(std::make_unique<MechanicsBuilder>());
+  registry.push_back(std::make_unique<FlowBuilder>());
+  registry.push_back(std::make_unique<CouplingBuilder>());
+  registry.push_back(std::make_unique<CavityBuilder>());
+  return registry;
+}
+
+}  // namespace hydrofrac
