@@ -123,7 +123,7 @@ void Driver::run() {
       write_row();
       next_row_ = clock_->row_time() + run_.series_interval;
     }
-    if (run_.fields_interval > 0 && clock_->time() >= next_frame_ && clock_->interval_frame(finished())) {
+    if (run_.fields_interval > 0 && clock_->time() >= next_frame_ && !finished()) {  // the last frame follows
       write_frame();
       next_frame_ += run_.fields_interval * std::floor((clock_->time() - next_frame_) / run_.fields_interval + 1);
     }

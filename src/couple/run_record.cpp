@@ -122,8 +122,7 @@ void Driver::write_summary(const std::string& status, const std::string& message
       .add("triangles", static_cast<long>(mesh_.triangle_count()))
       .add("min_edge_length_m", mesh_.min_edge_length()).add("mean_edge_length_m", mesh_.mean_edge_length());
   for (const auto& p : physics_) p->summary(physics, mesh);
-  for (const EffectLine& effect : effects_.listing())  // a line with no value: its name cut as before the restructuring
-    effects.add(effect.name, effect.value.empty() ? effect.name.substr(1) : effect.value);
+  for (const EffectLine& effect : effects_.listing()) effects.add(effect.name, effect.value.empty() ? "on" : effect.value);
   std::string split;
   wall.add("mesh_s", wall_.mesh).add("setup_s", wall_.setup);
   if (clock_) clock_->wall_split(wall_.steps, wall, split);

@@ -44,8 +44,6 @@ class Stepper {
   virtual double next_dt() const = 0;  // s, for the other physics' before_step
   virtual bool reached_end() const = 0;
   virtual double frame_time() const { return time(); }
-  // An interval frame is written while the run goes on (finished: the end time or the step limit).
-  virtual bool interval_frame(bool finished) const { return !finished; }
   // Rows: written at the start or not; whether one is due now (rows every series_interval after the
   // last, next_row: the time of the next); the time and step it stands for.
   virtual bool initial_row() const = 0;

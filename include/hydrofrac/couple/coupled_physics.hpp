@@ -27,7 +27,6 @@ class CoupledPhysics : public Physics, public Stepper {
   // Frames carry the mechanics' clock, as before the restructuring (it stays 0 in the quasi-static mode).
   double frame_time() const override { return mechanics_.time(); }
   bool initial_row() const override { return true; }
-  bool interval_frame(bool /*finished*/) const override { return !reached_end(); }  // as before the restructuring
   bool row_due(double /*next_row*/) const override { return true; }  // every coupling step
   const char* step_name() const override { return "coupling step"; }
   void wall_split(double steps_s, JsonObject& wall, std::string& line) const override;

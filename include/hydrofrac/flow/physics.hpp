@@ -34,7 +34,6 @@ class FlowPhysics : public Physics, public Stepper {
   double next_dt() const override { return solver_->last_dt(); }
   bool reached_end() const override { return solver_->finished(); }
   bool initial_row() const override { return true; }
-  bool interval_frame(bool /*finished*/) const override { return !reached_end(); }  // as before the restructuring
   bool row_due(double next_row) const override;
   const char* step_name() const override { return "flow step"; }
   void wall_split(double steps_s, JsonObject& wall, std::string& line) const override;
