@@ -44,7 +44,7 @@ target_link_libraries(hydrofrac_lib
   PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen ${GMSH_LIBRARY}
   PRIVATE hydrofrac_warnings)
 target_compile_definitions(hydrofrac_lib PUBLIC HYDROFRAC_VERSION="${PROJECT_VERSION}"
-  HYDROFRAC_PYTHON="${DEBIAN_PYTHON}" HYDROFRAC_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/src/io/plot_run.py")
+  HYDROFRAC_PYTHON="${DEBIAN_PYTHON}" HYDROFRAC_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/python/plot_run.py")
 
 add_executable(hydrofrac src/app/main.cpp)
 target_link_libraries(hydrofrac PRIVATE hydrofrac_lib hydrofrac_warnings)

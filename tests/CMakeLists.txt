@@ -52,7 +52,7 @@ hydrofrac_script_test(verification hubbert_willis 600 $<TARGET_FILE:hydrofrac> $
 hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofrac>
                       ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
 hydrofrac_script_test(verification ghassemi_poroelastic 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/ghassemi_poroelastic.yaml)
-hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/src/io/study.py $<TARGET_FILE:hydrofrac>
+hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/tools/python/study.py $<TARGET_FILE:hydrofrac>
                       ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification leakoff_scene 300 $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
 hydrofrac_script_test(verification granite_disc 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc.yaml)

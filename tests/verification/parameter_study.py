@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The parameter-study command (src/io/study.py) on the kgd scene, shortened to 0.02 s: two injection
+"""The parameter-study command (tools/python/study.py) on the kgd scene, shortened to 0.02 s: two injection
 rates, run side by side. It must write one row per run and the six plots, and the physics must show:
 at twice the rate the toughness-dominated fracture is longer, by about 2^(2/3) = 1.59 (K vertex,
 l ~ (Q t)^(2/3)); asserted > 1.3. Bad study input must stop with a one-line message."""

@@ -3,7 +3,7 @@
 compare the runs in a CSV table and in plots (breakdown pressure, fracture length, broken length by
 mode, leaked volume).
 
-    python3 src/io/study.py -scene input/kgd.yaml --vary "flow_well_well=rate 1e-3;rate 2e-3" \\
+    python3 tools/python/study.py -scene input/kgd.yaml --vary "flow_well_well=rate 1e-3;rate 2e-3" \\
         [--vary "mech_damping_critical=1e-3;2e-3"] [--jobs N] [--out DIR] [--hydrofrac build/hydrofrac] \\
         [-- extra hydrofrac options]
 
