@@ -44,10 +44,29 @@ target_link_libraries(hydrofrac_lib
   PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen ${GMSH_LIBRARY}
   PRIVATE hydrofrac_warnings)
 target_compile_definitions(hydrofrac_lib PUBLIC HYDROFRAC_VERSION="${PROJECT_VERSION}"
-  HYDROFRAC_PYTHON="${DEBIAN_PYTHON}" HYDROFRAC_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/tools/python/plot_run.py")
+  HYDROFRAC_PYTHON="${DEBIAN_PYTHON}")
 
 add_executable(hydrofrac src/app/main.cpp)
 target_link_libraries(hydrofrac PRIVATE hydrofrac_lib hydrofrac_warnings)
+
+# --- the Python scripts, found by the binary relative to itself (src/io/scripts.cpp) -------------
+# Copied at build time into build/share/hydrofrac/python (re-copied when one changes) and installed
+# into PREFIX/share/hydrofrac/python, beside PREFIX/bin/hydrofrac. Only the shipped ones: the other
+# scripts in tools/python are for developers.
+set(HF_SCRIPT_SUBDIR share/hydrofrac/python)
+set_property(SOURCE src/io/scripts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HYDROFRAC_SCRIPT_SUBDIR="${HF_SCRIPT_SUBDIR}")
+set(HF_SCRIPTS plot_run.py study.py)
+set(HF_SCRIPT_COPIES)
+foreach(script ${HF_SCRIPTS})
+  set(copy ${CMAKE_BINARY_DIR}/${HF_SCRIPT_SUBDIR}/${script})
+  add_custom_command(OUTPUT ${copy}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/tools/python/${script} ${copy}
+    DEPENDS ${PROJECT_SOURCE_DIR}/tools/python/${script} COMMENT "Copying tools/python/${script}")
+  list(APPEND HF_SCRIPT_COPIES ${copy})
+endforeach()
+add_custom_target(hydrofrac_scripts ALL DEPENDS ${HF_SCRIPT_COPIES})
+add_dependencies(hydrofrac hydrofrac_scripts)
 
 # --- tests and benchmarks ------------------------------------------------------
 enable_testing()

@@ -9,6 +9,7 @@
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/core/progress.hpp"
 #include "hydrofrac/io/checkpoint.hpp"
+#include "hydrofrac/io/scripts.hpp"
 
 namespace hydrofrac {
 
@@ -606,7 +607,13 @@ void Simulation::print_flow_end() {
 void Simulation::write_plots() {
   if (!run_.plots || rank_ != 0) return;
   fields_.reset();  // closes fields.h5, which HDF5 locks while it is open
-  const std::string command = std::string(HYDROFRAC_PYTHON) + " " + HYDROFRAC_PLOT_SCRIPT + " '" + run_.output_dir + "'";
+  const std::string script = script_path("plot_run.py");
+  if (script.empty()) {
+    HF_PETSC(PetscPrintf(comm_, "warning: the plots were not drawn (plot_run.py not found in %s); the results are "
+                         "complete\n", script_dirs_text().c_str()));
+    return;
+  }
+  const std::string command = std::string(HYDROFRAC_PYTHON) + " '" + script + "' '" + run_.output_dir + "'";
   std::fflush(stdout);
   if (std::system(command.c_str()) != 0)
     PetscPrintf(comm_, "warning: the plots were not drawn (%s failed); the results are complete\n", command.c_str());
