@@ -68,6 +68,11 @@ endforeach()
 add_custom_target(hydrofrac_scripts ALL DEPENDS ${HF_SCRIPT_COPIES})
 add_dependencies(hydrofrac hydrofrac_scripts)
 
+# --- cmake --install build --prefix DIR: DIR/bin/hydrofrac, DIR/share/hydrofrac/{python,input} ------
+install(TARGETS hydrofrac RUNTIME DESTINATION bin)
+install(PROGRAMS ${HF_SCRIPT_COPIES} DESTINATION ${HF_SCRIPT_SUBDIR})
+install(DIRECTORY input/ DESTINATION share/hydrofrac/input FILES_MATCHING PATTERN "*.yaml" PATTERN "*.geo")
+
 # --- tests and benchmarks ------------------------------------------------------
 enable_testing()
 add_subdirectory(tests)
