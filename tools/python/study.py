@@ -9,7 +9,10 @@ mode, leaked volume).
 
 Each --vary is OPTION=V1;V2;... (the option without its leading dash; values separated by ';', so a
 value may hold spaces and commas, e.g. "mech_insitu_stress=-10e6,-5e6,0;-20e6,-5e6,0"). With two, every
-pair is run. Writes DIR/study.csv and DIR/study_<metric>.png; each run keeps its own folder DIR/run_<k>."""
+pair is run. Writes DIR/study.csv and DIR/study_<metric>.png; each run keeps its own folder DIR/run_<k>.
+Without --hydrofrac, the binary beside this script is used: PREFIX/bin/hydrofrac when installed
+(PREFIX/share/hydrofrac/python/study.py), build/hydrofrac from the build tree's copy or from
+tools/python, else hydrofrac on the PATH."""
 import argparse
 import concurrent.futures
 import csv
@@ -17,6 +20,7 @@ import itertools
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import time
@@ -139,6 +143,23 @@ def plot(rows, varies, out_root):
     return written
 
 
+def hydrofrac_candidates():
+    """Where the binary lies relative to this script: installed, the build tree's copy, the source tree."""
+    here = os.path.dirname(os.path.realpath(__file__))
+    return [os.path.normpath(os.path.join(here, *parts)) for parts in
+            ((os.pardir,) * 3 + ("bin", "hydrofrac"),  # PREFIX/share/hydrofrac/python -> PREFIX/bin
+             (os.pardir,) * 3 + ("hydrofrac",),  # build/share/hydrofrac/python -> build
+             (os.pardir,) * 2 + ("build", "hydrofrac"))]  # tools/python -> build
+
+
+def default_hydrofrac():
+    """The first executable candidate, else hydrofrac on the PATH; None when there is none."""
+    for path in hydrofrac_candidates():
+        if os.path.isfile(path) and os.access(path, os.X_OK):
+            return path
+    return shutil.which("hydrofrac")
+
+
 def main():
     argv = sys.argv[1:]
     extra = []
@@ -150,8 +171,7 @@ def main():
     parser.add_argument("--vary", action="append", required=True, help="OPTION=V1;V2;... (at most two)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="runs at once (default: the cores)")
     parser.add_argument("--out", default="study", help="folder for the runs, study.csv and the plots")
-    parser.add_argument("--hydrofrac", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..",
-                                                             "build", "hydrofrac"))
+    parser.add_argument("--hydrofrac", help="the hydrofrac binary (default: the one beside this script, else PATH)")
     args = parser.parse_args(argv)
     if len(args.vary) > 2:
         parser.error(f"--vary given {len(args.vary)} times: at most two options are varied together")
@@ -159,13 +179,19 @@ def main():
         parser.error(f"--jobs {args.jobs}: must be >= 1")
     if not os.path.exists(args.scene):
         parser.error(f"-scene {args.scene}: file not found")
+    if args.hydrofrac is None:
+        args.hydrofrac = default_hydrofrac()
+        if args.hydrofrac is None:
+            parser.error("no hydrofrac binary found in " + ", ".join(hydrofrac_candidates()) +
+                         " or on the PATH (build first, or give --hydrofrac PATH)")
     if not os.access(args.hydrofrac, os.X_OK):
         parser.error(f"--hydrofrac {args.hydrofrac}: not an executable (build first, or give its path)")
     varies = [parse_vary(v) for v in args.vary]
     os.makedirs(args.out, exist_ok=True)
     combos = list(itertools.product(*[[(name, v) for v in values] for name, values in varies]))
     jobs = [(k, args.hydrofrac, args.scene, combo, extra, args.out) for k, combo in enumerate(combos)]
-    print(f"study: {len(jobs)} runs of {args.scene}, {args.jobs} at once, in {args.out}", flush=True)
+    print(f"study: {len(jobs)} runs of {args.scene} by {args.hydrofrac}, {args.jobs} at once, in {args.out}",
+          flush=True)
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = []
         for row in pool.map(run_one, jobs):
