@@ -54,6 +54,8 @@ hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofr
 hydrofrac_script_test(verification ghassemi_poroelastic 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/ghassemi_poroelastic.yaml)
 hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/tools/python/study.py $<TARGET_FILE:hydrofrac>
                       ${HF_INPUT}/kgd.yaml)
+# cmake --install into a temporary prefix; the installed binary runs a scene and draws its plots from elsewhere.
+hydrofrac_script_test(verification installed_tree 300 ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
 hydrofrac_script_test(verification leakoff_scene 300 $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
 hydrofrac_script_test(verification granite_disc 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc.yaml)
 hydrofrac_script_test(verification granite_lubrication 600 $<TARGET_FILE:hydrofrac>
