@@ -14,6 +14,7 @@
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/couple/driver.hpp"
 #include "hydrofrac/io/checkpoint.hpp"
+#include "hydrofrac/io/scripts.hpp"
 
 namespace hydrofrac {
 
@@ -142,7 +143,13 @@ void Driver::write_summary(const std::string& status, const std::string& message
 void Driver::write_plots() {
   if (!run_.plots || rank_ != 0) return;
   fields_.reset();  // closes fields.h5, which HDF5 locks while it is open
-  const std::string command = std::string(HYDROFRAC_PYTHON) + " " + HYDROFRAC_PLOT_SCRIPT + " '" + run_.output_dir + "'";
+  const std::string script = script_path("plot_run.py");
+  if (script.empty()) {
+    HF_PETSC(PetscPrintf(comm_, "warning: the plots were not drawn (plot_run.py not found in %s); the results are "
+                         "complete\n", script_dirs_text().c_str()));
+    return;
+  }
+  const std::string command = std::string(HYDROFRAC_PYTHON) + " '" + script + "' '" + run_.output_dir + "'";
   std::fflush(stdout);
   if (std::system(command.c_str()) != 0)
     PetscPrintf(comm_, "warning: the plots were not drawn (%s failed); the results are complete\n", command.c_str());
