@@ -32,13 +32,10 @@ if(HYDROFRAC_SANITIZE)
 endif()
 
 # --- the library, one folder per module --------------------------------------
-file(GLOB HF_CORE   CONFIGURE_DEPENDS src/core/*.cpp)
-file(GLOB HF_MESH   CONFIGURE_DEPENDS src/mesh/*.cpp)
-file(GLOB HF_MECH   CONFIGURE_DEPENDS src/mech/*.cpp)
-file(GLOB HF_IO     CONFIGURE_DEPENDS src/io/*.cpp)
-file(GLOB HF_FLOW   CONFIGURE_DEPENDS src/flow/*.cpp)
-file(GLOB HF_COUPLE CONFIGURE_DEPENDS src/couple/*.cpp)
-add_library(hydrofrac_lib STATIC ${HF_CORE} ${HF_MESH} ${HF_MECH} ${HF_FLOW} ${HF_IO} ${HF_COUPLE})
+# Every module folder of src/ but app/ (main): a new physics adds its folder and nothing here.
+file(GLOB HF_SOURCES CONFIGURE_DEPENDS src/*/*.cpp)
+list(FILTER HF_SOURCES EXCLUDE REGEX "/src/app/")
+add_library(hydrofrac_lib STATIC ${HF_SOURCES})
 target_include_directories(hydrofrac_lib PUBLIC include PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(hydrofrac_lib
   PUBLIC PkgConfig::PETSC PkgConfig::HDF5 MPI::MPI_CXX Eigen3::Eigen ${GMSH_LIBRARY}
