@@ -82,7 +82,8 @@ void Driver::build_physics() {
   std::vector<std::string> unused = report_unused_options(comm_);
   if (run_.error_on_unused && !unused.empty())
     throw InputError("option -" + unused.front() + " was given but no module uses it (-error_on_unused_options)");
-  for (auto& builder : builders) physics_.push_back(builder->build(scene));
+  for (auto& builder : builders)
+    if (std::unique_ptr<Physics> physics = builder->build(scene)) physics_.push_back(std::move(physics));
   for (auto& physics : physics_) physics->ready();
   for (auto& physics : physics_)  // the last one with a clock drives: it joins those built before it
     if (Stepper* stepper = physics->stepper()) clock_ = stepper;

@@ -7,6 +7,7 @@
 #include "hydrofrac/couple/coupled_physics.hpp"
 #include "hydrofrac/flow/physics.hpp"
 #include "hydrofrac/mech/physics.hpp"
+#include "hydrofrac/probe/probe.hpp"
 
 namespace hydrofrac {
 
@@ -125,6 +126,7 @@ std::vector<std::unique_ptr<PhysicsBuilder>> physics_builders() {
   registry.push_back(std::make_unique<FlowBuilder>());
   registry.push_back(std::make_unique<CouplingBuilder>());
   registry.push_back(std::make_unique<CavityBuilder>());
+  registry.push_back(make_probe_builder());
   return registry;
 }
 

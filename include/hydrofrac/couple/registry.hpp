@@ -37,6 +37,7 @@ class PhysicsBuilder {
   virtual void read_options(SceneSetup& scene) = 0;  // before meshing: bad input stops the run before any work
   virtual bool needs_topology() const { return false; }
   virtual void resolve(SceneSetup& /*scene*/) {}  // against the mesh (curves, regions); notes effects
+  // nullptr: its options ask for nothing (an effect that is off costs nothing).
   virtual std::unique_ptr<Physics> build(SceneSetup& scene) = 0;
 };
 
