@@ -30,7 +30,8 @@ void CoupledPhysics::series(const Stepper& /*clock*/, SeriesRow& row) const {
   row.add("crack_volume", loop_->crack_volume());
   row.add("broken_count", static_cast<double>(mechanics_.broken_count()));
   row.add("broken_length", mechanics_.broken_length(0) + mechanics_.broken_length(1) + mechanics_.broken_length(2));
-  row.add("fracture_length", loop_->wet_length());
+  row.add("fracture_length", loop_->fracture_length());  // sub-element: the near-tip profile
+  row.add("wet_length", loop_->wet_length());             // whole wet elements
   if (injection_vertex_ >= 0) row.add("well_opening", loop_->vertex_opening(injection_vertex_));
   if (!dynamic()) return;
   const EnergyTerms& e = mechanics_.energies();

@@ -1,7 +1,9 @@
 #include "hydrofrac/couple/coupling.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include "hydrofrac/core/choice.hpp"
 #include "hydrofrac/core/error.hpp"
@@ -184,6 +186,41 @@ void CoupledLoop::update_compliance() {
   for (int e = 0; e < edges.count(); ++e)
     if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) compliance_by_edge_[e] = compliance_;
   flow_.set_fracture_compliance(compliance_by_edge_);
+}
+
+// Beyond a wet tip vertex the element ahead is intact, so the wet length moves in whole elements. The
+// near-tip opening follows the LEFM asymptote w^2 ~ (l - x) (Rice 1968; the K vertex's tip, Detournay
+// 2016): fitted to the midpoint openings of the last two wet elements, its zero is the tip of the
+// equivalent sharp crack, kept between the start of the last wet element and the end of the one ahead.
+// (A cohesive tip opens less than the sharp crack, so that tip often lies inside the last wet element.)
+double CoupledLoop::fracture_length() const {
+  const FractureEdges& edges = flow_.fractures();
+  if (wet_.size() != static_cast<size_t>(edges.count())) return wet_length_;
+  std::unordered_map<int, std::vector<int>> wet_at, dry_at;  // fracture edges at each vertex of a wet edge
+  for (int e = 0; e < edges.count(); ++e)
+    if (wet_[e]) wet_at[edges.vertex0[e]].push_back(e), wet_at[edges.vertex1[e]].push_back(e);
+  for (int e = 0; e < edges.count(); ++e)
+    for (int v : {edges.vertex0[e], edges.vertex1[e]})
+      if (!wet_[e] && wet_at.count(v)) dry_at[v].push_back(e);
+  double length = wet_length_;
+  for (const auto& [tip, at_tip] : wet_at) {
+    if (at_tip.size() != 1) continue;  // not a tip: the fracture goes on (or branches) here
+    const int last = at_tip.front();
+    const int behind_vertex = edges.vertex0[last] == tip ? edges.vertex1[last] : edges.vertex0[last];
+    const std::vector<int>& at_behind = wet_at.at(behind_vertex);
+    if (at_behind.size() != 2) continue;  // no second element to fit the profile on
+    const int previous = at_behind[0] == last ? at_behind[1] : at_behind[0];
+    double ahead = 0.0, w1, w2, slip;
+    if (dry_at.count(tip))
+      for (int e : dry_at.at(tip)) ahead = std::max(ahead, edges.length[e]);
+    mechanics_.crack_opening_slip(crack_of_edge_[last], w1, slip);
+    mechanics_.crack_opening_slip(crack_of_edge_[previous], w2, slip);
+    const double s1 = 0.5 * edges.length[last], s2 = edges.length[last] + 0.5 * edges.length[previous];
+    if (w1 <= 0.0 || w2 <= w1) continue;  // not a closing tip profile
+    const double slope = (w2 * w2 - w1 * w1) / (s2 - s1);
+    length += std::clamp(w1 * w1 / slope - s1, -edges.length[last], ahead);
+  }
+  return length;
 }
 
 double CoupledLoop::crack_volume() const {

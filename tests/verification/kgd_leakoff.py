@@ -35,7 +35,7 @@ else:
 
 out, rows, col = run_scene(hydrofrac, scene, prefix=f"hydrofrac_kgd_leakoff_{regime}_", tail=1200)
 time, injected, stored = col("time"), col("injected_volume"), col("fracture_volume")
-half_length = 0.5 * col("fracture_length")  # wet length, both wings
+half_length = 0.5 * col("fracture_length")  # tip to tip (sub-element), both wings
 
 exact = lambda t: Q0 * math.sqrt(t) / (math.pi * 2 * C_L)  # noqa: E731
 print(f"{regime}: transition time {transition:.3e} s")

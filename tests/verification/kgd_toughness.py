@@ -33,7 +33,7 @@ toughness = k_prime / (e_prime ** 3 * 12 * MU * Q0) ** 0.25
 print(f"K_Ic = {k_ic:.4e} Pa m^0.5, l_ch = {l_ch:.4f} m, dimensionless toughness K = {toughness:.2f} (K vertex: large)")
 for t in (0.03, 0.035, 0.04):
     k = int(np.argmin(np.abs(time - t)))
-    length = 0.5 * float(rows[k]["fracture_length"])  # wet length, both wings
+    length = 0.5 * float(rows[k]["fracture_length"])  # tip to tip (sub-element), both wings
     opening = float(rows[k]["well_opening"])
     exact_length = 0.9324 * (e_prime * injected[k] / k_prime) ** (2 / 3)
     exact_opening = 0.6828 * (k_prime ** 2 * injected[k] / e_prime ** 2) ** (1 / 3)

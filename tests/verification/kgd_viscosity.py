@@ -30,7 +30,7 @@ toughness = k_prime / (e_prime ** 3 * mu_prime * Q0) ** 0.25
 check(toughness < 0.1, f"dimensionless toughness K = {toughness:.3f} (M vertex: < 0.1)")
 for t in (0.03, 0.035, 0.04):
     k = int(np.argmin(np.abs(time - t)))
-    length = 0.5 * float(rows[k]["fracture_length"])  # wet length, both wings
+    length = 0.5 * float(rows[k]["fracture_length"])  # tip to tip (sub-element), both wings
     opening = float(rows[k]["well_opening"])
     exact_length = 0.6152 * (e_prime * Q0 ** 3 * time[k] ** 4 / mu_prime) ** (1 / 6)
     exact_opening = 1.1329 * (mu_prime * Q0 ** 3 * time[k] ** 2 / e_prime) ** (1 / 6)

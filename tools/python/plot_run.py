@@ -54,7 +54,8 @@ if broken:
     line_plot("fracture_length.png", "broken length (m)", series)
 elif "fracture_length" in columns:  # a lubrication-coupled run
     line_plot("fracture_length.png", "fracture length (m)",
-              [("broken", column("broken_length")), ("wet (filled)", column("fracture_length"))])
+              [("broken", column("broken_length")), ("wet (whole elements)", column("wet_length")),
+               ("tip from the near-tip opening", column("fracture_length"))])
 reactions = [c for c in columns if c.startswith("reaction_") and c.endswith("_y")]
 if reactions and "injection_pressure" not in columns and "cavity_pressure" not in columns:
     line_plot("load.png", "reaction (MN/m)", [(c[9:-2], column(c) / 1e6) for c in reactions])

@@ -58,8 +58,11 @@ class CoupledLoop {
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges,
   // and the hole of a borehole well, m2.
   double crack_volume() const;
-  // Length of the wet fracture edges (open and joined to the fluid's source) at the last exchange, m.
+  // Length of the wet fracture edges (open and joined to the fluid's source), m.
   double wet_length() const { return wet_length_; }
+  // The fracture's length to sub-element precision, m: the wet length plus, at each wet tip, how far the
+  // near-tip opening profile reaches into the intact element ahead.
+  double fracture_length() const;
   // Mean opening of the fracture edges that meet at a vertex (the well), m.
   double vertex_opening(int vertex) const;
   // Checkpoints: stores (or restores) the loop's own state; the mechanics and the flow archive theirs.
