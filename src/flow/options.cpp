@@ -6,6 +6,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mesh/geometry.hpp"
 
 namespace hydrofrac {
 
@@ -360,30 +361,10 @@ FlowOptions read_flow_options(MPI_Comm comm, Leakoff leakoff) {
 }
 
 namespace {
-bool inside_triangle(const ContinuumMesh& mesh, int t, double x, double y) {
-  const int* v = &mesh.triangle_vertices[3 * t];
-  for (int k = 0; k < 3; ++k) {
-    int a = v[k], b = v[(k + 1) % 3];
-    double cross = (mesh.vertex_x[b] - mesh.vertex_x[a]) * (y - mesh.vertex_y[a]) -
-                   (mesh.vertex_y[b] - mesh.vertex_y[a]) * (x - mesh.vertex_x[a]);
-    if (cross < -1e-12 * mesh.mean_edge_length() * mesh.mean_edge_length()) return false;
-  }
-  return true;
-}
-
 // The mesh vertex nearest to a position inside the mesh.
 int vertex_at(const ContinuumMesh& mesh, const double position[2], const std::string& option) {
-  for (int t = 0; t < mesh.triangle_count(); ++t) {
-    if (!inside_triangle(mesh, t, position[0], position[1])) continue;
-    int best = mesh.triangle_vertices[3 * t];
-    for (int k = 1; k < 3; ++k) {
-      int v = mesh.triangle_vertices[3 * t + k];
-      if (std::hypot(mesh.vertex_x[v] - position[0], mesh.vertex_y[v] - position[1]) <
-          std::hypot(mesh.vertex_x[best] - position[0], mesh.vertex_y[best] - position[1]))
-        best = v;
-    }
-    return best;
-  }
+  const int vertex = vertex_near(mesh, position[0], position[1]);
+  if (vertex >= 0) return vertex;
   throw InputError("option -" + option + ": the position (" + format_number(position[0]) + ", " +
                    format_number(position[1]) + ") m lies outside the mesh " + mesh.source);
 }
