@@ -12,7 +12,7 @@ void FlowSolver::archive(StateArchive& a) {
   using Named = std::pair<const char*, std::vector<double>*>;
   for (auto [name, values] : {Named{"flow.pressure", &pressure_}, Named{"flow.pressure_old", &pressure_old_},
                               Named{"flow.aperture", &aperture_}, Named{"flow.aperture_old", &aperture_old_},
-                              Named{"flow.aperture_rate", &aperture_rate_}, Named{"flow.carter_exposure", &carter_exposure_}, Named{"flow.sink_rate", &sink_rate_},
+                              Named{"flow.aperture_rate", &aperture_rate_},
                               Named{"flow.assembled_aperture", &assembled_aperture_},
                               Named{"flow.anticipated", &anticipated_},
                               Named{"flow.mechanics_pressure", &mechanics_pressure_},
@@ -30,28 +30,7 @@ void FlowSolver::archive(StateArchive& a) {
                               Named{"flow.poro_start_pressure", &poro_start_pressure_},
                               Named{"flow.poro_anticipated", &poro_anticipated_}})
     a.item(name, *values);
-  for (PerforatedWell& p : perforated_) {
-    const std::string name = "flow.perforations." + options_.wells[p.well].name;
-    a.item(name + ".rate", p.rate, true);
-    a.item(name + ".conductance", p.conductance, true);
-    a.item(name + ".offset", p.offset, true);
-    a.item(name + ".pressure", p.pressure);
-  }
-  for (Borehole& b : boreholes_) {
-    double volumes[3] = {b.volume, b.volume_old, b.rate};
-    a.item("flow.borehole." + options_.wells[b.well].name, volumes, 3);
-    b.volume = volumes[0], b.volume_old = volumes[1], b.rate = volumes[2];
-  }
-  if (cavitation_on()) {
-    a.item("flow.vapour", vapour_, true);
-    a.item("flow.vapour_rate", vapour_rate_, true);
-    a.item("flow.cavitating", cavitating_, true);
-    a.item("flow.penalty_boost", penalty_boost_, true);
-    double vapour = volumes_.vapour;
-    a.item("flow.vapour_volume", vapour);
-    volumes_.vapour = vapour;
-  }
-  if (a.loading()) operator_terms_moved_ = !perforated_.empty() || cavitation_on();
+  for (FlowFeature* feature : features_) feature->archive(a, volumes_);
   a.item("flow.edge_open", edge_open_, true);
   a.item("flow.edge_open_now", edge_open_now_, true);
   double scalars[6] = {time_, last_dt_, step_start_, stop_time_, fracture_fluid_start_, dirichlet_scale_};
@@ -73,12 +52,14 @@ void FlowSolver::archive(StateArchive& a) {
   a.item("flow.pc_cubic_aperture", cubic_pc_, true);
   a.item("flow.pc_aperture", pc_source_.aperture);
   a.item("flow.pc_compliance", pc_source_.compliance);
-  a.item("flow.pc_hole_volume", pc_source_.hole_volume);
-  a.item("flow.pc_perforation_conductance", pc_source_.perforation_conductance);
   double pc[3] = {dt_pc_, pc_source_.dirichlet_scale, pc_source_.shift};
   a.item("flow.pc_scalars", pc, 3);
   dt_pc_ = pc[0], pc_source_.dirichlet_scale = pc[1], pc_source_.shift = pc[2];
-  if (!a.loading()) return;
+  if (a.loading()) resume(next_dt);
+}
+
+// After loading: the solution, the TS, the operator as it was assembled and the preconditioner.
+void FlowSolver::resume(double next_dt) {
   PetscScalar* p = nullptr;
   HF_PETSC(VecGetArray(solution_, &p));
   for (int d = first_; d < last_; ++d) p[d - first_] = pressure_[d];
@@ -96,13 +77,10 @@ void FlowSolver::archive(StateArchive& a) {
 }
 
 // The preconditioner the checkpoint's run was using: its Jacobian assembled again from the apertures,
-// compliance, row scale and shift of the step that built it; then the current operator is restored.
+// compliance, row scale and shift of the step that built it, and the features' terms then; then the
+// current operator is restored.
 void FlowSolver::rebuild_preconditioner() {
-  std::vector<double> aperture = aperture_, compliance = compliance_;
-  const std::vector<double> hole_volume = hole_volumes(), conductance = perforation_conductances();
-  const double scale = dirichlet_scale_;
-  aperture_ = pc_source_.aperture, compliance_ = pc_source_.compliance, dirichlet_scale_ = pc_source_.dirichlet_scale;
-  set_well_terms(pc_source_.hole_volume, pc_source_.perforation_conductance);
+  swap_preconditioner_terms();
   assemble_operator();
   HF_PETSC(MatCopy(operator_, jacobian_, SAME_NONZERO_PATTERN));
   HF_PETSC(VecCopy(storage_, work_));
@@ -114,9 +92,16 @@ void FlowSolver::rebuild_preconditioner() {
   HF_PETSC(SNESGetKSP(snes, &ksp));
   HF_PETSC(KSPSetOperators(ksp, jacobian_, jacobian_));
   HF_PETSC(KSPSetUp(ksp));
-  aperture_ = std::move(aperture), compliance_ = std::move(compliance), dirichlet_scale_ = scale;
-  set_well_terms(hole_volume, conductance);
+  swap_preconditioner_terms();
   assemble_operator();
+}
+
+// Twice: back as they were.
+void FlowSolver::swap_preconditioner_terms() {
+  std::swap(aperture_, pc_source_.aperture);
+  std::swap(compliance_, pc_source_.compliance);
+  std::swap(dirichlet_scale_, pc_source_.dirichlet_scale);
+  for (FlowFeature* feature : features_) feature->swap_preconditioner_terms();
 }
 
 }  // namespace hydrofrac

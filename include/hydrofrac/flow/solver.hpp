@@ -8,50 +8,19 @@
 
 #include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/core/log.hpp"
+#include "hydrofrac/flow/feature.hpp"
+#include "hydrofrac/flow/fractures.hpp"
 #include "hydrofrac/flow/options.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 
 namespace hydrofrac {
 
-// The fracture edges (structure of arrays). faces = 2 for an embedded edge, 1 on the boundary.
-struct FractureEdges {
-  std::vector<int> mesh_edge, vertex0, vertex1;
-  std::vector<double> length, mid_x, mid_y, tangent_x, tangent_y, faces;
-  int count() const { return static_cast<int>(mesh_edge.size()); }
-};
+class BoreholeWells;
+class Cavitation;
+class LeakoffSinks;
+class PerforatedWells;
 
-// Hydraulic apertures of the fracture edges: the scene gives them now, the mechanics will later.
-class ApertureSource {
- public:
-  virtual ~ApertureSource() = default;
-  // w (m) of every fracture edge at time t (before the minimum aperture is applied).
-  virtual void apertures(double t, const FractureEdges& edges, double* w) const = 0;
-  // Volume (m2) of the hole of borehole well number `well`; negative: the mesh's, a rigid hole.
-  virtual double hole_volume(int /*well*/) const { return -1.0; }
-};
-
-// w(x, y, t) from an expression, evaluated at the edge midpoints.
-class ExpressionAperture : public ApertureSource {
- public:
-  explicit ExpressionAperture(Expression w) : w_(std::move(w)) {}
-  void apertures(double t, const FractureEdges& edges, double* w) const override;
-
- private:
-  Expression w_;
-};
-
-// Cumulative volumes per unit thickness (m2) since the start, and the mass balance.
-struct FlowVolumes {
-  double injected = 0.0;  // wells and flux conditions (net, into the domain)
-  double fracture = 0.0;  // change of fluid stored in the fractures and boreholes: opening and compression
-  double matrix = 0.0;    // change of fluid stored in the matrix
-  double leaked = 0.0;    // uniform/carter: removed by the sink; darcy: passed from fractures into the matrix
-  double outflow = 0.0;   // out through pressure conditions and pressure wells
-  double vapour = 0.0;    // void in the fractures that the fluid has not filled (cavitation), held at the end
-  double balance_error = 0.0;  // |injected + vapour - fracture - matrix - sink - outflow| / the larger side
-};
-
-class FlowSolver {
+class FlowSolver : private StepRedo {
  public:
   FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end);
   ~FlowSolver();
@@ -121,71 +90,64 @@ class FlowSolver {
   friend PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
   friend PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
   friend PetscErrorCode flow_prestage(TS, PetscReal);
+  using Coupling = MatrixEntry;
 
+  // Set-up (setup.cpp)
   void build_fractures();
   void build_dofs();
+  std::vector<int> hold_pressure_conditions(const std::vector<char>& active);  // per vertex: the dirichlet source
+  void place_wells(const std::vector<char>& active, std::vector<int>& vertex_dirichlet,
+                   std::vector<std::vector<int>>& well_vertices_of);
+  std::vector<int> merge_shared_wells(std::vector<std::vector<int>>& well_vertices_of);  // per vertex: its dof's vertex
+  void lump_flux_conditions(const std::vector<char>& active);
   void partition_dofs();
+  void renumber_dofs(const std::vector<int>& new_of_old);
+  void create_features();
   void build_element_lists();
   void create_petsc_objects();
+  void create_operator();
   void build_matrix_terms();     // storage and gravity of the triangles: constant in time
   void set_initial_pressure();
   void create_time_stepper();
+  void configure_linear_solver();
+  PetscErrorCode destroy_petsc_objects();
+
+  // Assembly (assembly.cpp, operator.cpp)
   void update_apertures(double t);
+  void anticipate_fracture_opening(const std::vector<char>& wet);  // fixed-stress
+  void anticipate_matrix_strain(double span);                      // poroelastic
+  bool clip_apertures(double t, double span, const std::vector<char>& wet);  // true: not as assembled
   void assemble_operator();
+  std::vector<double> conductance_diagonal(std::vector<double>& edge_conductance);  // and the fracture storage
+  void set_dirichlet_scale(const std::vector<double>& diagonal);
+  void add_conductances(const std::vector<double>& edge_conductance);
+  void add_feature_terms(const std::vector<double>& edge_conductance, const std::vector<double>& diagonal);
+  void set_storage_vector();
+  double feature_time_step() const;  // the step the operator serves
+  bool operator_moved() const;  // a feature's terms moved since the assembly
   void find_floating_parts(const std::vector<double>& edge_conductance);
   std::vector<int> connected_parts(const std::vector<char>& edge_joins) const;  // union-find parents
   void assemble_rhs(double t, Vec rhs);
   void compute_sources(double t0, double t1);  // fills sources_ with step averages over [t0, t1]
-  void gather_pressure();
-  void account_step(double t_old, double t_new);
-  double leakoff_sink_volume(int edge, double t0, double t1) const;  // both faces, m2
-  double sink_share(int edge) const;  // of that volume, what its ends' active sinks take: 0, 1/2, 1
-  double flux_weight() const;  // weight of the new pressure in the fluxes of the TS scheme
-  double leakoff_limit(double t0, double t1) const;                  // factor on the sinks, <= 1
+  void add_fracture_sources(double t0, double t1);
+  void triangle_conductance_of(int triangle, double k[3][3]) const;
+  double dirichlet_value(int dof, double t) const;
+
+  // A step (solver.cpp) and its bookkeeping (balance.cpp)
   void begin_and_solve();  // one TS step from the state at hand
   void solve_step();       // the TS step itself, checked
-  void settle_sinks();     // uniform/Carter: cut the sinks that would pull a vertex below the formation pressure
-  std::vector<int> undriven_sinks(const std::vector<double>& pressure, const std::vector<int>& held) const;
-  std::vector<double> response_without_sink(int dof, const std::vector<double>& base);
-  void hold_at_formation(const std::vector<int>& held, const std::vector<std::vector<double>>& rise,
-                         const std::vector<double>& base, std::vector<double>& predicted);
-  double dirichlet_value(int dof, double t) const;
-  // Perforation friction (perforations.cpp): the entry law dp = K q|q| of each perforation is
-  // linearised about its last rate, q = G (p_well - p) + c; the wellbore pressure is eliminated with
-  // sum q = Q, which couples the perforations through a symmetric term in the operator.
-  void linearise_perforations();                   // at a step start, from the rates of the last step
-  void add_perforation_operator();                 // G_i delta_ij - G_i G_j / sum G, owned rows
-  void add_perforation_sources(double t0, double t1);  // G_i / sum G (Q - sum c) + c_i
-  void account_perforations(double t0, double t1);     // the rates the step delivered, the well pressure
-  struct PerforatedWell {
-    int well = -1;                                  // index into options_.wells
-    std::vector<double> rate, conductance, offset;  // per perforation: m2/s; m2/(Pa s); m2/s
-    double pressure = 0.0;                          // in the wellbore at the end of the last step, Pa
-  };
-  std::vector<PerforatedWell> perforated_;
-  // Borehole wells: the hole's volume at the last fetch and at the step start (m2), on one unknown.
-  struct Borehole {
-    int well = -1, dof = -1;
-    double volume = 0.0, volume_old = 0.0, rate = 0.0;  // m2, m2, m2/s (what it grew by, per second)
-  };
-  std::vector<Borehole> boreholes_;
-  void fetch_hole_volumes(double span);
-  bool operator_terms_moved_ = false;  // a well linearisation or the cavitating set changed since the assembly
-  // Cavitation (cavitation.cpp): a primal-dual active set per step. A vertex the fluid would pull below
-  // the cavitation pressure is held there by a stiff penalty; what the penalty injects is void, not
-  // fluid (vapour_ per dof, m2). A held vertex whose vapour the step would more than fill is filling:
-  // free, with its vapour as a sink over the step.
-  enum Cavitation : char { kFree = 0, kHeld = 1, kFilling = 2 };
-  bool cavitation_on() const { return std::isfinite(options_.cavitation_pressure); }
-  void settle_cavitation();
-  void account_cavitation(double dt);
-  // Per dof, set at each assembly: a thousand times the row's own conductance and storage over the step.
-  std::vector<double> cavitation_penalty_;
-  std::vector<double> penalty_boost_;  // per dof: the factor a held vertex needed to stay within the tolerance
-  void set_cavitation_penalty(const std::vector<double>& conductance_diagonal);
-  std::vector<char> cavitating_;      // per dof: Cavitation state this step
-  std::vector<double> vapour_;        // per dof: void the fluid has not filled, m2
-  std::vector<double> vapour_rate_;   // per dof: void made in the last step, m2/s (negative: filled)
+  void solve_again() override;  // StepRedo: the step from its saved start
+  void gather_pressure();
+  void account_step(double t_old, double t_new);
+  void account_storage(FlowVolumes& v);
+  void account_outflow(double dt, FlowVolumes& v);
+  void account_matrix_leakoff(double dt, FlowVolumes& v);
+  double flux_weight() const;  // weight of the new pressure in the fluxes of the TS scheme
+  void save_state(StateSlot slot);
+  void restore_state(StateSlot slot);
+  void resume(double next_dt);    // after loading a checkpoint
+  void rebuild_preconditioner();  // after a restart: from pc_source_ and the features' terms
+  void swap_preconditioner_terms();
 
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
@@ -194,27 +156,20 @@ class FlowSolver {
   int rank_ = 0;
   const ApertureSource* aperture_source_ = nullptr;
   std::unique_ptr<ExpressionAperture> scene_aperture_;
+  bool deformable_fractures_ = false;  // the aperture source is not the scene's expression
 
   FractureEdges edges_;
   std::vector<double> aperture_, aperture_old_, aperture_rate_;  // per fracture edge
-  // Per fracture edge: the time it has leaked for (Carter), s. A face has lost 2 C_L sqrt of it; the
-  // clock runs only while the fluid pushes and as far as the supply lets it, so leak-off is delayed, not lost.
-  std::vector<double> carter_exposure_;
-  std::vector<double> sink_rate_;  // per fracture edge: what the uniform/Carter sink took in the last step, m/s
   std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
   double dt_pc_ = -1.0;  // time step when the preconditioner was last built
   // What the preconditioner in use was built from (the Jacobian's inputs at that step), so that a
   // restart can build the same one: a kept preconditioner otherwise differs by the solver tolerance.
+  // The features keep their own terms of it.
   struct PreconditionerSource {
     std::vector<double> aperture, compliance;
     double dirichlet_scale = 0.0, shift = 0.0;  // shift 0: none built yet
     bool pending = false;                       // the next Jacobian rebuilds it
-    std::vector<double> hole_volume, perforation_conductance;  // per borehole; per perforation, in well order
   } pc_source_;
-  std::vector<double> hole_volumes() const;
-  std::vector<double> perforation_conductances() const;
-  void set_well_terms(const std::vector<double>& hole_volume, const std::vector<double>& conductance);
-  void rebuild_preconditioner();  // after a restart: from pc_source_
 
   // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
   int dof_count_ = 0, first_ = 0, last_ = 0;
@@ -226,48 +181,34 @@ class FlowSolver {
   std::vector<int> flux_vertex_;            // flux conditions, lumped on vertices
   std::vector<double> flux_weight_;         // m of curve per vertex
   std::vector<int> flux_condition_;
-  struct Coupling {
-    int row, column;
-    double value;
-  };
   std::vector<Coupling> lift_;           // free row, Dirichlet column, K entry (owned rows)
   std::vector<Coupling> dirichlet_rows_;  // every K entry of a Dirichlet row (all ranks, for the outflow)
-  std::vector<Coupling> held_rows_;       // every K entry of a row held at the cavitation pressure (all ranks)
-  void collect_held_rows(const std::vector<double>& edge_conductance);
-  void triangle_conductance_of(int triangle, double k[3][3]) const;
   std::vector<double> matrix_storage_, fracture_storage_, gravity_source_;  // per dof (all dofs)
   std::vector<double> regularised_;        // per dof: storage added where nothing else holds the pressure
   std::vector<int> dirichlet_triangles_, fracture_triangles_;  // triangles touching a Dirichlet / fracture dof
   std::vector<double> sources_;            // per dof, scratch: every source but the Dirichlet lift
+  std::vector<double> edge_sink0_, edge_sink1_;  // per fracture edge, scratch: what its ends lose (m2/s)
   std::vector<double> leakoff_vertex_;     // per dof: flow from the fracture into the matrix (m2/s), darcy
   std::vector<double> dirichlet_inflow_;   // per dof: what a pressure condition injects (m2/s)
   std::vector<char> edge_open_;            // per fracture edge: the scene's aperture has been > 0
   std::vector<char> edge_open_now_;        // per fracture edge: ... and is > 0 at the last fetch
-  // Uniform and Carter sinks need the fluid to push: a vertex takes at most what keeps its step-end
-  // pressure at the formation's (the initial pressure); the fraction of its full sink it takes, per dof.
-  std::vector<double> sink_fraction_;
-  std::vector<double> formation_pressure_;  // per dof
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
   std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
   std::vector<double> fetched_compliance_;  // per fracture edge: compliance_ at the last aperture fetch
   std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
   std::vector<double> mechanics_pressure_;  // per fracture edge: the pressure the mechanics' latest state answers
   std::vector<double> fetched_mechanics_pressure_, start_mechanics_pressure_;  // ... of the apertures fetched, at the step start
-  struct Checkpoint {  // the state at the start of a step, for fixed-point iterations
+  struct Checkpoint {  // the solver's own state at the start of a step; the features keep theirs
     Vec solution = nullptr;
     double time = 0.0, last_dt = 0.0, step_start = 0.0, ts_dt = 0.0;
     long steps = 0;
     FlowVolumes volumes;
-    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, carter_exposure, fetched;
+    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, fetched;
     std::vector<char> open, open_now;
     std::vector<double> fetched_compliance;
     std::vector<double> strain_fetched, poro_fetched_pressure;
-    std::vector<PerforatedWell> perforated;
-    std::vector<Borehole> boreholes;
-    std::vector<double> vapour;
-  } checkpoint_, step_start_state_;  // the coupling's; the step's own, to solve it again (settle_sinks)
-  void save_state(Checkpoint& c);
-  void restore_state(const Checkpoint& c);
+  };
+  Checkpoint saved_[kStateSlots];  // a coupling's fixed-point pass; the step's own, to solve it again
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
   // Poroelastic, per dof (empty when off): alpha^2/K_dr A/3; alpha eps_v A/3 given, fetched, at the step
   // start; the source this step; the pressure the mechanics answers, at the fetch, at the step start.
@@ -288,9 +229,20 @@ class FlowSolver {
   std::vector<double> pressure_, pressure_old_;  // per dof, gathered
 
   double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0, stop_time_ = 0.0;
+  double theta_ = 1.0;      // flux_weight() of the TS, once it is set up
+  bool one_step_ = true;    // one_step_scheme() of the TS, once it is set up
   long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
   bool operator_dirty_ = true;
+  bool operator_terms_moved_ = false;  // a restored state may differ from what is assembled
   FlowVolumes volumes_;
+
+  // The features, in the order their terms are added; the typed ones serve the accessors above.
+  FlowView view_;
+  std::unique_ptr<LeakoffSinks> sinks_;
+  std::unique_ptr<PerforatedWells> perforations_;
+  std::unique_ptr<Cavitation> cavitation_;
+  std::unique_ptr<BoreholeWells> boreholes_;
+  std::vector<FlowFeature*> features_;
 };
 
 }  // namespace hydrofrac
