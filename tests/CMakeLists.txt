@@ -31,6 +31,10 @@ endfunction()
 set(HF_INPUT ${PROJECT_SOURCE_DIR}/input)
 find_program(HF_MPIEXEC NAMES mpiexec mpirun REQUIRED)
 hydrofrac_script_test(input bad_input 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_FLOW_SCENE})
+# docs/options.md is what -help says (tools/python/options_doc.py); fails with the diff and the command to regenerate it.
+add_test(NAME input.options_doc COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/python/options_doc.py
+         --hydrofrac $<TARGET_FILE:hydrofrac> --check ${PROJECT_SOURCE_DIR}/docs/options.md)
+set_tests_properties(input.options_doc PROPERTIES LABELS input TIMEOUT 120)
 hydrofrac_script_test(verification output_files 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(verification brazilian_strength 900 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
