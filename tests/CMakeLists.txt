@@ -36,6 +36,7 @@ add_test(NAME input.options_doc COMMAND ${DEBIAN_PYTHON} ${PROJECT_SOURCE_DIR}/t
          --hydrofrac $<TARGET_FILE:hydrofrac> --check ${PROJECT_SOURCE_DIR}/docs/options.md)
 set_tests_properties(input.options_doc PROPERTIES LABELS input TIMEOUT 120)
 hydrofrac_script_test(verification output_files 600 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+hydrofrac_script_test(verification probe_points 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(verification brazilian_strength 900 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
