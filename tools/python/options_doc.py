@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """docs/options.md from `hydrofrac -help`: hydrofrac's own option blocks (effects, run and output, mesh,
-mechanics, flow, coupling, cavity) and their syntax lines, one markdown section per block, one table
+mechanics, flow, coupling, cavity, probe) and their syntax lines, one markdown section per block, one table
 row per option (option, default, help text with its unit). PETSc's generic blocks are left out.
 
     options_doc.py [--hydrofrac BIN]                 print the markdown
@@ -20,7 +20,7 @@ import tempfile
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 # A block is hydrofrac's when its options carry one of these prefixes (the rest is PETSc's).
 OWN = ("effects_", "time_", "output_", "checkpoint_", "restart", "error_on_unused", "mesh_", "mech_", "flow_",
-       "couple_", "cavity_")
+       "couple_", "cavity_", "probe_")
 RULE = "-" * 40
 
 # The three forms PETSc 3.18 prints an option in (the trailing "()" is the empty manual-page field):
