@@ -1,7 +1,7 @@
 # Brazilian disc: a 50 mm granite-like disc squeezed between two 10-degree platens until it splits.
 # Explicit FDEM with the Y-Geo crack law; a tensile crack opens along the loaded diameter.
 # Closed form for a brittle disc (D >> E G / ft^2): sigma_t = 2P/(pi D) = ft. Here D is only 2.8
-# characteristic lengths, so the measured nominal strength is higher (size effect, see README).
+# characteristic lengths, so the measured nominal strength is higher (a size effect).
 mesh:
   file: brazilian_disc.geo      # relative to this scene file
   size: 0.001                   # m; the process zone (Eq. 7.16) is 4.6 mm: 4-5 elements across

@@ -2,7 +2,7 @@
 # of aperture 1 mm, extraction well at p = 0, uniform leak-off qL0 = m q0 / (2L) with m = 0.5.
 # Closed form: p/p0 = (1 - x/L)(1 - m(1 + x/L)/2), p0 = 12 mu L q0 / w0^3 = 1.2 MPa.
 # Variants: -effects_leakoff darcy (the matrix solve itself, cD = 2.2e-5 m2/s) with
-# -flow_leakoff_rate 0; the poroelastic aperture of Eq. 7.42 through -flow_aperture (see README).
+# -flow_leakoff_rate 0; the poroelastic aperture of Eq. 7.42 through -flow_aperture (docs/verification.md, Ghassemi (B)).
 mesh:
   file: ghassemi_leakoff.geo
   size: 50                      # m away from the fracture
