@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
       m.residual_aperture = 1e-5;
       m.boundary_conditions.push_back(parse_boundary_condition("outer", "fixed", mesh));
       resolve_mech_options(m, mesh);
-      ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, m);
+      FdemSolver mechanics(PETSC_COMM_WORLD, mesh, topology, m);
       FlowOptions f;
       f.fluid_compressibility = 5e-10;
       f.fracture_curves = {"crack"};

@@ -172,7 +172,7 @@ void set_initial_velocity(hydrofrac::NodeState& nodes) {
 
 // Enough steps for about target_seconds per repeat, from the cost of probe steps. The probe runs
 // for a tenth of the target (at least 3 steps) so that one slow step does not skew the count.
-long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
+long steps_for(const BenchOptions& o, hydrofrac::FdemSolver& solver) {
   if (o.steps > 0) return o.steps;
   const Stopwatch clock;
   long probe_steps = 0;
@@ -185,7 +185,7 @@ long steps_for(const BenchOptions& o, hydrofrac::ExplicitSolver& solver) {
 }
 
 // The fastest of `repeats` runs of `steps` steps, in seconds.
-double best_time(hydrofrac::ExplicitSolver& solver, long steps, long repeats) {
+double best_time(hydrofrac::FdemSolver& solver, long steps, long repeats) {
   double best = INFINITY;
   for (long r = 0; r < repeats; ++r) {
     const Stopwatch clock;
@@ -196,7 +196,7 @@ double best_time(hydrofrac::ExplicitSolver& solver, long steps, long repeats) {
 }
 
 // Times the steps of one size: warm-up, step count, best of the repeats, a last step for the energy.
-void time_steps(const BenchOptions& o, hydrofrac::ExplicitSolver& solver, Result& r) {
+void time_steps(const BenchOptions& o, hydrofrac::FdemSolver& solver, Result& r) {
   for (long k = 0; k < o.warmup_steps; ++k) solver.step();  // page in the arrays, settle the caches
   r.steps = steps_for(o, solver);
   r.repeats = o.repeats;
@@ -212,7 +212,7 @@ Result run_size(const BenchOptions& o, double target_triangles) {
   const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
   r.mesh_seconds = clock.lap();
   const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing, o.contact));
+  hydrofrac::FdemSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing, o.contact));
   set_initial_velocity(solver.nodes_mutable());
   r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
 

@@ -70,7 +70,7 @@ CavityOptions read_cavity_options(MPI_Comm comm) {
   return o;
 }
 
-CavityModel::CavityModel(ExplicitSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
+CavityModel::CavityModel(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
                          CavityOptions options)
     : mechanics_(mechanics), mesh_(mesh), topology_(topology), options_(std::move(options)) {
   const int group = mesh.curve_group_index(options_.borehole, "cavity_borehole");

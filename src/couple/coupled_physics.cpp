@@ -4,7 +4,7 @@
 
 namespace hydrofrac {
 
-CoupledPhysics::CoupledPhysics(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
+CoupledPhysics::CoupledPhysics(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
                                const FdemTopology& topology, CouplingOptions options, int injection_vertex,
                                double time_end)
     : mechanics_(mechanics), options_(options),
@@ -57,7 +57,7 @@ void CoupledPhysics::end_lines(const Stepper& /*clock*/, Lines& lines) const {
                             e.damping_dissipation, e.balance_error));
 }
 
-CavityPhysics::CavityPhysics(ExplicitSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
+CavityPhysics::CavityPhysics(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
                              CavityOptions options)
     : mechanics_(mechanics), model_(mechanics, mesh, topology, std::move(options)) {}
 

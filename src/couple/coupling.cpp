@@ -128,7 +128,7 @@ void CoupledLoop::load_borehole_walls() {
   }
 }
 
-CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
+CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
                          const FdemTopology& topology, CouplingOptions options)
     : mechanics_(mechanics),
       flow_(flow),
@@ -167,9 +167,22 @@ CoupledLoop::CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const Cont
   }
 }
 
-// A uniform dw/dp for the open fracture: the mean Sneddon opening per unit pressure, pi a / E' with a
-// half the length of the broken (open) edges; intact edges get none. Fixed-stress splits stay stable
-// with any value above about half the true one. Updated when the fracture grows.
+// The plane-strain modulus E' = E / (1 - nu^2) the faces of a crack element open against: of its
+// material, or between two materials (grains) the harmonic mean, as each face opens by its own 1/E'.
+double CoupledLoop::face_modulus(int crack) const {
+  const auto modulus = [&](int node) {
+    const Material& m = mechanics_.options().materials[mechanics_.triangle_material(node / 3)];
+    return m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
+  };
+  const int side_a = mechanics_.triangle_material(topology_.crack_a0[crack] / 3);
+  const int side_b = mechanics_.triangle_material(topology_.crack_b0[crack] / 3);
+  const double a = modulus(topology_.crack_a0[crack]);
+  return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
+}
+
+// dw/dp of each open edge: the mean Sneddon opening per unit pressure, pi a / E' with a half the length
+// of the broken (open) edges and E' its own faces' (per material); intact edges get none. Fixed-stress
+// splits stay stable with any value above about half the true one. Updated when the fracture grows.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
   const FractureEdges& edges = flow_.fractures();
@@ -179,12 +192,14 @@ void CoupledLoop::update_compliance() {
     if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) length += edges.length[e], ++open;
   if (open == open_edges_ && !compliance_by_edge_.empty()) return;
   open_edges_ = open;
-  const Material& m = mechanics_.options().materials[0];
-  const double plane_strain_modulus = m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
-  compliance_ = options_.stabilisation_factor * M_PI * 0.5 * length / plane_strain_modulus;
+  compliance_ = 0.0;
   compliance_by_edge_.assign(edges.count(), 0.0);
-  for (int e = 0; e < edges.count(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) compliance_by_edge_[e] = compliance_;
+  for (int e = 0; e < edges.count(); ++e) {
+    const int c = crack_of_edge_[e];
+    if (mechanics_.crack_state(c) != CrackState::Broken) continue;
+    compliance_by_edge_[e] = options_.stabilisation_factor * M_PI * 0.5 * length / face_modulus(c);
+    compliance_ = std::max(compliance_, compliance_by_edge_[e]);
+  }
   flow_.set_fracture_compliance(compliance_by_edge_);
 }
 

@@ -15,7 +15,7 @@ void Contact::archive(StateArchive& a) {
   for (int edge : edges) mark_surface(edge / 3, edge % 3);
 }
 
-void ExplicitSolver::archive(StateArchive& a) {
+void FdemSolver::archive(StateArchive& a) {
   using Named = std::pair<const char*, std::vector<double>*>;
   for (auto [name, values] : {Named{"mech.x", &nodes_.x}, Named{"mech.y", &nodes_.y}, Named{"mech.vx", &nodes_.vx},
                               Named{"mech.vy", &nodes_.vy}, Named{"mech.fx", &nodes_.fx}, Named{"mech.fy", &nodes_.fy}})

@@ -6,7 +6,7 @@
 #include "hydrofrac/mech/solver.hpp"
 
 namespace hydrofrac {
-void ExplicitSolver::set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures) {
+void FdemSolver::set_crack_pressure(std::vector<int> cracks, std::vector<double> end_pressures) {
   if (end_pressures.size() != 2 * cracks.size())
     throw Error("set_crack_pressure: two pressures per crack element are needed");
   pressure_.crack = std::move(cracks);
@@ -14,13 +14,13 @@ void ExplicitSolver::set_crack_pressure(std::vector<int> cracks, std::vector<dou
   pressure_.force.assign(8 * pressure_.crack.size() + 4 * pressure_.boundary.size(), 0.0);
 }
 
-void ExplicitSolver::update_crack_pressure(const std::vector<double>& end_pressures) {
+void FdemSolver::update_crack_pressure(const std::vector<double>& end_pressures) {
   if (end_pressures.size() != pressure_.end.size())
     throw Error("update_crack_pressure: the list of loaded crack elements changed");
   std::copy(end_pressures.begin(), end_pressures.end(), pressure_.end.begin());
 }
 
-void ExplicitSolver::set_pore_pressure(const std::vector<double>& vertex_pressure, double biot) {
+void FdemSolver::set_pore_pressure(const std::vector<double>& vertex_pressure, double biot) {
   if (vertex_pressure.empty()) {
     pressure_.pore_force.clear();
     return;
@@ -40,7 +40,7 @@ void ExplicitSolver::set_pore_pressure(const std::vector<double>& vertex_pressur
   }
 }
 
-void ExplicitSolver::volumetric_strain(std::vector<double>& strain) const {
+void FdemSolver::volumetric_strain(std::vector<double>& strain) const {
   strain.resize(topology_.triangle_count);
   for (int t = 0; t < topology_.triangle_count; ++t) {
     const int i = 3 * t;
@@ -52,7 +52,7 @@ void ExplicitSolver::volumetric_strain(std::vector<double>& strain) const {
   }
 }
 
-void ExplicitSolver::set_boundary_pressure(std::vector<int> boundary_edges, double pressure) {
+void FdemSolver::set_boundary_pressure(std::vector<int> boundary_edges, double pressure) {
   pressure_.boundary = std::move(boundary_edges);
   pressure_.boundary_pressure = pressure;
   pressure_.force.assign(8 * pressure_.crack.size() + 4 * pressure_.boundary.size(), 0.0);
@@ -60,7 +60,7 @@ void ExplicitSolver::set_boundary_pressure(std::vector<int> boundary_edges, doub
 
 // Consistent nodal forces of a pressure varying linearly along a face (Abuaisha et al. 2015, Eq. 7.24): with p0, p1
 // at the ends, L (2 p0 + p1) / 6 and L (p0 + 2 p1) / 6, pushing the two faces apart along the normal.
-void ExplicitSolver::add_crack_pressure_forces(const double* x, const double* y, double* fx, double* fy,
+void FdemSolver::add_crack_pressure_forces(const double* x, const double* y, double* fx, double* fy,
                                                double* stored) const {
   for (size_t k = 0; k < pressure_.crack.size(); ++k) {
     const int c = pressure_.crack[k];
@@ -91,7 +91,7 @@ void ExplicitSolver::add_crack_pressure_forces(const double* x, const double* y,
   }
 }
 
-double ExplicitSolver::crack_pressure_power() const {
+double FdemSolver::crack_pressure_power() const {
   double power = 0.0;
   for (size_t k = 0; k < pressure_.crack.size(); ++k) {
     const int c = pressure_.crack[k];

@@ -70,7 +70,7 @@ __attribute__((always_inline)) inline void apply_crack_forces(const CrackKinemat
 // first Piola P = R T (exact for an isotropic law), nodal force f_a = -A0 P grad N_a.
 // A rigid rotation gives U = I and no stress.
 template <bool Energy>
-double ExplicitSolver::triangle_forces(const double* x, const double* y, double* fx, double* fy,
+double FdemSolver::triangle_forces(const double* x, const double* y, double* fx, double* fy,
                                        bool initial_stress) const {
   const int n = topology_.triangle_count;
   const double *d00 = tri_.dinv00.data(), *d01 = tri_.dinv01.data(), *d10 = tri_.dinv10.data(),
@@ -111,7 +111,7 @@ double ExplicitSolver::triangle_forces(const double* x, const double* y, double*
 // gap at each end, in the frame of the element's midline (it follows the rotation of both faces).
 // The force on A's node is +(L0/2)(sigma n + tau t); B's node takes the opposite.
 template <bool Energy>
-double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx, double* fy,
+double FdemSolver::crack_forces(const double* x, const double* y, double* fx, double* fy,
                                     bool initial_traction) const {
   const int n = topology_.crack_count();
   const int *ia0 = topology_.crack_a0.data(), *ia1 = topology_.crack_a1.data(), *ib0 = topology_.crack_b0.data(),
@@ -145,7 +145,7 @@ double ExplicitSolver::crack_forces(const double* x, const double* y, double* fx
 // Written in force units, traction x L/2: with N = pn d and S = pt |s| (Pa m), the branches
 // ft (2x - x^2), x = kn d / (2 ft), and fs (2y - y^2), y = kt |s| / (2 fs), become N/2 - N^2/(8 ft L)
 // and S/2 - S^2/(8 fs L), fs L = c L + max(-N, 0) tan(phi_i): three numbers per element, no 1/L.
-__attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int c, const double opening[2],
+__attribute__((always_inline)) inline bool FdemSolver::pristine_response(int c, const double opening[2],
                                                                              const double slip[2], double sigma[2],
                                                                              double tau[2]) const {
   const Fracture& f = fracture_;
@@ -174,7 +174,7 @@ __attribute__((always_inline)) inline bool ExplicitSolver::pristine_response(int
 // leaves them joins the list and is evaluated in the same step by the second pass.
 // The in-situ traction is carried by an initial gap (opening0, slip0) set up in setup_fracture.
 template <bool Energy>
-ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __restrict x, const double* __restrict y,
+FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, const double* __restrict y,
                                                             double* __restrict fx, double* __restrict fy) {
   const int n = topology_.crack_count();
   const int *ia0 = topology_.crack_a0.data(), *ia1 = topology_.crack_a1.data(), *ib0 = topology_.crack_b0.data(),
@@ -240,7 +240,7 @@ ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces(const double* __rest
   return totals;
 }
 
-void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
+void FdemSolver::triangle_stress(int t, double stress[4]) const {
   const auto [c, s, exx, eyy, exy] =
       corotated_strain(nodes_.x.data(), nodes_.y.data(), t, tri_.dinv00[t], tri_.dinv01[t], tri_.dinv10[t],
                        tri_.dinv11[t]);
@@ -264,7 +264,7 @@ void ExplicitSolver::triangle_stress(int t, double stress[4]) const {
 // carries the in-situ traction (negative where it compresses: the faces touch until the fluid or the
 // load has undone it), or the initial gap of an open joint (-mech_joint_aperture), both in opening0.
 // This is the gap the crack law sees, so a joint closed by the in-situ stress has no aperture.
-void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) const {
+void FdemSolver::crack_opening_slip(int c, double& opening, double& slip) const {
   const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
   const CrackKinematics k = crack_kinematics(nodes_.x.data(), nodes_.y.data(), a, b);
   const bool offset = !fracture_.opening0.empty();
@@ -272,15 +272,15 @@ void ExplicitSolver::crack_opening_slip(int c, double& opening, double& slip) co
   slip = 0.5 * (k.slip[0] + k.slip[1]) + (offset ? fracture_.slip0[c] : 0.0);
 }
 
-template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<true>(const double* __restrict,
+template FdemSolver::CrackTotals FdemSolver::fracture_forces<true>(const double* __restrict,
                                                                           const double* __restrict,
                                                                           double* __restrict, double* __restrict);
-template ExplicitSolver::CrackTotals ExplicitSolver::fracture_forces<false>(const double* __restrict,
+template FdemSolver::CrackTotals FdemSolver::fracture_forces<false>(const double* __restrict,
                                                                            const double* __restrict,
                                                                            double* __restrict, double* __restrict);
-template double ExplicitSolver::triangle_forces<true>(const double*, const double*, double*, double*, bool) const;
-template double ExplicitSolver::triangle_forces<false>(const double*, const double*, double*, double*, bool) const;
-template double ExplicitSolver::crack_forces<true>(const double*, const double*, double*, double*, bool) const;
-template double ExplicitSolver::crack_forces<false>(const double*, const double*, double*, double*, bool) const;
+template double FdemSolver::triangle_forces<true>(const double*, const double*, double*, double*, bool) const;
+template double FdemSolver::triangle_forces<false>(const double*, const double*, double*, double*, bool) const;
+template double FdemSolver::crack_forces<true>(const double*, const double*, double*, double*, bool) const;
+template double FdemSolver::crack_forces<false>(const double*, const double*, double*, double*, bool) const;
 
 }  // namespace hydrofrac

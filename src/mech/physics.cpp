@@ -9,7 +9,7 @@ namespace hydrofrac {
 MechanicsPhysics::MechanicsPhysics(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
                                    MechOptions options, double time_end)
     : comm_(comm), mesh_(mesh), topology_(topology),
-      solver_(std::make_unique<ExplicitSolver>(comm, mesh, topology, std::move(options))), time_end_(time_end) {}
+      solver_(std::make_unique<FdemSolver>(comm, mesh, topology, std::move(options))), time_end_(time_end) {}
 
 void MechanicsPhysics::step() {
   LogStageScope stage(log_stages().mechanics);

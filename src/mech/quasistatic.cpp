@@ -37,7 +37,7 @@ void triangle_stiffness(double d00, double d01, double d10, double d11, double a
 }  // namespace
 
 // One end pair (a, b) of a crack element: stiffness kn n n^T + kt t t^T on u_b - u_a.
-void ExplicitSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const {
+void FdemSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const {
   const double tx = -ny, ty = nx;
   const double k[2][2] = {{kn * nx * nx + kt * tx * tx, kn * nx * ny + kt * tx * ty},
                           {kn * nx * ny + kt * tx * ty, kn * ny * ny + kt * ty * ty}};
@@ -48,7 +48,7 @@ void ExplicitSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, 
   HF_PETSC(MatSetValues(matrix, 4, rows, 4, rows, values, ADD_VALUES));
 }
 
-void ExplicitSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const {
+void FdemSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const {
   HF_PETSC(MatZeroEntries(matrix));
   for (int t = 0; t < topology_.triangle_count; ++t) {
     const int m = tri_.material[t];
@@ -76,7 +76,7 @@ void ExplicitSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& c
 // A closed joint that started open by a gap g presses with (pn/2)(opening + g) per end: the matrix
 // holds the part in the opening, the right-hand side the constant (pn/2) g (the reference state,
 // open, gave it no force).
-void ExplicitSolver::add_joint_gap_load(const std::vector<char>& closed, PetscScalar* b) const {
+void FdemSolver::add_joint_gap_load(const std::vector<char>& closed, PetscScalar* b) const {
   if (fracture_.joint_gap.empty()) return;
   for (int c = 0; c < topology_.crack_count(); ++c) {
     if (!closed[c] || fracture_.joint_gap[c] <= 0.0) continue;
@@ -92,7 +92,7 @@ void ExplicitSolver::add_joint_gap_load(const std::vector<char>& closed, PetscSc
 }
 
 // External loads at time t minus the internal force of the reference state (prestress), per dof.
-void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
+void FdemSolver::quasistatic_load(std::vector<double>& load) {
   const int n = topology_.node_count();
   std::vector<double> save_x = nodes_.x, save_y = nodes_.y;
   nodes_.x = nodes_.ref_x, nodes_.y = nodes_.ref_y;  // small strain: loads on the reference geometry
@@ -112,7 +112,7 @@ void ExplicitSolver::quasistatic_load(std::vector<double>& load) {
   nodes_.x = std::move(save_x), nodes_.y = std::move(save_y);
 }
 
-int ExplicitSolver::solve_quasistatic() {
+int FdemSolver::solve_quasistatic() {
   const int n = topology_.node_count(), dofs = 2 * n;
   LogEventScope scope(events_.mech_quasistatic);
   if (!quasistatic_) quasistatic_ = std::make_unique<QuasiStatic>();  // a restart may have made it, without objects
@@ -206,7 +206,7 @@ int ExplicitSolver::solve_quasistatic() {
   return passes;
 }
 
-ExplicitSolver::QuasiStatic::~QuasiStatic() {
+FdemSolver::QuasiStatic::~QuasiStatic() {
   KSPDestroy(&ksp);
   MatDestroy(&matrix);
   VecDestroy(&solution);

@@ -19,7 +19,7 @@ std::size_t vector_bytes(const std::vector<T>& v) {
 }
 }  // namespace
 
-ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
+FdemSolver::FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
                                MechOptions options)
     : comm_(comm), mesh_(mesh), topology_(topology), options_(std::move(options)), events_(log_events()) {
   LogEventScope scope(events_.mech_setup);
@@ -48,7 +48,7 @@ ExplicitSolver::ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const F
   }
 }
 
-void ExplicitSolver::setup_triangles() {
+void FdemSolver::setup_triangles() {
   const int n_tri = topology_.triangle_count, n_node = topology_.node_count();
   for (auto* v : {&nodes_.x, &nodes_.y, &nodes_.ref_x, &nodes_.ref_y, &nodes_.vx, &nodes_.vy, &nodes_.fx, &nodes_.fy,
                   &nodes_.inv_mass})
@@ -98,7 +98,7 @@ void ExplicitSolver::setup_triangles() {
   }
 }
 
-void ExplicitSolver::setup_cracks() {
+void FdemSolver::setup_cracks() {
   double e_max = 0.0;
   for (const Material& m : options_.materials) e_max = std::max(e_max, m.youngs_modulus);
   penalty_normal_ = options_.penalty_normal > 0 ? options_.penalty_normal : kDefaultPenaltyFactor * e_max;
@@ -127,7 +127,7 @@ void ExplicitSolver::setup_cracks() {
 
 // Strength per crack element (the weaker side of an interface), softening lengths from G, the
 // gap that carries the in-situ traction, and embedded curves as joints.
-void ExplicitSolver::setup_fracture() {
+void FdemSolver::setup_fracture() {
   const int n = topology_.crack_count();
   Fracture& f = fracture_;
   for (auto* v : {&f.tensile, &f.cohesion, &f.tan_internal, &f.tan_residual, &f.residual_cohesion,
@@ -170,7 +170,7 @@ void ExplicitSolver::setup_fracture() {
 
 // The strength of crack element c: an embedded curve's own (then it is a weak plane: returns
 // true), else its material pair's, else the weaker side's; times the scatter and bedding factors.
-bool ExplicitSolver::assign_crack_strength(int c, double scatter) {
+bool FdemSolver::assign_crack_strength(int c, double scatter) {
   Fracture& f = fracture_;
   const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
   const Material& mb = options_.materials[tri_.material[topology_.crack_b0[c] / 3]];
@@ -219,7 +219,7 @@ bool ExplicitSolver::assign_crack_strength(int c, double scatter) {
 }
 
 // The gap at which the crack law gives the in-situ traction (inverse of the pre-peak branches).
-void ExplicitSolver::setup_fracture_prestress() {
+void FdemSolver::setup_fracture_prestress() {
   Fracture& f = fracture_;
   const int n = topology_.crack_count();
   f.opening0.assign(n, 0.0);
@@ -244,7 +244,7 @@ void ExplicitSolver::setup_fracture_prestress() {
 
 // Pre-existing joints open by -mech_joint_aperture: the gap enters the crack law as an offset of the
 // opening (as the in-situ gap does), so the faces carry nothing until it has closed.
-void ExplicitSolver::setup_joint_gap() {
+void FdemSolver::setup_joint_gap() {
   Fracture& f = fracture_;
   const int n = topology_.crack_count();
   f.joint_gap.assign(n, 0.0);
@@ -256,7 +256,7 @@ void ExplicitSolver::setup_joint_gap() {
     }
 }
 
-void ExplicitSolver::process_zone(double h, double& short_crack, double& long_crack) const {
+void FdemSolver::process_zone(double h, double& short_crack, double& long_crack) const {
   // What breaks first (lowest ft: a material, or an embedded curve with its own strength) sets the
   // zone; a strong platen or inclusion does not.
   const Material* weakest = &options_.materials[0];
@@ -276,13 +276,13 @@ void ExplicitSolver::process_zone(double h, double& short_crack, double& long_cr
   long_crack = M_PI * E * delta_c / (32.0 * tensile);
 }
 
-CrackStrength ExplicitSolver::crack_strength(int c) const {
+CrackStrength FdemSolver::crack_strength(int c) const {
   const Fracture& f = fracture_;
   return {f.tensile[c],          f.cohesion[c],          f.tan_internal[c],  f.tan_residual[c],
           f.residual_cohesion[c], f.opening_softening[c], f.slip_softening[c]};
 }
 
-void ExplicitSolver::setup_loads() {
+void FdemSolver::setup_loads() {
   std::vector<int> group_condition(mesh_.curve_groups.size(), -1);
   for (size_t k = 0; k < options_.boundary_conditions.size(); ++k) {
     int& slot = group_condition[options_.boundary_conditions[k].curve_group];
@@ -310,7 +310,7 @@ void ExplicitSolver::setup_loads() {
   loads_.force.assign(4 * loads_.node0.size(), 0.0);
 }
 
-void ExplicitSolver::setup_constraints() {
+void FdemSolver::setup_constraints() {
   const auto& bcs = options_.boundary_conditions;
   // Per node and component: the condition that prescribes it, or -1.
   std::vector<int> owner_x(topology_.node_count(), -1), owner_y(topology_.node_count(), -1);
@@ -351,7 +351,7 @@ void ExplicitSolver::setup_constraints() {
 // Mass scaling for quasi-static runs: uniform (-mech_mass_scaling), then selective: each triangle whose
 // own stable step (CST h/c_p, or its penalty spring 2 sqrt(m/pn)) is below -mech_mass_scaling_dt gets
 // the mass that reaches it. Both estimates grow as sqrt(m). Gravity keeps the true masses.
-void ExplicitSolver::scale_masses(double target) {
+void FdemSolver::scale_masses(double target) {
   if (options_.mass_scaling == 1.0 && options_.mass_scaling_dt <= 0.0) return;
   const int n_node = topology_.node_count();
   true_mass_.resize(n_node);
@@ -385,7 +385,7 @@ void ExplicitSolver::scale_masses(double target) {
 // The element estimates miss the assembled spectrum (by 0.7 on a graded bar, and the highest mode may
 // sit in a triangle the estimates left alone): scale again to a target raised by the shortfall, twice
 // at most, so the assembled (Lanczos) step reaches -mech_mass_scaling_dt.
-void ExplicitSolver::rescale_to_target() {
+void FdemSolver::rescale_to_target() {
   double element_target = options_.mass_scaling_dt;
   for (int pass = 0; pass < 3 && stable_.lanczos < 0.999 * options_.mass_scaling_dt; ++pass) {
     element_target *= options_.mass_scaling_dt / stable_.lanczos;
@@ -396,7 +396,7 @@ void ExplicitSolver::rescale_to_target() {
   }
 }
 
-void ExplicitSolver::setup_damping() {
+void FdemSolver::setup_damping() {
   damping_ = options_.damping;
   if (options_.damping_critical > 0) {
     double stiffest = 0.0;
@@ -409,7 +409,7 @@ void ExplicitSolver::setup_damping() {
   }
 }
 
-std::size_t ExplicitSolver::state_bytes() const {
+std::size_t FdemSolver::state_bytes() const {
   std::size_t bytes = 0;
   for (const auto* v : {&nodes_.x, &nodes_.y, &nodes_.ref_x, &nodes_.ref_y, &nodes_.vx, &nodes_.vy, &nodes_.fx,
                         &nodes_.fy, &nodes_.inv_mass, &tri_.dinv00, &tri_.dinv01, &tri_.dinv10, &tri_.dinv11,

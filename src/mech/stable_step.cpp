@@ -11,7 +11,7 @@
 
 namespace hydrofrac {
 
-double ExplicitSolver::lanczos_highest_eigenvalue() {
+double FdemSolver::lanczos_highest_eigenvalue() {
   const int n = topology_.node_count();
   std::vector<double> free_x(n, 1.0), free_y(n, 1.0), sqrt_inv_mass(n);
   for (size_t k = 0; k < constraints_.node.size(); ++k) {
@@ -80,7 +80,7 @@ double ExplicitSolver::lanczos_highest_eigenvalue() {
   return tridiagonal.eigenvalues().maxCoeff();
 }
 
-void ExplicitSolver::compute_stable_step() {
+void FdemSolver::compute_stable_step() {
   LogEventScope scope(events_.mech_stable_step);
   // Classical estimates, reported for comparison: min altitude / c_p, and the stiffest spring alone.
   stable_.triangle_cfl = INFINITY;

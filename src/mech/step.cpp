@@ -10,7 +10,7 @@ namespace hydrofrac {
 
 // Tractions, pressures (follower: current normal) and in-situ tractions on boundary edges.
 // Returns sum f . v over the loaded nodes, for the external work.
-double ExplicitSolver::boundary_forces(double t) {
+double FdemSolver::boundary_forces(double t) {
   const auto& bcs = options_.boundary_conditions;
   const double* s0 = options_.insitu_stress;
   double power = 0.0;
@@ -54,7 +54,7 @@ double ExplicitSolver::boundary_forces(double t) {
 // E(n+1) - E(n) = -mu dt/4 v(n+1/2).(v(n+3/2) + 2 v(n+1/2) + v(n-1/2)). Each step adds
 // mu dt v(n+1/2).vbar; the energy at step n adds mu dt/4 v(n-1/2).v(n+1/2) (returned in `cross`).
 template <bool Energy, bool Damped>
-void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross, double& vmax) {
+void FdemSolver::update(double& kinetic, double& dissipation, double& cross, double& vmax) {
   const int n = topology_.node_count();
   double* __restrict x = nodes_.x.data();
   double* __restrict y = nodes_.y.data();
@@ -103,7 +103,7 @@ void ExplicitSolver::update(double& kinetic, double& dissipation, double& cross,
 // force that turned the free update into the prescribed one; its work enters the external work.
 // The kinetic energy and the damping dissipation of the update used the free velocity at these
 // nodes; they are corrected to the prescribed one.
-void ExplicitSolver::apply_constraints(double t_mid, double& reaction_power_before, double& reaction_power_after,
+void FdemSolver::apply_constraints(double t_mid, double& reaction_power_before, double& reaction_power_after,
                                        double& kinetic, double& dissipation,
                                        double& cross) {
   const auto& bcs = options_.boundary_conditions;
@@ -137,7 +137,7 @@ void ExplicitSolver::apply_constraints(double t_mid, double& reaction_power_befo
   }
 }
 
-double ExplicitSolver::gravity_work() const {
+double FdemSolver::gravity_work() const {
   if (!options_.gravity_on) return 0.0;
   double work = 0.0;
   for (int i = 0; i < topology_.node_count(); ++i)
@@ -147,7 +147,7 @@ double ExplicitSolver::gravity_work() const {
 }
 
 // Triangle, crack-element and contact forces at x_n; returns their stored energy on energy steps.
-double ExplicitSolver::internal_forces_at_n(bool energy_step) {
+double FdemSolver::internal_forces_at_n(bool energy_step) {
   const double *x = nodes_.x.data(), *y = nodes_.y.data();
   double *fx = nodes_.fx.data(), *fy = nodes_.fy.data();
   double elastic = 0.0;
@@ -192,7 +192,7 @@ double ExplicitSolver::internal_forces_at_n(bool energy_step) {
 
 // The energy below which the guard does not look: round-off of the strain energy, and the energy the
 // in-situ stress stores (an excavation may release it).
-double ExplicitSolver::energy_floor() const {
+double FdemSolver::energy_floor() const {
   double scale = 0.0, insitu = 0.0;
   const double* s0 = options_.insitu_stress;
   for (int t = 0; t < topology_.triangle_count; ++t) {
@@ -205,7 +205,7 @@ double ExplicitSolver::energy_floor() const {
 
 // Energies at t_n: the kinetic energy 1/2 v(n-1/2) M v(n+1/2) is the one central differences conserve;
 // work and damping are the parts consistent with it.
-void ExplicitSolver::record_energies(double kinetic, double elastic, double vmax, double work_at_n,
+void FdemSolver::record_energies(double kinetic, double elastic, double vmax, double work_at_n,
                                      double dissipated_before, double cross) {
   LogEventScope scope(events_.mech_energy);
   if (step_count_ == 0) {
@@ -228,7 +228,7 @@ void ExplicitSolver::record_energies(double kinetic, double elastic, double vmax
   check_stability();
 }
 
-void ExplicitSolver::step() {
+void FdemSolver::step() {
   const bool energy_step = energy_requested_ || step_count_ % options_.guard_interval == 0;
   energy_requested_ = false;
   energy_evaluated_ = energy_step;
@@ -278,7 +278,7 @@ void ExplicitSolver::step() {
   ++step_count_;
 }
 
-void ExplicitSolver::check_stability() {
+void FdemSolver::check_stability() {
   const double t = time_;
   auto fail = [&](const std::string& what) {
     std::string hint = options_.dt_allow_unstable && options_.dt_safety > 1.0
@@ -302,7 +302,7 @@ void ExplicitSolver::check_stability() {
          " J/m put in (energy blow-up)");
 }
 
-void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,
+void FdemSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,
                                      std::vector<double>& fy) const {
   fx.assign(topology_.node_count(), 0.0);
   fy.assign(topology_.node_count(), 0.0);
@@ -310,7 +310,7 @@ void ExplicitSolver::internal_forces(bool triangles, bool cracks, std::vector<do
   if (cracks) crack_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);
 }
 
-CrackState ExplicitSolver::crack_state(int c) const {
+CrackState FdemSolver::crack_state(int c) const {
   if (!options_.fracturing) return CrackState::Intact;
   if (fracture_.broken[2 * c] && fracture_.broken[2 * c + 1]) return CrackState::Broken;
   return fracture_.broken[2 * c] || fracture_.broken[2 * c + 1] || fracture_.damage[2 * c] > 0 ||
@@ -319,13 +319,13 @@ CrackState ExplicitSolver::crack_state(int c) const {
              : CrackState::Intact;
 }
 
-double ExplicitSolver::crack_damage(int c) const {
+double FdemSolver::crack_damage(int c) const {
   if (!options_.fracturing) return 0.0;
   const auto end_damage = [&](int k) { return fracture_.broken[k] ? 1.0 : fracture_.damage[k]; };
   return std::max(end_damage(2 * c), end_damage(2 * c + 1));
 }
 
-double ExplicitSolver::crack_aperture(int c) const {
+double FdemSolver::crack_aperture(int c) const {
   const CrackState state = crack_state(c);
   if (state == CrackState::Intact || (state == CrackState::Yielded && !options_.aperture_on_yield)) return 0.0;
   double opening, slip;
@@ -333,7 +333,7 @@ double ExplicitSolver::crack_aperture(int c) const {
   return std::max(opening, 0.0) + options_.residual_aperture;
 }
 
-void ExplicitSolver::boundary_reaction(int condition, double& rx, double& ry) const {
+void FdemSolver::boundary_reaction(int condition, double& rx, double& ry) const {
   rx = constraints_.reaction_x.at(condition);
   ry = constraints_.reaction_y.at(condition);
 }

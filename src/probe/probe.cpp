@@ -28,7 +28,7 @@ int nearest_vertex(const ContinuumMesh& mesh, double x, double y, Allowed&& allo
 class ProbePhysics : public Physics {
  public:
   ProbePhysics(const ContinuumMesh& mesh, std::vector<ProbePoint> points, const FlowSolver* flow,
-               const ExplicitSolver* mechanics, const FdemTopology* topology)
+               const FdemSolver* mechanics, const FdemTopology* topology)
       : mesh_(mesh), points_(std::move(points)), flow_(flow), mechanics_(mechanics), topology_(topology) {
     for (const ProbePoint& p : points_) {
       rock_vertex_.push_back(nearest_vertex(mesh_, p.x, p.y, [](int) { return true; }));
@@ -73,7 +73,7 @@ class ProbePhysics : public Physics {
   const ContinuumMesh& mesh_;
   std::vector<ProbePoint> points_;
   const FlowSolver* flow_;
-  const ExplicitSolver* mechanics_;
+  const FdemSolver* mechanics_;
   const FdemTopology* topology_;
   std::vector<int> rock_vertex_, fluid_vertex_;
 };

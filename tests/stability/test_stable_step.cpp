@@ -21,12 +21,12 @@ const Plate& plate() {
   return shared;
 }
 
-ExplicitSolver make_solver(double safety) {
+FdemSolver make_solver(double safety) {
   MechOptions o = test::elastic_options(40e9, 0.2, 2600.0);
   o.dt_safety = safety;
   o.dt_allow_unstable = safety > 1.0;
   test::add_bc(o, plate().mesh, "left", "fixed");
-  ExplicitSolver solver(PETSC_COMM_SELF, plate().mesh, plate().topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, plate().mesh, plate().topology, o);
   NodeState& n = solver.nodes_mutable();
   unsigned seed = 12345;  // rough initial velocities excite the highest modes
   for (size_t i = 0; i < n.vx.size(); ++i) {
@@ -40,7 +40,7 @@ ExplicitSolver make_solver(double safety) {
 }  // namespace
 
 TEST(StableStep, LanczosLimitIsBelowTheClassicalEstimates) {
-  ExplicitSolver solver = make_solver(0.9);
+  FdemSolver solver = make_solver(0.9);
   const StableStep& s = solver.stable_step();
   std::printf("stable step: Lanczos %.4e s, CST h/c_p %.4e s, penalty spring %.4e s, used %.4e s\n", s.lanczos,
               s.triangle_cfl, s.penalty_limit, s.used);
@@ -49,7 +49,7 @@ TEST(StableStep, LanczosLimitIsBelowTheClassicalEstimates) {
 }
 
 TEST(StableStep, NinetyPercentStaysBounded) {
-  ExplicitSolver solver = make_solver(0.9);
+  FdemSolver solver = make_solver(0.9);
   double first = 0, worst = 0;
   for (int step = 0; step < 5000; ++step) {
     solver.step();
@@ -63,7 +63,7 @@ TEST(StableStep, NinetyPercentStaysBounded) {
 }
 
 TEST(StableStep, HundredTenPercentBlowsUpAndIsReported) {
-  ExplicitSolver solver = make_solver(1.1);
+  FdemSolver solver = make_solver(1.1);
   long failed_at = -1;
   std::string message;
   try {

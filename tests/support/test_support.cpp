@@ -99,7 +99,7 @@ std::vector<int> preexisting_cracks(const FdemTopology& topology) {
   return cracks;
 }
 
-double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks) {
+double crack_volume(const FdemSolver& solver, const std::vector<int>& cracks) {
   const FdemTopology& topology = solver.topology();
   const NodeState& nodes = solver.nodes();
   double volume = 0.0;

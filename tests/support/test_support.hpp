@@ -38,7 +38,7 @@ double probe_pressure(const ContinuumMesh& mesh, const FlowSolver& flow, double 
 std::vector<int> preexisting_cracks(const FdemTopology& topology);
 
 // Sum of opening x reference length over the listed crack elements, m2 per unit thickness.
-double crack_volume(const ExplicitSolver& solver, const std::vector<int>& cracks);
+double crack_volume(const FdemSolver& solver, const std::vector<int>& cracks);
 
 // Adds -mech_bc_<boundary> "<text>".
 void add_bc(MechOptions& options, const ContinuumMesh& mesh, const std::string& boundary, const std::string& text);

@@ -17,7 +17,7 @@ struct Block {
 };
 
 // Moves every FDEM node to x = c + Q (X - X0) with Q = [[q00, q01], [q10, q11]].
-void map_nodes(ExplicitSolver& solver, double q00, double q01, double q10, double q11, double cx, double cy) {
+void map_nodes(FdemSolver& solver, double q00, double q01, double q10, double q11, double cx, double cy) {
   NodeState& n = solver.nodes_mutable();
   for (size_t i = 0; i < n.x.size(); ++i) {
     n.x[i] = cx + q00 * n.ref_x[i] + q01 * n.ref_y[i];
@@ -28,7 +28,7 @@ void map_nodes(ExplicitSolver& solver, double q00, double q01, double q10, doubl
 
 TEST(ElementKernels, PatchTestUniformStrainGivesExactStress) {
   Block b;
-  ExplicitSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
+  FdemSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
   const double exx = 1.0e-3, eyy = -6.0e-4, exy = 4.0e-4;  // symmetric gradient: no rotation
   map_nodes(solver, 1 + exx, exy, exy, 1 + eyy, 0, 0);
   const Material& m = solver.options().materials[0];
@@ -73,7 +73,7 @@ TEST(ElementKernels, PatchTestUniformStrainGivesExactStress) {
 
 TEST(ElementKernels, RigidRotationGivesNoStress) {
   Block b;
-  ExplicitSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
+  FdemSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
   const double angle = M_PI / 2, c = std::cos(angle), s = std::sin(angle);
   map_nodes(solver, c, -s, s, c, 3.0, -2.0);
   const double reference = kE * 1e-3;  // the stress of a 1e-3 strain
@@ -96,8 +96,8 @@ TEST(ElementKernels, RigidRotationGivesNoStress) {
 
 TEST(ElementKernels, StrainedThenRotatedStressRotatesWithTheBody) {
   Block b;
-  ExplicitSolver strained(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
-  ExplicitSolver rotated(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
+  FdemSolver strained(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
+  FdemSolver rotated(PETSC_COMM_SELF, b.mesh, b.topology, test::elastic_options(kE, kNu, kRho));
   const double exx = 5e-4, eyy = 2e-4, exy = -3e-4, angle = 0.7, c = std::cos(angle), s = std::sin(angle);
   map_nodes(strained, 1 + exx, exy, exy, 1 + eyy, 0, 0);
   // x = Q (I + e) X

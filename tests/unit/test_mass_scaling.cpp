@@ -36,7 +36,7 @@ MechOptions options(const ContinuumMesh& mesh, double uniform, double target) {
   return o;
 }
 
-double settlement(const ExplicitSolver& solver) {  // largest downward displacement, m
+double settlement(const FdemSolver& solver) {  // largest downward displacement, m
   double most = 0.0;
   const NodeState& nodes = solver.nodes();
   for (size_t i = 0; i < nodes.y.size(); ++i) most = std::max(most, nodes.ref_y[i] - nodes.y[i]);
@@ -47,8 +47,8 @@ double settlement(const ExplicitSolver& solver) {  // largest downward displacem
 TEST(MassScaling, UniformAndSelective) {
   ContinuumMesh mesh = graded_bar();
   FdemTopology topology = build_fdem_topology(mesh);
-  ExplicitSolver plain(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, 0.0));
-  ExplicitSolver uniform(PETSC_COMM_SELF, mesh, topology, options(mesh, 4.0, 0.0));
+  FdemSolver plain(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, 0.0));
+  FdemSolver uniform(PETSC_COMM_SELF, mesh, topology, options(mesh, 4.0, 0.0));
   const double base = plain.stable_step().lanczos;
   const double ratio = uniform.stable_step().lanczos / base;
   std::printf("uniform x4: stable step %.4e -> %.4e s, ratio %.6f (sqrt(4) = 2), added mass %.3f\n", base,
@@ -56,7 +56,7 @@ TEST(MassScaling, UniformAndSelective) {
   EXPECT_NEAR(ratio, 2.0, 1e-6);
   EXPECT_NEAR(uniform.added_mass_fraction(), 3.0, 1e-12);
   const double target = 4.0 * base;
-  ExplicitSolver selective(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, target));
+  FdemSolver selective(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, target));
   const double reached = selective.stable_step().lanczos / target;
   std::printf("selective to %.4e s: stable step %.4e s (%.3f of the target), added mass %.3f of the true mass\n",
               target, selective.stable_step().lanczos, reached, selective.added_mass_fraction());
@@ -64,7 +64,7 @@ TEST(MassScaling, UniformAndSelective) {
   EXPECT_GT(selective.added_mass_fraction(), 0.0);
   EXPECT_LT(selective.added_mass_fraction(), 15.0);  // uniform scaling needs x16 for the same step
   // Gravity keeps the true mass: the quasi-static column carries the same load either way.
-  ExplicitSolver scaled(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, target));
+  FdemSolver scaled(PETSC_COMM_SELF, mesh, topology, options(mesh, 1.0, target));
   plain.solve_quasistatic();
   scaled.solve_quasistatic();
   const double u0 = settlement(plain), u1 = settlement(scaled);

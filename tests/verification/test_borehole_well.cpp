@@ -67,7 +67,7 @@ TEST(BoreholeWell, ElasticHoleTakesThePressure) {
   const FdemTopology topology = build_fdem_topology(mesh);
   const std::vector<int> wall = wall_edges(topology, mesh.curve_group_index("wall", "test"));
   // The hole's compliance in this model: one quasi-static solve at 1 MPa on the wall.
-  ExplicitSolver probe(PETSC_COMM_WORLD, mesh, topology, strong_rock(mesh));
+  FdemSolver probe(PETSC_COMM_WORLD, mesh, topology, strong_rock(mesh));
   const double v0 = hole_volume(probe.nodes(), topology, wall);
   probe.set_boundary_pressure(wall, 1e6);
   probe.solve_quasistatic();
@@ -76,7 +76,7 @@ TEST(BoreholeWell, ElasticHoleTakesThePressure) {
   constexpr double kEnd = 0.02, kTarget = 10e6;  // s; pump what a 10 MPa hole holds, over 20 ms
   const double rate = (compliance * kTarget + kCompressibility * (v0 * kTarget + 0.5 * compliance * kTarget * kTarget)) /
                       kEnd;
-  ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, strong_rock(mesh));
+  FdemSolver mechanics(PETSC_COMM_WORLD, mesh, topology, strong_rock(mesh));
   FlowSolver flow(PETSC_COMM_WORLD, mesh, borehole_flow(mesh, rate, 2e-4), kEnd);
   CouplingOptions c;
   c.dt = 2e-4;

@@ -11,12 +11,12 @@ using namespace hydrofrac;
 namespace {
 constexpr double kE = 20e9, kNu = 0.25, kRho = 2500.0;
 
-void relax(ExplicitSolver& solver, double duration) {
+void relax(FdemSolver& solver, double duration) {
   while (solver.time() < duration) solver.step();
 }
 
 // Mean stress components over triangles whose centroid height lies in [y0, y1].
-void mean_stress(const ExplicitSolver& solver, double y0, double y1, double out[3]) {
+void mean_stress(const FdemSolver& solver, double y0, double y1, double out[3]) {
   const NodeState& n = solver.nodes();
   int count = 0;
   out[0] = out[1] = out[2] = 0;
@@ -42,7 +42,7 @@ TEST(BoundaryLoads, PressureOnTopGivesUniformStress) {
     test::add_bc(o, mesh, "bottom", "fixed_y");
     test::add_bc(o, mesh, "left", "fixed_x");
     test::add_bc(o, mesh, "top", std::string(kind) + (kind[0] == 'p' ? " 5e6" : " 0 -5e6") + " ramp 1e-4");
-    ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+    FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
     relax(solver, 5e-3);
     double s[3];
     mean_stress(solver, 0.0, 0.4, s);
@@ -64,7 +64,7 @@ TEST(BoundaryLoads, GravityColumnIsLithostatic) {
   test::add_bc(o, mesh, "bottom", "fixed_y");
   test::add_bc(o, mesh, "left", "fixed_x");
   test::add_bc(o, mesh, "right", "fixed_x");
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
   relax(solver, 8e-3);
   double worst = 0.0;
   for (double y : {0.25, 0.5, 0.75}) {

@@ -22,7 +22,7 @@ MechOptions rock(const ContinuumMesh& mesh, double damping) {
   return o;
 }
 
-double hole_area(const ExplicitSolver& solver, const ContinuumMesh& mesh, const FdemTopology& topology) {
+double hole_area(const FdemSolver& solver, const ContinuumMesh& mesh, const FdemTopology& topology) {
   const int wall = mesh.curve_group_index("wall", "test");
   double twice = 0.0;
   for (int b = 0; b < topology.boundary_edge_count(); ++b)
@@ -38,7 +38,7 @@ TEST(Cavity, BoreholePressureFollowsMassAndCompliance) {
   ContinuumMesh mesh = test::borehole(1.0, kRadius);
   FdemTopology topology = build_fdem_topology(mesh);
   // The hole's compliance in this model: one quasi-static solve at 1 MPa on the wall.
-  ExplicitSolver probe(PETSC_COMM_WORLD, mesh, topology, rock(mesh, -1.0));
+  FdemSolver probe(PETSC_COMM_WORLD, mesh, topology, rock(mesh, -1.0));
   const double v0 = hole_area(probe, mesh, topology);
   std::vector<int> wall;
   for (int b = 0; b < topology.boundary_edge_count(); ++b)
@@ -50,7 +50,7 @@ TEST(Cavity, BoreholePressureFollowsMassAndCompliance) {
               "%.5e)\n", v0, M_PI * kRadius * kRadius, compliance, 2 * M_PI * kRadius * kRadius * (1 + kNu) / kE);
   EXPECT_GT(compliance, 0.0);
 
-  ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, rock(mesh, 0.05));
+  FdemSolver solver(PETSC_COMM_WORLD, mesh, topology, rock(mesh, 0.05));
   CavityOptions c;
   c.borehole = "wall";
   c.bulk_modulus = 2.2e9;

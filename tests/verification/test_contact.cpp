@@ -36,7 +36,7 @@ MechOptions contact_options() {
   return o;
 }
 
-double momentum_x(const ExplicitSolver& s) {
+double momentum_x(const FdemSolver& s) {
   double p = 0;
   for (size_t i = 0; i < s.nodes().vx.size(); ++i) p += s.nodes().vx[i] / s.nodes().inv_mass[i];
   return p;
@@ -54,7 +54,7 @@ TEST(Contact, BlockOnInclineAcceleratesAtGSinMinusMuCos) {
   o.gravity[0] = g * std::sin(theta);
   o.gravity[1] = -g * std::cos(theta);
   test::add_bc(o, mesh, "ground_bottom", "fixed");
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
   const int block = mesh.region_index("block", "test");
   std::vector<double> times, positions;
   while (solver.time() < 0.2) {
@@ -99,7 +99,7 @@ TEST(Contact, HeadOnCollisionConservesMomentumWithoutInterpenetration) {
   ContinuumMesh mesh = test::mesh_from_geo(box(1, 0, 0, 0.1, 0.1, "left") + box(11, 0.11, 0.02, 0.21, 0.08, "right"),
                                            size, "collision");
   FdemTopology topology = build_fdem_topology(mesh);
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, contact_options());
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, contact_options());
   const int left = mesh.region_index("left", "test");
   NodeState& n = solver.nodes_mutable();
   const double v0 = 2.0;

@@ -61,7 +61,7 @@ FlowOptions flow_options(const ContinuumMesh& mesh, double dt) {
 
 // Crack volume per unit pressure of the same FDEM model, by one quasi-static solve: m2/Pa.
 double crack_compliance(const ContinuumMesh& mesh, const FdemTopology& topology) {
-  ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
+  FdemSolver solver(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
   const std::vector<int> cracks = test::preexisting_cracks(topology);
   solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), 1e6));
   solver.solve_quasistatic();
@@ -78,7 +78,7 @@ struct Injection {
 
 Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt,
               int iterations = 1, bool adapt = false, bool guard = false) {
-  ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
+  FdemSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
   FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt), steps * dt);
   CouplingOptions c;
   c.dt = dt;

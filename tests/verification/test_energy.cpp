@@ -23,11 +23,11 @@ const Beam& beam() {
 }
 
 // Cantilever fixed on the left, started with a bending velocity field v_y = v0 (x/L)^2.
-ExplicitSolver cantilever(double damping_critical) {
+FdemSolver cantilever(double damping_critical) {
   MechOptions o = test::elastic_options(kE, kNu, kRho);
   test::add_bc(o, beam().mesh, "left", "fixed");
   o.damping_critical = damping_critical;
-  ExplicitSolver solver(PETSC_COMM_SELF, beam().mesh, beam().topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, beam().mesh, beam().topology, o);
   NodeState& n = solver.nodes_mutable();
   for (size_t i = 0; i < n.x.size(); ++i) n.vy[i] = 0.5 * std::pow(n.ref_x[i] / kLength, 2);
   return solver;
@@ -35,7 +35,7 @@ ExplicitSolver cantilever(double damping_critical) {
 }  // namespace
 
 TEST(Energy, UndampedFreeVibrationConservesEnergy) {
-  ExplicitSolver solver = cantilever(-1.0);
+  FdemSolver solver = cantilever(-1.0);
   double initial = -1, worst = 0.0, peak_elastic = 0.0;
   for (int step = 0; step < 10000; ++step) {
     solver.step();
@@ -53,7 +53,7 @@ TEST(Energy, UndampedFreeVibrationConservesEnergy) {
 }
 
 TEST(Energy, DampedRunLosesEnergyMonotonically) {
-  ExplicitSolver solver = cantilever(0.05);
+  FdemSolver solver = cantilever(0.05);
   double previous = INFINITY, first = 0.0, last = 0.0;
   int increases = 0;
   double worst_balance = 0.0;
@@ -81,7 +81,7 @@ TEST(Energy, InSituStressedBlockStaysInEquilibrium) {
   o.insitu_on = true;
   o.insitu_stress[0] = -20e6, o.insitu_stress[1] = -8e6, o.insitu_stress[2] = 3e6;
   test::add_bc(o, b.mesh, "bottom", "fixed_y");
-  ExplicitSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, b.mesh, b.topology, o);
   double vmax = 0.0;
   for (int step = 0; step < 1000; ++step) {
     solver.step();

@@ -30,7 +30,7 @@ TensionRun pull(const ContinuumMesh& mesh, const FdemTopology& topology, MechOpt
   test::add_bc(o, mesh, left, "fixed_x");
   test::add_bc(o, mesh, "bottom", "fixed_y");
   test::add_bc(o, mesh, right, "velocity_x 0.02 ramp 1e-4");
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
   TensionRun run;
   double separated_at = INFINITY;  // then pull 0.2 ms more so that the crack opens fully
   while (solver.time() < std::min(2e-3, separated_at + 2e-4)) {
@@ -162,7 +162,7 @@ TEST(FractureTension, PeakStressIsTensileStrength) {
   test::add_bc(o, mesh, "left", "fixed_x");
   test::add_bc(o, mesh, "bottom", "fixed_y");
   test::add_bc(o, mesh, "right", "velocity_x 0.02 ramp 1e-4");
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
   double short_zone, long_zone;
   solver.process_zone(mesh.mean_edge_length(), short_zone, long_zone);
   std::printf("process zone %.4f m (long crack), %.1f elements across it\n", long_zone, long_zone / mesh.mean_edge_length());

@@ -35,7 +35,7 @@ TEST(JointFriction, SlidesAtCoulombLimit) {
   test::add_bc(o, mesh, "left_lower", "fixed_x");
   test::add_bc(o, mesh, "top", "pressure 5e6 ramp 2e-4");
   test::add_bc(o, mesh, "left_upper", "velocity_x 0.005 ramp 2e-3");
-  ExplicitSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
   int left_upper = 3;  // index of its condition in the order added above
   double plateau = 0.0, slip_at_end = 0.0;
   // The upper block compresses by ~3e-4 m before the whole joint slides (at ~0.15 s); sample after.

@@ -42,7 +42,7 @@ std::vector<double> apertures(const JointSetup& s, double gap, double pressure, 
   o.damping_critical = 0.02;
   test::add_bc(o, s.mesh, "outer", "fixed");
   resolve_mech_options(o, s.mesh);
-  ExplicitSolver solver(PETSC_COMM_WORLD, s.mesh, s.topology, o);
+  FdemSolver solver(PETSC_COMM_WORLD, s.mesh, s.topology, o);
   solver.set_crack_pressure(s.joint, std::vector<double>(2 * s.joint.size(), pressure));
   if (steps == 0) solver.solve_quasistatic();
   for (int k = 0; k < steps; ++k) solver.step();
@@ -98,7 +98,7 @@ TEST(JointGap, InsituStressHoldsTheJointShut) {
     if (insitu) o.insitu_stress[1] = stress, o.insitu_on = true;
     test::add_bc(o, s.mesh, "outer", "fixed");
     resolve_mech_options(o, s.mesh);
-    ExplicitSolver solver(PETSC_COMM_WORLD, s.mesh, s.topology, o);
+    FdemSolver solver(PETSC_COMM_WORLD, s.mesh, s.topology, o);
     solver.set_crack_pressure(s.joint, std::vector<double>(2 * s.joint.size(), pressure));
     for (int k = 0; k < 40000; ++k) solver.step();
     std::vector<double> w;

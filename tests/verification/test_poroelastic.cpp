@@ -62,7 +62,7 @@ Column consolidate(double size, double dt, const std::vector<double>& times, boo
   f.dt = dt;
   resolve_flow_options(f, mesh);
   const double t_end = times.back();
-  ExplicitSolver mechanics(PETSC_COMM_WORLD, mesh, topology, m);
+  FdemSolver mechanics(PETSC_COMM_WORLD, mesh, topology, m);
   FlowSolver flow(PETSC_COMM_WORLD, mesh, f, t_end);
   CouplingOptions c;
   c.dt = dt;

@@ -50,7 +50,7 @@ SneddonResult solve(double h, double penalty_factor) {
   o.penalty_normal = o.penalty_tangential = penalty_factor * kE;
   test::add_bc(o, mesh, "outer", "fixed");
   resolve_mech_options(o, mesh);
-  ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
+  FdemSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
   const std::vector<int> cracks = test::preexisting_cracks(topology);
   solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
   solver.solve_quasistatic();
@@ -124,11 +124,11 @@ TEST(Sneddon, ExplicitPressureWorkAndRelaxation) {
     test::add_bc(o, mesh, "outer", "fixed");
     if (damped) o.damping_critical = 0.02;
     resolve_mech_options(o, mesh);
-    ExplicitSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
+    FdemSolver solver(PETSC_COMM_WORLD, mesh, topology, o);
     const std::vector<int> cracks = test::preexisting_cracks(topology);
     solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
     if (damped) {
-      ExplicitSolver reference(PETSC_COMM_WORLD, mesh, topology, o);
+      FdemSolver reference(PETSC_COMM_WORLD, mesh, topology, o);
       reference.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), kP));
       reference.solve_quasistatic();
       quasistatic_volume = test::crack_volume(reference, cracks);

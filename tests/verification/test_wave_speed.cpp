@@ -24,7 +24,7 @@ const Bar& bar() {
 }
 
 // Mean sigma_xx over triangles whose centroid lies within one element of x = station.
-double station_stress(const ExplicitSolver& solver, double station) {
+double station_stress(const FdemSolver& solver, double station) {
   const NodeState& n = solver.nodes();
   double sum = 0;
   int count = 0;
@@ -55,7 +55,7 @@ double measured_wave_speed(double penalty_factor) {
   test::add_bc(o, bar().mesh, "left", "velocity_x 1.0 pulse " + std::to_string(pulse));
   test::add_bc(o, bar().mesh, "top", "fixed_y");
   test::add_bc(o, bar().mesh, "bottom", "fixed_y");
-  ExplicitSolver solver(PETSC_COMM_SELF, bar().mesh, bar().topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, bar().mesh, bar().topology, o);
   const double x1 = 0.3, x2 = 0.7, t_end = (x2 + 0.1) / 5164.0 + pulse;
   std::vector<double> times, s1, s2;
   while (solver.time() < t_end) {
@@ -103,7 +103,7 @@ TEST(WaveSpeed, ImpactStressIsRhoCV) {
   test::add_bc(o, bar().mesh, "left", "velocity_x " + std::to_string(v0) + " ramp 2e-5");
   test::add_bc(o, bar().mesh, "top", "fixed_y");
   test::add_bc(o, bar().mesh, "bottom", "fixed_y");
-  ExplicitSolver solver(PETSC_COMM_SELF, bar().mesh, bar().topology, o);
+  FdemSolver solver(PETSC_COMM_SELF, bar().mesh, bar().topology, o);
   while (solver.time() < 0.8 / c) solver.step();
   double sum = 0;
   for (double x : {0.2, 0.3, 0.4}) sum += station_stress(solver, x);

@@ -98,11 +98,16 @@ def relative(a, b):
     return 0.0 if same.all() else float(np.nanmax(np.where(same, 0.0, np.abs(a - b))) / scale)
 
 
+IGNORED_COLUMNS = set()  # --ignore: columns a change alters on purpose
+
+
 def series_difference(da, db):
-    with open(os.path.join(da, "series.csv")) as f:
-        ra = list(csv.reader(f))
-    with open(os.path.join(db, "series.csv")) as f:
-        rb = list(csv.reader(f))
+    def read(d):
+        with open(os.path.join(d, "series.csv")) as f:
+            rows = list(csv.reader(f))
+        keep = [j for j, name in enumerate(rows[0]) if name not in IGNORED_COLUMNS]
+        return [[r[j] for j in keep] for r in rows]
+    ra, rb = read(da), read(db)
     if ra[0] != rb[0]:
         return float("inf"), "columns differ: " + " ".join(set(ra[0]) ^ set(rb[0]))
     if len(ra) != len(rb):
@@ -197,7 +202,9 @@ def main():
     c.add_argument("before")
     c.add_argument("after")
     c.add_argument("--tolerance", type=float, default=1e-12)
+    c.add_argument("--ignore", default="", help="comma-separated series columns to leave out (changed on purpose)")
     a = parser.parse_args()
+    IGNORED_COLUMNS.update(x for x in getattr(a, "ignore", "").split(",") if x)
     return {"run": run_all, "restart": restart_all, "compare": compare_all}[a.what](a)
 
 

@@ -33,7 +33,7 @@ double hole_volume(const NodeState& nodes, const FdemTopology& topology, const s
 
 class CavityModel {
  public:
-  CavityModel(ExplicitSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options);
+  CavityModel(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options);
   // Before each mechanics step: grow the wet region, update mass, volume and pressure, load the wet edges.
   void update(double dt);
   double pressure() const { return pressure_; }
@@ -47,7 +47,7 @@ class CavityModel {
   void grow_wet_region();
   double current_volume() const;
 
-  ExplicitSolver& mechanics_;
+  FdemSolver& mechanics_;
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;
   CavityOptions options_;

@@ -11,7 +11,7 @@ namespace hydrofrac {
 
 class CoupledPhysics : public Physics, public Stepper {
  public:
-  CoupledPhysics(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
+  CoupledPhysics(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
                  CouplingOptions options, int injection_vertex, double time_end);
   Stepper* stepper() override { return this; }
   void series(const Stepper& clock, SeriesRow& row) const override;
@@ -33,7 +33,7 @@ class CoupledPhysics : public Physics, public Stepper {
 
  private:
   bool dynamic() const { return options_.mode == CouplingMode::Dynamic; }
-  ExplicitSolver& mechanics_;
+  FdemSolver& mechanics_;
   CouplingOptions options_;
   std::unique_ptr<CoupledLoop> loop_;
   int injection_vertex_;
@@ -42,7 +42,7 @@ class CoupledPhysics : public Physics, public Stepper {
 
 class CavityPhysics : public Physics {
  public:
-  CavityPhysics(ExplicitSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
+  CavityPhysics(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
                 CavityOptions options);
   void before_step(double dt) override { model_.update(dt); }
   void series(const Stepper& clock, SeriesRow& row) const override;
@@ -51,7 +51,7 @@ class CavityPhysics : public Physics {
   bool watched_pressure(double& pressure, std::string& what) const override;
 
  private:
-  const ExplicitSolver& mechanics_;
+  const FdemSolver& mechanics_;
   CavityModel model_;
 };
 

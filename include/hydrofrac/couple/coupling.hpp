@@ -41,7 +41,7 @@ CouplingOptions read_coupling_options(MPI_Comm comm);
 class CoupledLoop {
  public:
   // The flow's fracture edges must be crack elements of the mechanics' topology (embedded curves).
-  CoupledLoop(ExplicitSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
+  CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
               CouplingOptions options);
   void step();  // flow over [t, t + dt] with the current apertures, then the mechanics under that pressure
   double time() const { return time_; }
@@ -51,7 +51,7 @@ class CoupledLoop {
     double flow = 0.0, mechanics = 0.0, exchange = 0.0;
   };
   const Timings& timings() const { return timings_; }
-  // dw/dp used by the stabilisation, m/Pa (0 when off).
+  // dw/dp used by the stabilisation, m/Pa (0 when off): the largest over the fracture edges.
   double compliance() const { return compliance_; }
   double dt() const { return dt_; }  // the next coupling step, s
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
@@ -75,14 +75,14 @@ class CoupledLoop {
   };
   class MechanicsApertures : public ApertureSource {
    public:
-    MechanicsApertures(const ExplicitSolver& mechanics, const FdemTopology& topology, const std::vector<int>& crack,
+    MechanicsApertures(const FdemSolver& mechanics, const FdemTopology& topology, const std::vector<int>& crack,
                        const std::vector<BoreholeWall>& walls)
         : mechanics_(mechanics), topology_(topology), crack_(crack), walls_(walls) {}
     void apertures(double t, const FractureEdges& edges, double* w) const override;
     double hole_volume(int well) const override;
 
    private:
-    const ExplicitSolver& mechanics_;
+    const FdemSolver& mechanics_;
     const FdemTopology& topology_;
     const std::vector<int>& crack_;  // crack element of each fracture edge
     const std::vector<BoreholeWall>& walls_;
@@ -91,6 +91,7 @@ class CoupledLoop {
   void load_borehole_walls();
   void apply_pressure();
   void update_compliance();
+  double face_modulus(int crack) const;
   void advance_mechanics(double t_end);
   void wet_new_breaks();
   double wet_volume() const;
@@ -102,7 +103,7 @@ class CoupledLoop {
   void check_volumes() const;
   void pass_strain();  // the rock's volumetric strain to the matrix storage (poroelastic)
 
-  ExplicitSolver& mechanics_;
+  FdemSolver& mechanics_;
   FlowSolver& flow_;
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;

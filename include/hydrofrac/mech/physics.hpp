@@ -11,8 +11,8 @@ class MechanicsPhysics : public Physics, public Stepper {
  public:
   MechanicsPhysics(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
                    double time_end);
-  ExplicitSolver& solver() { return *solver_; }
-  const ExplicitSolver& solver() const { return *solver_; }
+  FdemSolver& solver() { return *solver_; }
+  const FdemSolver& solver() const { return *solver_; }
 
   Stepper* stepper() override { return this; }
   bool output_mesh(OutputMesh& mesh, OutputLayout& layout) const override;
@@ -42,7 +42,7 @@ class MechanicsPhysics : public Physics, public Stepper {
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;
-  std::unique_ptr<ExplicitSolver> solver_;
+  std::unique_ptr<FdemSolver> solver_;
   double time_end_;
 };
 

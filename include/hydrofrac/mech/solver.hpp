@@ -1,5 +1,6 @@
-// Explicit FDEM mechanics, elastic stage: co-rotational CST triangles, penalty crack elements,
-// lumped masses, viscous damping C = mu I, central differences, a computed stable step.
+// The FDEM mechanics (Munjiza 2004): co-rotational CST triangles, crack elements with the Y-Geo law,
+// lumped masses, viscous damping C = mu I, explicit central differences with a computed stable step,
+// and the implicit quasi-static solve on the same elements (quasistatic.cpp).
 #pragma once
 #include <petscksp.h>
 
@@ -49,9 +50,9 @@ struct NodeState {
   std::vector<double> inv_mass;      // 1 / lumped mass, m/kg
 };
 
-class ExplicitSolver {
+class FdemSolver {
  public:
-  ExplicitSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options);
+  FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options);
 
   void step();                      // one central-difference step of size dt()
   double time() const { return time_; }
@@ -82,7 +83,7 @@ class ExplicitSolver {
   CrackState crack_state(int c) const;
   double crack_damage(int c) const;
   // Hydraulic aperture, m: opening (never negative) plus the residual aperture on broken elements
-  // (and yielded ones with -mech_aperture_on_yield); 0 on intact rock. The flow will read it.
+  // (and yielded ones with -mech_aperture_on_yield); 0 on intact rock. The coupling hands it to the flow.
   double crack_aperture(int c) const;
   // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m.
   long broken_count() const { return fracture_.broken_count; }
