@@ -63,25 +63,33 @@ hydrofrac_script_test(stability unstable_run 600 $<TARGET_FILE:hydrofrac> ${HF_S
 hydrofrac_script_test(stability coupled_split_failure 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(stability hard_cases 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(stability checkpoint_restart 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_INPUT})
+# Runs of the command checked by tests/support/expect_exit.py: the exact exit code (0 for a run that
+# must succeed; 2 input, 3 instability, 4 otherwise for one that must fail) and a regular expression on
+# its output. PASS_REGULAR_EXPRESSION and WILL_FAIL are not used: both ignore which code came back, so a
+# crash would pass. hydrofrac_expect(label name code regex [--stderr-line] -- command ...)
+set(HF_EXPECT ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/support/expect_exit.py)
+function(hydrofrac_expect label name code regex)
+  add_test(NAME ${label}.${name} COMMAND ${HF_EXPECT} ${code} ${regex} ${ARGN})
+  set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+endfunction()
 # The quick start's default scene (quickstart.sh), shortened: it breaks down and the fracture grows.
-add_test(NAME verification.default_scene COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_INPUT}/kgd.yaml
-         -time_end 0.01 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
-set_tests_properties(verification.default_scene PROPERTIES LABELS verification TIMEOUT 600
-  PASS_REGULAR_EXPRESSION "fracture: [1-9][0-9]* broken crack elements.*results in .*summary.json")
-add_test(NAME input.version COMMAND $<TARGET_FILE:hydrofrac> --version)
-set_tests_properties(input.version PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+")
-add_test(NAME input.help COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)
-set_tests_properties(input.help PROPERTIES LABELS input
-  PASS_REGULAR_EXPRESSION "Explicit FDEM mechanics options:.*-mech_youngs_modulus <3e\\+10 : 0\\.>: Young's modulus \\(Pa\\)")
-add_test(NAME input.unused_option_is_reported COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
-         -mech_yongs_modulus 3e9 -output_dir ${CMAKE_BINARY_DIR}/test_output/unused -output_progress_interval 0)
-set_tests_properties(input.unused_option_is_reported PROPERTIES LABELS input
-  PASS_REGULAR_EXPRESSION "warning: option -mech_yongs_modulus 3e9 was given but not used")
-add_test(NAME input.unused_option_can_be_fatal COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
-         -mech_yongs_modulus 3e9 -error_on_unused_options -output_dir ${CMAKE_BINARY_DIR}/test_output/unused_fatal)
-set_tests_properties(input.unused_option_can_be_fatal PROPERTIES LABELS input WILL_FAIL TRUE)
+hydrofrac_expect(verification default_scene 0 "fracture: [1-9][0-9]* broken crack elements.*results in .*summary.json"
+                 -- $<TARGET_FILE:hydrofrac> -scene ${HF_INPUT}/kgd.yaml -time_end 0.01
+                 -output_dir ${CMAKE_BINARY_DIR}/test_output/default_scene -output_progress_interval 0)
+hydrofrac_expect(input version 0 "^hydrofrac [0-9]+\\.[0-9]+\\.[0-9]+" -- $<TARGET_FILE:hydrofrac> --version)
+hydrofrac_expect(input help 0
+  "Explicit FDEM mechanics options:.*-mech_youngs_modulus <3e\\+10 : 0\\.>: Young's modulus \\(Pa\\)"
+  -- $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -help)
+hydrofrac_expect(input unused_option_is_reported 0 "warning: option -mech_yongs_modulus 3e9 was given but not used"
+                 -- $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6 -mech_yongs_modulus 3e9
+                 -output_dir ${CMAKE_BINARY_DIR}/test_output/unused -output_progress_interval 0)
+# Fatal: bad input, exit 2, one error line naming the option.
+hydrofrac_expect(input unused_option_can_be_fatal 2
+                 "option -mech_yongs_modulus was given but no module uses it \\(-error_on_unused_options\\)" --stderr-line
+                 -- $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6 -mech_yongs_modulus 3e9
+                 -error_on_unused_options -output_dir ${CMAKE_BINARY_DIR}/test_output/unused_fatal)
 # "residual_friction_angle" also ends in "friction_angle": the region must come out as "rock".
-add_test(NAME input.region_property_suffix COMMAND $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
-         -mech_region_rock_residual_friction_angle 25 -error_on_unused_options
-         -output_dir ${CMAKE_BINARY_DIR}/test_output/region_suffix -output_progress_interval 0)
-set_tests_properties(input.region_property_suffix PROPERTIES LABELS input PASS_REGULAR_EXPRESSION "results in .*summary.json")
+hydrofrac_expect(input region_property_suffix 0 "results in .*summary.json"
+                 -- $<TARGET_FILE:hydrofrac> -scene ${HF_SCENE} -time_end 1e-6
+                 -mech_region_rock_residual_friction_angle 25 -error_on_unused_options
+                 -output_dir ${CMAKE_BINARY_DIR}/test_output/region_suffix -output_progress_interval 0)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Bad input: every case exits non-zero with one clear line on stderr, never crashes, and never
-leaves an output folder whose summary.json claims a complete run."""
+"""Bad input: every case exits with code 2 (the README: 2 for input, 3 for an instability, 4 otherwise)
+and one clear line on stderr, never crashes, and never leaves an output folder whose summary.json
+claims a complete run."""
 import json
 import os
 import subprocess
@@ -110,10 +111,9 @@ for name, extra, words, case_scene in cases:
     run = subprocess.run(args, capture_output=True, text=True, timeout=120)
     lines = [l for l in run.stderr.splitlines() if l.strip()]
     problems = []
-    if run.returncode == 0:
-        problems.append("exit code 0")
-    if run.returncode < 0 or run.returncode > 100:
-        problems.append(f"crashed (exit {run.returncode})")
+    if run.returncode != 2:  # the README: 2 for input, 3 for an instability, 4 otherwise
+        problems.append(f"exit {run.returncode}" + (f" (killed by signal {-run.returncode})" if run.returncode < 0 else "")
+                        + ", not 2 (bad input)")
     if len(lines) != 1 or not lines[0].startswith("hydrofrac: error: "):
         problems.append(f"stderr is not one 'hydrofrac: error:' line: {lines!r}")
     for w in words:
@@ -127,5 +127,5 @@ for name, extra, words, case_scene in cases:
         print(f"    FAIL: {p}")
     failures += bool(problems)
 
-print(f"{len(cases) - failures} of {len(cases)} bad-input cases handled (required: all)")
+print(f"{len(cases) - failures} of {len(cases)} bad-input cases exit 2 with one clear line (required: all)")
 sys.exit(1 if failures else 0)
