@@ -55,10 +55,6 @@ Outcome run(const ContinuumMesh& mesh, bool cavitation) {
   Outcome r{0.0, 0.0, 0.0, INFINITY, 0.0};
   while (!flow.finished()) {
     flow.step();
-    if (getenv("DBG") && flow.step_count() < 6) {
-      double lo = 1e300; for (int v = 0; v < mesh.vertex_count(); ++v) if (flow.in_solve(v)) lo = std::min(lo, flow.vertex_pressure(v));
-      std::printf("t %g vapour %g min p %g fracture %g injected %g bal %g\n", flow.time(), flow.volumes().vapour, lo, flow.volumes().fracture, flow.volumes().injected, flow.volumes().balance_error);
-    }
     if (std::abs(flow.time() - 1.0) < 1e-9) r.vapour_at_1 = flow.volumes().vapour;
     for (int v = 0; v < mesh.vertex_count(); ++v)
       if (flow.in_solve(v)) r.lowest_pressure = std::min(r.lowest_pressure, flow.vertex_pressure(v));
