@@ -75,6 +75,9 @@ PetscErrorCode read_options(BenchOptions& o) {
   PetscBool fracturing = PETSC_FALSE;
   PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-fracturing", &fracturing, nullptr));
   o.fracturing = fracturing;
+  PetscBool contact = PETSC_FALSE;
+  PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-contact", &contact, nullptr));
+  o.contact = contact;
   if (have_sizes) o.target_triangles.assign(sizes, sizes + size_count);
   if (have_steps) o.steps = steps;
   if (have_output) o.output = output;
