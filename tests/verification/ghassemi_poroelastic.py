@@ -3,13 +3,22 @@
 aperture w0 leaking into the matrix (Darcy), the pore pressure swelling the rock (Biot alpha = 1) and
 closing the fracture, two-way coupled (fixed-point passes), at t = 0.05 yr.
 
-Asserted: the aperture at the injection point contracts; the contraction converges under refinement of
-the mesh and the step together (h = 40, 20, 10 m with dt proportional to h^2; observed orders of the
-contraction and of the well pressure printed, the pressure's asserted); the pressure profile lies
-above the constant-aperture profile with the same Darcy leak-off (-effects_poroelastic off, whose
-aperture must stay w0); the mass balance. Reported, not asserted (seeds/README.md, VERIFICATION.md):
-Eq. 7.42, w = w0 - (2 eta K1 / G) sqrt(cD t / pi) (L^2 - x^2), a one-way estimate that takes the
-pore pressure from the leak-off part of the fracture pressure only."""
+The reference, Ghassemi et al. (2008), Eq. 7.42: w = w0 - (2 eta K1 / G) sqrt(cD t / pi) (L^2 - x^2),
+eta = (1 - 2 nu) / (2 (1 - nu)), K1 = 12 mu qL0 / w0^3, qL0 = m q0 / (2 L), with their varying-aperture
+flow dp/dx = -12 mu (q0 - 2 qL0 x) / w^3, p(L) = 0 (VERIFICATION.md). It is one-way: it takes the pore
+pressure from the leak-off part K1 of the fracture pressure only, so this two-way model, whose pore
+pressure follows the whole fracture pressure, is not expected to reproduce it (VERIFICATION.md:
+"report the comparison; gate on convergence"), but it is a lower estimate of the effect: the
+contraction at the well and the rise of the well pressure it causes must be at least what Eq. 7.42
+gives with the leak-off this run has (m = leak-off rate / q0 at t).
+
+Asserted: the aperture at the injection point contracts by at least the Eq. 7.42 figure; the
+contraction converges under refinement of the mesh and the step together (h = 40, 20, 10 m with dt
+proportional to h^2; observed orders of the contraction and of the well pressure printed, the
+pressure's asserted); the well pressure rises over the constant-aperture run with Darcy leak-off
+(-effects_poroelastic off, whose aperture must stay w0) by at least the Eq. 7.42 rise; with the same
+leak-off the pressure lies above the constant-aperture one wherever the fracture contracts; the extent
+of the contraction, a regression check against its stored value; the mass balance."""
 import csv
 import math
 import os
@@ -48,6 +57,30 @@ def run(h, ratio, steps, extra=()):
     return out, rows
 
 
+def leakoff_fraction(rows):
+    """m of Eq. 7.42: the leak-off rate over the last step, a fraction of q0."""
+    t0, t1 = float(rows[-2]["time"]), float(rows[-1]["time"])
+    return (float(rows[-1]["leaked_volume"]) - float(rows[-2]["leaked_volume"])) / (t1 - t0) / Q0
+
+
+ETA = (1 - 2 * NU) / (2 * (1 - NU))
+
+
+def eq742_contraction(m, x=0.0):
+    """Delta w / w0 of Eq. 7.42 at t = T."""
+    k1 = 12 * MU * (m * Q0 / (2 * L)) / W0 ** 3
+    return 2 * ETA * k1 / G * math.sqrt(CD * T / math.pi) * (L ** 2 - x ** 2) / W0
+
+
+def eq742_pressure_rise(m):
+    """p(0) with the Eq. 7.42 aperture at t = T over p(0) at w0, the same uniform leak-off m in both
+    (Ghassemi et al. 2008: dp/dx = -12 mu (q0 - 2 qL0 x) / w^3, p(L) = 0). At 6 months and m = 0.5 the
+    same integral gives their 0.9184 p0 against 0.75 p0 (VERIFICATION.md)."""
+    x = np.linspace(0.0, L, 20001)
+    q = Q0 - m * Q0 * x / L
+    return np.trapz(q / (W0 * (1 - eq742_contraction(m, x))) ** 3, x) / np.trapz(q / W0 ** 3, x)
+
+
 def profile(out):
     """Fracture pressure per fracture edge, ordered along x."""
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
@@ -69,9 +102,12 @@ for h, ratio, steps in levels:
     well_pressure.append(float(last["injection_pressure"]))
     balance = max(float(r["mass_balance_error"]) for r in rows)
     finite = all(math.isfinite(float(v)) for r in rows for v in r.values() if v not in ("", None))
+    m = leakoff_fraction(rows)
     print(f"h = {h} m, {steps} steps: w/w0 at the well {1 - closure[-1]:.5f} (contraction {closure[-1]:.5f}), "
-          f"p(0) = {well_pressure[-1] / P0:.5f} p0, mass balance {balance:.1e}")
-    check(closure[-1] > 0.05, f"h = {h} m: the aperture at the injection point contracts ({closure[-1]:.4f} of w0)")
+          f"p(0) = {well_pressure[-1] / P0:.5f} p0, leak-off m = {m:.4f}, mass balance {balance:.1e}")
+    check(eq742_contraction(m) < closure[-1] < 1,
+          f"h = {h} m: the aperture at the injection point contracts by {closure[-1]:.4f} of w0, at least the "
+          f"one-way Eq. 7.42 figure {eq742_contraction(m):.4f} (Ghassemi et al. 2008, m = {m:.4f}), and stays open")
     check(finite and balance < 1e-9, f"h = {h} m: finite series, mass balance {balance:.1e} (tolerance 1e-9)")
     if h == 20:
         poro_out, poro_rows = out, rows
@@ -97,13 +133,15 @@ _, p_const, w_const = profile(const_out)
 inside = x < L
 check(float(np.max(np.abs(w_const / W0 - 1))) < 1e-9,
       f"poroelastic off: the aperture stays w0 (worst {float(np.max(np.abs(w_const / W0 - 1))):.1e}, tolerance 1e-9)")
-check(p_poro[0] > 1.05 * p_const[0], f"the contraction raises the well pressure: p(0)/p0 {p_poro[0] / P0:.4f} against "
-      f"{p_const[0] / P0:.4f} at constant aperture (Darcy leak-off in both)")
+rise = eq742_pressure_rise(leakoff_fraction(poro_rows))
+check(p_poro[0] > rise * p_const[0], f"the contraction raises the well pressure: p(0)/p0 {p_poro[0] / P0:.4f} against "
+      f"{p_const[0] / P0:.4f} at constant aperture (Darcy leak-off in both), {p_poro[0] / p_const[0]:.4f} x, at least "
+      f"the one-way rise of Eq. 7.42 with the run's leak-off, {rise:.4f} x (Ghassemi et al. 2008)")
 ratio = p_poro[inside] / p_const[inside]
 crossing = x[inside][np.argmax(ratio < 1)] if np.any(ratio < 1) else L
 print(f"against that run the ratio goes from {ratio[0]:.4f} at the well to {ratio[-1]:.4f} at the tip, below 1 beyond "
       f"x = {crossing:.0f} m: the higher pressure leaks more near the well and sends less fluid on")
-# With the same leak-off (Fig. 14 of seed 000): the flux this run carries, q = -(w^3 / 12 mu) dp/dx, through a
+# With the same leak-off (Ghassemi et al. 2008, Fig. 14): the flux this run carries, q = -(w^3 / 12 mu) dp/dx, through a
 # fracture of aperture w0. The contracted fracture needs the higher pressure everywhere.
 w_mean = np.append(0.5 * (w_poro[1:] + w_poro[:-1]), w_poro[-1])
 drop = np.append(p_poro[:-1] - p_poro[1:], p_poro[-1])  # the last half edge to p(L) = 0
@@ -112,18 +150,20 @@ closing = inside & (w_poro < W0)
 lowest = float(np.min(p_poro[closing] / p_same[closing]))
 print(f"w/w0 from {float(np.min(w_poro)) / W0:.4f} at the well to {float(np.max(w_poro)) / W0:.6f}; it contracts "
       f"over x < {float(np.max(x[closing])):.0f} m, the tip beyond swells (the pore pressure ends there)")
-check(float(np.max(x[closing])) > 0.9 * L, f"the fracture contracts over {float(np.max(x[closing])) / L:.3f} of its "
-      f"length (at least 0.9)")
+# Eq. 7.42 contracts the whole fracture (Delta w ~ L^2 - x^2 > 0 for x < L); here the tip swells where the
+# pore pressure ends, which Eq. 7.42 does not have, so its extent is a regression check, not a reference:
+# REGRESSION, stored at commit 4dc8069 (h = 20 m, 16 steps): the last contracting edge at x = 0.97 L; a
+# change of more than one edge (the edges there are about 20 m, 0.02 L) fails.
+STORED_EXTENT, EDGE = 0.97, 0.02
+extent = float(np.max(x[closing])) / L
+check(abs(extent - STORED_EXTENT) <= EDGE, f"the fracture contracts over {extent:.3f} of its length (regression: "
+      f"{STORED_EXTENT} at 4dc8069, within one edge, {EDGE} L)")
 check(lowest > 1.0, f"with the same leak-off the pressure lies above the constant-aperture one wherever the fracture "
       f"contracts: ratio {lowest:.4f} to {float(np.max(p_poro[closing] / p_same[closing])):.4f}")
 
-# Eq. 7.42 beside it, with the leak-off this run has at t (m = leak-off rate / q0) and with m = 0.5.
-t0, t1 = float(poro_rows[-2]["time"]), float(poro_rows[-1]["time"])
-m_run = (float(poro_rows[-1]["leaked_volume"]) - float(poro_rows[-2]["leaked_volume"])) / (t1 - t0) / Q0
-eta = (1 - 2 * NU) / (2 * (1 - NU))
-for m in (m_run, 0.5):
-    k1 = 12 * MU * (m * Q0 / (2 * L)) / W0 ** 3
-    predicted = 2 * eta * k1 / G * math.sqrt(CD * T / math.pi) * L ** 2 / W0
-    print(f"Eq. 7.42 at 0.05 yr with m = {m:.3f}: contraction {predicted:.4f} of w0 (w/w0 {1 - predicted:.4f}); "
-          f"computed (h = 10 m): {closure[2]:.4f}")
+# Eq. 7.42 beside it, with the leak-off this run has at t and with m = 0.5.
+for m in (leakoff_fraction(poro_rows), 0.5):
+    predicted = eq742_contraction(m)
+    print(f"Eq. 7.42 at 0.05 yr with m = {m:.3f}: contraction {predicted:.4f} of w0 (w/w0 {1 - predicted:.4f}), "
+          f"well pressure {eq742_pressure_rise(m):.4f} x that at w0; computed (h = 10 m): contraction {closure[2]:.4f}")
 sys.exit(1 if failures else 0)
