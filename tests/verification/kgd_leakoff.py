@@ -7,8 +7,13 @@ fluid through both faces at q_L = C_L / sqrt(t - t_exposed), against the leak-of
 in either storage regime (the limit is the same):
   toughness  the kgd_leakoff scene (K~ vertex), t_kk~ = K'^4 Q0^2 / (E'^4 C'^6), K' = 4 sqrt(2/pi) K_Ic;
   viscosity  the kgd_leakoff_viscous scene (M~ vertex), t_mm~ = mu' Q0^3 / (E' C'^6), mu' = 12 mu;
-compared well past the transition time (t / t_tr > 50), with at most 10 % of the fluid still in the
-fracture and l spanning at least 20 elements; tolerance 10 %. The growth must follow the leak-off
+compared well past the transition time, t / t_tr > 100 (the gate this test was written with, d699cbd;
+Detournay 2016: the vertex holds for t >> t_tr), at the times among 0.12-0.16 s that pass it (at least
+three), with at most 10 % of the fluid still in the fracture and l spanning at least 20 elements;
+tolerance 10 %. Why 10 % for both: the limit is the fracture that stores nothing. By the volume balance
+Q0 t = V_fracture + V_leaked, and for l = a sqrt(t) the Carter leak-off of both faces of both wings is
+V_leaked = 4 C' int_0^l sqrt(t - (x/a)^2) dx = pi C' l sqrt(t), so l / (Q0 sqrt(t) / (pi C')) = 1 - eta
+with eta the fraction of the fluid still in the fracture: eta < 0.10 puts l within 10 % of the limit. The growth must follow the leak-off
 exponent l ~ t^(1/2), not the storage one (K: 2/3, M: 2/3). The same run must keep the flow's mass
 balance, the energy balance and the crack volume against the fluid the fracture holds."""
 import math
@@ -39,11 +44,14 @@ half_length = 0.5 * col("fracture_length")  # wet length, both wings
 
 exact = lambda t: Q0 * math.sqrt(t) / (math.pi * 2 * C_L)  # noqa: E731
 print(f"{regime}: transition time {transition:.3e} s")
-for t in (0.12, 0.14, 0.16):
+GATE = 100  # t / t_tr: well past the transition
+times = [t for t in (0.12, 0.13, 0.14, 0.15, 0.16) if t / transition > GATE]
+check(len(times) >= 3, f"{len(times)} comparison times past {GATE} t_tr among 0.12-0.16 s: {times} (at least 3)")
+for t in times:
     k = int(np.argmin(np.abs(time - t)))
     efficiency = stored[k] / injected[k]
-    check(time[k] / transition > 50 and efficiency < 0.10 and exact(time[k]) / H >= 20,
-          f"t = {time[k]:.4f} s: t / t_tr = {time[k] / transition:.0f} (> 50), {efficiency:.3f} of the fluid in the "
+    check(time[k] / transition > GATE and efficiency < 0.10 and exact(time[k]) / H >= 20,
+          f"t = {time[k]:.4f} s: t / t_tr = {time[k] / transition:.0f} (> {GATE}), {efficiency:.3f} of the fluid in the "
           f"fracture (< 0.10), l = {exact(time[k]):.3f} m spans {exact(time[k]) / H:.0f} elements (>= 20)")
     check(abs(half_length[k] / exact(time[k]) - 1) < 0.10,
           f"t = {time[k]:.4f} s: half-length {half_length[k]:.4f} m against {exact(time[k]):.4f} m, "
