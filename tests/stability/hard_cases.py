@@ -181,10 +181,14 @@ with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
     joint = (np.abs(mid[:, 0] - 0.5) < 1e-6) & (np.abs(mid[:, 1]) < 0.3)
     last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
     joint_pressure = float(np.min(last["fracture_pressure"][:][joint]))
-check(code == 0 and finite and balance < 1e-8 and energy < 2e-2 and wet > 1.4 and joint_pressure > 0
+# The joint is filled: the wet length holds at least the notch (0.2 m), the path from the notch to the joint
+# (0.1 to 0.5 m: 0.4 m) and the whole joint (0.6 m), 1.2 m from the geometry (kgd_natural_fracture.geo),
+# whatever the left wing does.
+FILLED = 0.2 + 0.4 + 0.6
+check(code == 0 and finite and balance < 1e-8 and energy < 2e-2 and wet >= FILLED - 1e-9 and joint_pressure > 0
       and abs(opened - held) < 0.1 * held,
       f"fracture reaching a natural fracture: exit {code}, finite {finite}, mass balance {balance:.1e} (1e-8), "
       f"energy balance {energy:.1e} (2e-2; 0.41 before dry parts kept their fluid), wet length {wet:.3f} m "
-      f"(> 1.4: the joint is filled), least joint pressure {joint_pressure:.3g} Pa (> 0), crack volume opened "
+      f"(>= {FILLED:.1f}: notch, path to the joint and the whole joint wet), least joint pressure {joint_pressure:.3g} Pa (> 0), crack volume opened "
       f"{opened:.3e} against the fluid {held:.3e} m2 (10 %)")
 sys.exit(1 if failures else 0)
