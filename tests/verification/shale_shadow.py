@@ -59,7 +59,11 @@ for spacing, layout in layouts.items():
     added = np.max(np.abs(inner_rate + outer_rate - RATE)) / RATE
     check(added < 1e-9, f"S = {spacing:g} m: the perforation rates add up to the well's: worst {added:.1e} (tolerance 1e-9)")
     inner_reach_at[spacing], inner_frames[spacing] = inner_reach, frames
-    check_balances(rows, col, mass_tolerance=1e-6)
+    # The flow's mass balance to 1e-9, as every other run (check_balances' default). It was 1e-6 here; the
+    # cause is not a solver tolerance of the scene: -flow_ksp_rtol 1e-14 gives the same drift (1.6e-9 against
+    # 1.8e-9 at 10 s), nor the perforation friction or the matrix leak-off (without either the drift stays,
+    # about 2e-12 m2 a coupling step), so it is left to fail until the coupled balance is fixed.
+    check_balances(rows, col)
     held = abs(col("crack_volume")[-1] - col("crack_volume")[0] - col("fracture_volume")[-1]) / col("fracture_volume")[-1]
     check(held < 0.05, f"S = {spacing:g} m: crack volume opened against the fluid the fractures hold: {held:.2e} "
           f"(tolerance 5e-2)")
