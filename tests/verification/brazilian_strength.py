@@ -36,7 +36,17 @@ sigma = 2 * peak / (math.pi * diameter)
 check(abs(sigma / ft - 1) < 0.10,
       f"peak load {peak:.4e} N/m: sigma_t = 2P/(pi D) = {sigma / 1e6:.3f} MPa = {sigma / ft:.4f} ft "
       f"(|error| {abs(sigma / ft - 1) * 100:.1f} %, tolerance 10 %)")
-check(load[-1] < 0.8 * peak, f"the load falls past the peak (the halves still bear on the platen arcs): final load {load[-1] / peak:.3f} of the peak")
+# The disc has split: the load falls below half its peak after the peak. The requirement is the one this
+# test was written with (b2565ca: "the disc has split", under 0.5 of the peak), not a fit to a measurement;
+# it is read on the drop the split causes, the lowest load after the peak, not on the last sample: the two
+# halves are pressed by the platens again afterwards and the load climbs back (0.47 at 2.39 ms, 0.51 at
+# 2.6 ms at 4dc8069).
+at_peak = load.index(peak)
+lowest = min(load[at_peak:])
+times = [float(r["time"]) for r in rows]
+check(lowest < 0.5 * peak, f"the disc has split: past the peak ({times[at_peak] * 1e3:.2f} ms) the load falls to "
+      f"{lowest / peak:.3f} of it at {times[at_peak + load[at_peak:].index(lowest)] * 1e3:.2f} ms (< 0.5); "
+      f"{load[-1] / peak:.3f} at the end")
 
 with h5py.File(f"{out}/fields.h5", "r") as f:
     xy = f["mesh/xy"][:]
