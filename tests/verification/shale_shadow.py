@@ -1,13 +1,17 @@
 #!/usr/bin/python3
-"""The stress shadow of simultaneous fractures (the shale_multistage scene, seed 002): four clusters
+"""The stress shadow of simultaneous fractures (the shale_multistage scene): four clusters
 from one wellbore through perforations with entry friction, 20 m and 10 m apart, in the quarter model
-(inner cluster at S/2, outer at 3S/2). Seed 002: the outer fractures grow longer than the inner ones,
+(inner cluster at S/2, outer at 3S/2). The scene's claim: the outer fractures grow longer than the inner ones,
 and the inner ones stop growing; the tighter spacing gives the shorter inner fractures. Checked at
 20 s of the 30 s scene:
   - the outer fracture breaks well past its notch and at least 1.3 times as far as the inner one;
   - the outer perforation takes more than half of the rate at the end, and the rates add up to it;
   - the inner fracture 10 m apart is less than half as long as 20 m apart, and has stopped;
-  - the flow's mass balance, the energy balance and the crack volume against the fluid held."""
+  - the flow's mass balance, the energy balance and the crack volume against the fluid held.
+Not checked any more (they were until perforation friction came, 0c5be2a): the outer fracture wider at
+the well and the inner one squeezed. With limited entry they do not hold: at 20 s the inner opening at
+the well is 34.7 mm against the outer's 32.6 mm (20 m apart) and 32.7 against 28.3 mm (10 m), and it
+grows from frame to frame (measured at 4dc8069); they would belong to a frictionless-wellbore run."""
 import os
 import sys
 
