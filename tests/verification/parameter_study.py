@@ -2,7 +2,7 @@
 """The parameter-study command (src/io/study.py) on the kgd scene, shortened to 0.02 s: two injection
 rates, run side by side. It must write one row per run and the six plots, and the physics must show:
 at twice the rate the toughness-dominated fracture is longer, by about 2^(2/3) = 1.59 (K vertex,
-l ~ (Q t)^(2/3)); asserted > 1.3. Bad study input must stop with a one-line message."""
+l ~ (Q t)^(2/3)); asserted > 1.3. Bad study input must stop with a one-line message and exit 2."""
 import csv
 import os
 import subprocess
@@ -37,6 +37,7 @@ for args, words in ((["--vary", "flow_viscosity"], "OPTION=V1;V2"),
     bad = subprocess.run(["/usr/bin/python3", study, "-scene", scene, "--hydrofrac", hydrofrac, "--out", out] + args,
                          capture_output=True, text=True, timeout=60)
     message = bad.stderr.strip().splitlines()[-1] if bad.stderr.strip() else ""
-    check(bad.returncode != 0 and words in message, f"bad study input {' '.join(args)}: exit {bad.returncode}, "
-          f"'{message}'")
+    # Bad input exits 2, as the hydrofrac command does (argparse's code too).
+    check(bad.returncode == 2 and words in message, f"bad study input {' '.join(args)}: exit {bad.returncode} "
+          f"(expected 2), '{message}'")
 sys.exit(1 if failures else 0)
