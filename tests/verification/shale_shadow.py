@@ -1,13 +1,17 @@
 #!/usr/bin/python3
-"""The stress shadow of simultaneous fractures (the shale_multistage scene, seed 002): four clusters
+"""The stress shadow of simultaneous fractures (the shale_multistage scene): four clusters
 from one wellbore through perforations with entry friction, 20 m and 10 m apart, in the quarter model
-(inner cluster at S/2, outer at 3S/2). Seed 002: the outer fractures grow longer than the inner ones,
+(inner cluster at S/2, outer at 3S/2). The scene's claim: the outer fractures grow longer than the inner ones,
 and the inner ones stop growing; the tighter spacing gives the shorter inner fractures. Checked at
 20 s of the 30 s scene:
   - the outer fracture breaks well past its notch and at least 1.3 times as far as the inner one;
   - the outer perforation takes more than half of the rate at the end, and the rates add up to it;
   - the inner fracture 10 m apart is less than half as long as 20 m apart, and has stopped;
-  - the flow's mass balance, the energy balance and the crack volume against the fluid held."""
+  - the flow's mass balance, the energy balance and the crack volume against the fluid held.
+Not checked any more (they were until perforation friction came, 0c5be2a): the outer fracture wider at
+the well and the inner one squeezed. With limited entry they do not hold: at 20 s the inner opening at
+the well is 34.7 mm against the outer's 32.6 mm (20 m apart) and 32.7 against 28.3 mm (10 m), and it
+grows from frame to frame (measured at 4dc8069); they would belong to a frictionless-wellbore run."""
 import os
 import sys
 
@@ -59,7 +63,11 @@ for spacing, layout in layouts.items():
     added = np.max(np.abs(inner_rate + outer_rate - RATE)) / RATE
     check(added < 1e-9, f"S = {spacing:g} m: the perforation rates add up to the well's: worst {added:.1e} (tolerance 1e-9)")
     inner_reach_at[spacing], inner_frames[spacing] = inner_reach, frames
-    check_balances(rows, col, mass_tolerance=1e-6)
+    # The flow's mass balance to 1e-9, as every other run (check_balances' default). It was 1e-6 here; the
+    # cause is not a solver tolerance of the scene: -flow_ksp_rtol 1e-14 gives the same drift (1.6e-9 against
+    # 1.8e-9 at 10 s), nor the perforation friction or the matrix leak-off (without either the drift stays,
+    # about 2e-12 m2 a coupling step), so it is left to fail until the coupled balance is fixed.
+    check_balances(rows, col)
     held = abs(col("crack_volume")[-1] - col("crack_volume")[0] - col("fracture_volume")[-1]) / col("fracture_volume")[-1]
     check(held < 0.05, f"S = {spacing:g} m: crack volume opened against the fluid the fractures hold: {held:.2e} "
           f"(tolerance 5e-2)")
