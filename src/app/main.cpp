@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -130,11 +131,15 @@ int run(const CommandLine& command, hydrofrac::PetscErrorCapture& capture) {
     return 0;
   }
   Driver simulation(comm, command.scene);
+  bool set_up = false;
   try {
     simulation.setup();
+    set_up = true;
     simulation.run();
   } catch (const PetscFailure& e) {
-    simulation.fail(petsc_message(capture, e));
+    const std::string message = petsc_message(capture, e);
+    simulation.fail(message);
+    if (set_up) throw std::runtime_error("PETSc failed during the run: " + message);  // not bad input: exit 4
     throw;
   } catch (const Error& e) {
     simulation.fail(e.what());

@@ -35,13 +35,19 @@ METRICS = [  # column, axis label
 ]
 
 
+def bad_input(message):
+    """Bad study input: one line naming what is wrong, and exit 2 (as the hydrofrac command does)."""
+    print(f"study: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def parse_vary(text):
     if "=" not in text:
-        raise SystemExit(f"study: --vary '{text}': expected OPTION=V1;V2;...")
+        bad_input(f"--vary '{text}': expected OPTION=V1;V2;...")
     name, values = text.split("=", 1)
     values = [v.strip() for v in values.split(";") if v.strip()]
     if not name.strip() or not values:
-        raise SystemExit(f"study: --vary '{text}': expected OPTION=V1;V2;... with at least one value")
+        bad_input(f"--vary '{text}': expected OPTION=V1;V2;... with at least one value")
     return name.strip().lstrip("-"), values
 
 
