@@ -24,8 +24,9 @@ class CoupledPhysics : public Physics, public Stepper {
   long step_count() const override { return loop_->step_count(); }
   double next_dt() const override { return loop_->dt(); }
   bool reached_end() const override { return loop_->time() >= time_end_ * (1 - 1e-12); }
-  // Frames carry the mechanics' clock, as before the restructuring (it stays 0 in the quasi-static mode).
-  double frame_time() const override { return mechanics_.time(); }
+  // Frames carry the time of the state they show: the mechanics' clock after its explicit sub-steps; the
+  // quasi-static solve does not advance that clock, so there the coupling's.
+  double frame_time() const override { return dynamic() ? mechanics_.time() : loop_->time(); }
   bool initial_row() const override { return true; }
   bool row_due(double /*next_row*/) const override { return true; }  // every coupling step
   const char* step_name() const override { return "coupling step"; }
