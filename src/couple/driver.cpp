@@ -124,7 +124,7 @@ void Driver::run() {
       write_row();
       next_row_ = clock_->row_time() + run_.series_interval;
     }
-    if (run_.fields_interval > 0 && clock_->time() >= next_frame_ && !finished()) {  // the last frame follows
+    if (run_.fields_interval > 0 && clock_->time() >= next_frame_ && !clock_->reached_end()) {
       write_frame();
       next_frame_ += run_.fields_interval * std::floor((clock_->time() - next_frame_) / run_.fields_interval + 1);
     }
@@ -146,6 +146,7 @@ void Driver::write_frame() {
   LogStageScope stage(log_stages().output);
   FieldFrame frame;
   frame.time = clock_->frame_time();
+  if (fields_->frame_count() > 0 && fields_->last_time() == frame.time) return;  // this state is written
   for (const auto& physics : physics_) physics->frame_fields(layout_, frame);
   fields_->write(frame);
   wall_.output += seconds(start);

@@ -28,6 +28,7 @@ class FieldWriter {
   // Appends one frame to fields.h5 and rewrites fields.xmf atomically, so both stay readable.
   void write(const FieldFrame& frame);
   int frame_count() const { return static_cast<int>(times_.size()); }
+  double last_time() const { return times_.empty() ? -1e300 : times_.back(); }
   bool resumed() const { return resumed_; }
   void archive(StateArchive& a);  // checkpoints: the frames written so far (times and field layouts)
 
