@@ -12,19 +12,11 @@
 namespace hydrofrac {
 
 namespace {
-template <class Read>
-void quietly(Read&& read) {
-  try {
-    read();
-  } catch (const InputError&) {  // help lists options with their defaults; their values may be unset
-  }
-}
-
 class MechanicsBuilder : public PhysicsBuilder {
  public:
   bool wanted(const Effects& e) const override { return e.has_mechanics(); }
   void help(MPI_Comm comm) override {
-    quietly([&] { read_mech_options(comm, true, true); });
+    read_for_help([&] { read_mech_options(comm, true, true); });
     PetscPrintf(comm, "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | "
                 "velocity_x V | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
                 "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
@@ -57,7 +49,7 @@ class FlowBuilder : public PhysicsBuilder {
  public:
   bool wanted(const Effects& e) const override { return e.fluid == Fluid::Lubrication; }
   void help(MPI_Comm comm) override {
-    quietly([&] { read_flow_options(comm, Leakoff::Darcy); });
+    read_for_help([&] { read_flow_options(comm, Leakoff::Darcy); });
     PetscPrintf(comm, "Flow wells: -flow_well_<point|curve> \"rate Q [T1 Q1 ...] [shared [friction K] | borehole] "
                 "[at X Y] | pressure EXPR [at X Y]\" (m2/s, Pa; K in Pa s2/m4)\n"
                 "Flow conditions: -flow_bc_<curve> \"noflow | pressure EXPR | flux EXPR\" (Pa, m2/s per m); EXPR is "
@@ -88,7 +80,7 @@ class FlowBuilder : public PhysicsBuilder {
 class CouplingBuilder : public PhysicsBuilder {
  public:
   bool wanted(const Effects& e) const override { return e.fluid == Fluid::Lubrication && e.has_mechanics(); }
-  void help(MPI_Comm comm) override { quietly([&] { read_coupling_options(comm); }); }
+  void help(MPI_Comm comm) override { read_for_help([&] { read_coupling_options(comm); }); }
   void read_options(SceneSetup& scene) override {
     options_ = read_coupling_options(scene.comm);
     options_.poroelastic = scene.effects.poroelastic;
@@ -108,7 +100,7 @@ class CouplingBuilder : public PhysicsBuilder {
 class CavityBuilder : public PhysicsBuilder {
  public:
   bool wanted(const Effects& e) const override { return e.fluid == Fluid::Cavity; }
-  void help(MPI_Comm comm) override { quietly([&] { read_cavity_options(comm); }); }
+  void help(MPI_Comm comm) override { read_for_help([&] { read_cavity_options(comm); }); }
   void read_options(SceneSetup& scene) override { options_ = read_cavity_options(scene.comm); }
   std::unique_ptr<Physics> build(SceneSetup& scene) override {
     return std::make_unique<CavityPhysics>(scene.find<MechanicsPhysics>()->solver(), *scene.mesh, *scene.topology,

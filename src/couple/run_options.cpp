@@ -65,18 +65,9 @@ RunOptions read_run_options(MPI_Comm comm, const std::string& scene) {
 }
 
 void print_option_help(MPI_Comm comm) {
-  try {
-    read_effects(comm);
-  } catch (const InputError&) {  // help lists options with their defaults
-  }
-  try {
-    read_run_options(comm, "");
-  } catch (const InputError&) {
-  }
-  try {
-    read_mesh_options(comm);
-  } catch (const InputError&) {
-  }
+  read_for_help([&] { read_effects(comm); });
+  read_for_help([&] { read_run_options(comm, ""); });
+  read_for_help([&] { read_mesh_options(comm); });
   for (const auto& builder : physics_builders()) builder->help(comm);
 }
 

@@ -5,13 +5,15 @@
 #include <sstream>
 
 #include "hydrofrac/core/error.hpp"
+#include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mesh/geometry.hpp"
 #include "hydrofrac/flow/physics.hpp"
 #include "hydrofrac/mech/physics.hpp"
 
 namespace hydrofrac {
 
 namespace {
-// The vertex nearest to (x, y) among those `allowed` accepts, or -1.
+// The vertex nearest to (x, y) among those `allowed` accepts, or -1 (vertex_near, without the filter).
 template <class Allowed>
 int nearest_vertex(const ContinuumMesh& mesh, double x, double y, Allowed&& allowed) {
   int best = -1;
@@ -31,7 +33,10 @@ class ProbePhysics : public Physics {
                const FdemSolver* mechanics, const FdemTopology* topology)
       : mesh_(mesh), points_(std::move(points)), flow_(flow), mechanics_(mechanics), topology_(topology) {
     for (const ProbePoint& p : points_) {
-      rock_vertex_.push_back(nearest_vertex(mesh_, p.x, p.y, [](int) { return true; }));
+      rock_vertex_.push_back(vertex_near(mesh_, p.x, p.y));
+      if (rock_vertex_.back() < 0)
+        throw InputError("option -probe_points: " + p.name + " at (" + format_number(p.x) + ", " + format_number(p.y) +
+                         ") m lies outside the mesh");
       fluid_vertex_.push_back(flow_ ? nearest_vertex(mesh_, p.x, p.y, [&](int v) { return flow_->in_solve(v); }) : -1);
     }
   }

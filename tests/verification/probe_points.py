@@ -10,7 +10,8 @@
   displacement (series.csv keeps 12 significant digits).
   (A mechanics-only row carries the time of its energy evaluation, one explicit step before the state
   it is written after, so that run is not the place to compare a row with a frame.)
-- bad input: a malformed list and a repeated name exit 2 with one line naming -probe_points."""
+- bad input: a malformed list, a repeated name and a point outside the mesh exit 2 with one line naming
+  -probe_points."""
 import csv
 import os
 import subprocess
@@ -72,7 +73,7 @@ if done.returncode == 0:
         check(diff <= 1e-12, f"probe {name}: displacement {got} against the mean of its {nodes.size} nodes in the last "
                              f"frame {expected} (difference {diff:.1e} of the largest, tolerance 1e-12)")
 
-for case, value in (("malformed", "well 0"), ("repeated name", "a 0 0; a 1 1")):
+for case, value in (("malformed", "well 0"), ("repeated name", "a 0 0; a 1 1"), ("outside the mesh", "far 1e6 0")):
     done = run(["-scene", os.path.join(input_dir, "ghassemi_leakoff.yaml"), "-probe_points", value],
                os.path.join(work, "bad"))
     lines = [l for l in done.stderr.splitlines() if l.strip()]

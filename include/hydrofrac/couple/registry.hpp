@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/physics.hpp"
 #include "hydrofrac/couple/effects.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -40,6 +41,15 @@ class PhysicsBuilder {
   // nullptr: its options ask for nothing (an effect that is off costs nothing).
   virtual std::unique_ptr<Physics> build(SceneSetup& scene) = 0;
 };
+
+// Runs an option reader for -help: the listing shows the defaults, and an unset value is no error there.
+template <class Read>
+void read_for_help(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {
+  }
+}
 
 // The registry, in build order: what a physics needs of another is built before it.
 std::vector<std::unique_ptr<PhysicsBuilder>> physics_builders();
