@@ -9,8 +9,7 @@ namespace hydrofrac {
 
 void CoupledLoop::archive(StateArchive& a) {
   using Named = std::pair<const char*, std::vector<double>*>;
-  for (auto [name, values] : {Named{"couple.compliance_by_edge", &compliance_by_edge_},
-                              Named{"couple.loaded_ends", &loaded_ends_}, Named{"couple.front_pressure", &front_pressure_},
+  for (auto [name, values] : {Named{"couple.loaded_ends", &loaded_ends_}, Named{"couple.front_pressure", &front_pressure_},
                               Named{"couple.initial_pore_pressure", &initial_pore_pressure_},
                               Named{"couple.substep_ends", &substep_ends_},
                               Named{"couple.applied_pressure", &applied_pressure_}})
@@ -18,17 +17,17 @@ void CoupledLoop::archive(StateArchive& a) {
   a.item("couple.wet", wet_);
   a.item("couple.wet_vertex", wet_vertex_);
   a.item("couple.loaded_cracks", loaded_cracks_);
-  double scalars[8] = {time_, compliance_, dt_, wet_length_, initial_volume_, volume_start_, volume_expected_,
+  // The split archives its own state with the flow's; the second scalar is its largest compliance.
+  double scalars[8] = {time_, split_.max_compliance(), dt_, wet_length_, initial_volume_, volume_start_, volume_expected_,
                         substep_compliance_};
   a.item("couple.scalars", scalars, 8);
-  time_ = scalars[0], compliance_ = scalars[1], dt_ = scalars[2], wet_length_ = scalars[3];
+  time_ = scalars[0], dt_ = scalars[2], wet_length_ = scalars[3];
   initial_volume_ = scalars[4], volume_start_ = scalars[5], volume_expected_ = scalars[6];
   substep_compliance_ = scalars[7];
   double wall[3] = {timings_.flow, timings_.mechanics, timings_.exchange};
   a.item("couple.wall_time", wall, 3);
   timings_ = {wall[0], wall[1], wall[2]};
   a.item("couple.broken_seen", broken_seen_);
-  a.item("couple.open_edges", open_edges_);
   a.item("couple.steps", steps_);
   a.item("couple.last_iterations", last_iterations_);
 }

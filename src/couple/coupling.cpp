@@ -135,7 +135,8 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
       mesh_(mesh),
       topology_(topology),
       options_(options),
-      apertures_(mechanics, topology, crack_of_edge_, borehole_walls_) {
+      apertures_(mechanics, topology, crack_of_edge_, borehole_walls_),
+      split_(flow) {
   const FractureEdges& edges = flow.fractures();
   for (int e = 0; e < edges.count(); ++e) {
     const int c = topology.edge_crack[edges.mesh_edge[e]];
@@ -161,7 +162,7 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
       throw InputError("poroelastic coupling needs the matrix flow: -effects_leakoff darcy");
     const Material& m = mechanics_.options().materials[0];
     const double drained_bulk = m.lame_lambda() + 2.0 * m.shear_modulus() / 3.0;
-    flow_.set_poroelastic(options_.biot, drained_bulk);
+    split_.set_matrix(mesh_, options_.biot, drained_bulk);
     initial_pore_pressure_.resize(mesh_.vertex_count());
     for (int v = 0; v < mesh_.vertex_count(); ++v) initial_pore_pressure_[v] = flow_.vertex_pressure(v);
   }
@@ -180,27 +181,14 @@ double CoupledLoop::face_modulus(int crack) const {
   return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
 }
 
-// dw/dp of each open edge: the mean Sneddon opening per unit pressure, pi a / E' with a half the length
-// of the broken (open) edges and E' its own faces' (per material); intact edges get none. Fixed-stress
-// splits stay stable with any value above about half the true one. Updated when the fracture grows.
+// dw/dp of each open edge from the broken (open) crack elements and their faces' E' (per material);
+// intact edges get none. Fixed-stress splits stay stable with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
-  const FractureEdges& edges = flow_.fractures();
-  double length = 0.0;
-  int open = 0;
-  for (int e = 0; e < edges.count(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) length += edges.length[e], ++open;
-  if (open == open_edges_ && !compliance_by_edge_.empty()) return;
-  open_edges_ = open;
-  compliance_ = 0.0;
-  compliance_by_edge_.assign(edges.count(), 0.0);
-  for (int e = 0; e < edges.count(); ++e) {
-    const int c = crack_of_edge_[e];
-    if (mechanics_.crack_state(c) != CrackState::Broken) continue;
-    compliance_by_edge_[e] = options_.stabilisation_factor * M_PI * 0.5 * length / face_modulus(c);
-    compliance_ = std::max(compliance_, compliance_by_edge_[e]);
-  }
-  flow_.set_fracture_compliance(compliance_by_edge_);
+  std::vector<double> modulus(crack_of_edge_.size(), 0.0);
+  for (size_t e = 0; e < crack_of_edge_.size(); ++e)
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) modulus[e] = face_modulus(crack_of_edge_[e]);
+  split_.update_compliance(modulus, options_.stabilisation_factor);
 }
 
 // Beyond a wet tip vertex the element ahead is intact, so the wet length moves in whole elements. The
@@ -271,9 +259,9 @@ void CoupledLoop::apply_pressure() {
     front_pressure_[v0] = p0, front_pressure_[v1] = p1;
     wet_length_ += edges.length[e];
     volume_start_ += mechanics_.crack_aperture(crack_of_edge_[e]) * mechanics_.crack_length(crack_of_edge_[e]);
-    if (!compliance_by_edge_.empty()) {
-      anticipated += compliance_by_edge_[e] * edges.length[e] * (p - applied_pressure_[e]);
-      substep_compliance_ += compliance_by_edge_[e] * edges.length[e];
+    if (!split_.compliance().empty()) {
+      anticipated += split_.compliance()[e] * edges.length[e] * (p - applied_pressure_[e]);
+      substep_compliance_ += split_.compliance()[e] * edges.length[e];
     }
     applied_pressure_[e] = p;  // the pressure the mechanics answers from now on
   }
@@ -286,7 +274,7 @@ void CoupledLoop::apply_pressure() {
     mechanics_.set_pore_pressure(change, options_.biot);
   }
   broken_seen_ = mechanics_.broken_count();
-  flow_.mechanics_followed();
+  split_.mechanics_followed();
 }
 
 // The wet crack elements carry the fracture pressure, unless -couple_face_pressure is off.

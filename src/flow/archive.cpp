@@ -1,4 +1,4 @@
-// The flow's state for checkpoints: pressures, apertures and the bookkeeping of the split; the
+// The flow's state for checkpoints: pressures, apertures and a coupling split's bookkeeping; the
 // operator is assembled again from them, exactly as it stood.
 #include <utility>
 
@@ -15,21 +15,16 @@ void FlowSolver::archive(StateArchive& a) {
                               Named{"flow.aperture_rate", &aperture_rate_},
                               Named{"flow.assembled_aperture", &assembled_aperture_},
                               Named{"flow.anticipated", &anticipated_},
-                              Named{"flow.mechanics_pressure", &mechanics_pressure_},
-                              Named{"flow.fetched_mechanics_pressure", &fetched_mechanics_pressure_},
-                              Named{"flow.start_mechanics_pressure", &start_mechanics_pressure_},
                               Named{"flow.leakoff_vertex", &leakoff_vertex_},
                               Named{"flow.dirichlet_inflow", &dirichlet_inflow_}})
     a.item(name, *values, true);
   // Sized by the coupling, or empty without it.
-  for (auto [name, values] : {Named{"flow.compliance", &compliance_}, Named{"flow.fetched_compliance", &fetched_compliance_},
+  for (auto [name, values] : {Named{"flow.compliance", &split_fracture_storage_},
                               Named{"flow.strain_given", &strain_given_}, Named{"flow.strain_fetched", &strain_fetched_},
                               Named{"flow.strain_old", &strain_old_}, Named{"flow.strain_rate", &strain_rate_},
-                              Named{"flow.poro_mechanics_pressure", &poro_mechanics_pressure_},
-                              Named{"flow.poro_fetched_pressure", &poro_fetched_pressure_},
-                              Named{"flow.poro_start_pressure", &poro_start_pressure_},
-                              Named{"flow.poro_anticipated", &poro_anticipated_}})
+                              Named{"flow.poro_anticipated", &matrix_anticipated_}})
     a.item(name, *values);
+  if (split_) split_->archive(a);
   for (FlowFeature* feature : features_) feature->archive(a, volumes_);
   a.item("flow.edge_open", edge_open_, true);
   a.item("flow.edge_open_now", edge_open_now_, true);
@@ -99,7 +94,7 @@ void FlowSolver::rebuild_preconditioner() {
 // Twice: back as they were.
 void FlowSolver::swap_preconditioner_terms() {
   std::swap(aperture_, pc_source_.aperture);
-  std::swap(compliance_, pc_source_.compliance);
+  std::swap(split_fracture_storage_, pc_source_.compliance);
   std::swap(dirichlet_scale_, pc_source_.dirichlet_scale);
   for (FlowFeature* feature : features_) feature->swap_preconditioner_terms();
 }

@@ -23,23 +23,20 @@ void triangle_conductance(const TriangleGeometry& g, const MatrixProperties& m, 
 }
 }  // namespace
 
-void FlowSolver::set_poroelastic(double biot, double drained_bulk_modulus) {
+void FlowSolver::set_poroelastic(double biot, std::vector<double> split_storage) {
   if (options_.leakoff != Leakoff::Darcy) throw Error("set_poroelastic: needs the darcy matrix flow");
+  if (split_storage.size() != static_cast<size_t>(dof_count_))
+    throw Error("set_poroelastic: one storage value per unknown is needed");
   biot_ = biot;
-  poro_storage_.assign(dof_count_, 0.0);
-  for (int t = 0; t < mesh_.triangle_count(); ++t) {
-    const double share = triangle_geometry(mesh_, t).area / 3.0 * biot * biot / drained_bulk_modulus;
-    for (int a = 0; a < 3; ++a) poro_storage_[dof_of_vertex_[mesh_.triangle_vertices[3 * t + a]]] += share;
-  }
-  for (auto* v : {&strain_given_, &strain_fetched_, &strain_old_, &strain_rate_, &poro_anticipated_})
+  split_matrix_storage_ = std::move(split_storage);
+  for (auto* v : {&strain_given_, &strain_fetched_, &strain_old_, &strain_rate_, &matrix_anticipated_})
     v->assign(dof_count_, 0.0);
-  poro_mechanics_pressure_ = pressure_, poro_fetched_pressure_ = pressure_, poro_start_pressure_ = pressure_;
   operator_dirty_ = true;
   assemble_operator();
 }
 
 void FlowSolver::set_volumetric_strain(const std::vector<double>& strain) {
-  if (poro_storage_.empty()) return;
+  if (strain_given_.empty()) return;
   std::fill(strain_given_.begin(), strain_given_.end(), 0.0);
   for (int t = 0; t < mesh_.triangle_count(); ++t) {
     const double share = biot_ * strain[t] * triangle_geometry(mesh_, t).area / 3.0;
@@ -77,38 +74,30 @@ void FlowSolver::update_apertures(double t) {
   // part would be given a suction that nothing in the rock could exert.)
   std::vector<char> wet;
   if (span > 0.0) wet_edges(wet);
-  anticipate_fracture_opening(wet);
+  anticipate_opening(wet);
   for (FlowFeature* feature : features_) feature->fetch(*aperture_source_, span);
-  anticipate_matrix_strain(span);
+  pass_matrix_strain(span);
   const bool changed = clip_apertures(t, span, wet);
   if (changed || operator_dirty_ || operator_terms_moved_ || operator_moved()) assemble_operator();
 }
 
-// The stored opening is w_m + b (p - p_m), (w_m, p_m) the mechanics' state at a fetch and b = dw/dp
-// then. At the step-start pressure p_s, going from the last fetch (w0, p0, b0) to this one (w1, p1, b1)
-// books w1 - w0 + b1 (p_s - p1) - b0 (p_s - p0) as new opening: b changes as the fracture grows, and
-// a new edge had none.
-void FlowSolver::anticipate_fracture_opening(const std::vector<char>& wet) {
-  fetched_mechanics_pressure_ = mechanics_pressure_;
-  for (int e = 0; e < edges_.count(); ++e) {
-    const double start = pressure_.empty() ? 0.0 : view_.edge_pressure(e);
-    const double now = compliance_.empty() ? 0.0 : compliance_[e];
-    const double before = fetched_compliance_.empty() ? 0.0 : fetched_compliance_[e];
-    anticipated_[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
+// What the split's storage already holds of the new openings (and strains); an open edge the fluid has
+// not reached keeps its aperture (fluid lag) and stores nothing.
+void FlowSolver::anticipate_opening(const std::vector<char>& wet) {
+  if (split_)
+    split_->anticipate(anticipated_, matrix_anticipated_);
+  else
+    std::fill(anticipated_.begin(), anticipated_.end(), 0.0);
+  for (int e = 0; e < edges_.count(); ++e)
     if (!wet.empty() && edge_open_now_[e] && !wet[e]) aperture_[e] = aperture_old_[e], anticipated_[e] = 0.0;
-  }
-  fetched_compliance_ = compliance_;
 }
 
-// The same for the matrix (poroelastic), per vertex, with a constant alpha^2/K_dr.
-void FlowSolver::anticipate_matrix_strain(double span) {
-  if (poro_storage_.empty()) return;
-  for (int d = 0; d < dof_count_; ++d) {
-    poro_anticipated_[d] = poro_storage_[d] * (poro_mechanics_pressure_[d] - poro_start_pressure_[d]);
-    strain_rate_[d] = span > 0.0 ? (strain_given_[d] - strain_old_[d] - poro_anticipated_[d]) / span : 0.0;
-  }
+// Poroelastic: the strain's new fluid content less the split's share, as a source over the span.
+void FlowSolver::pass_matrix_strain(double span) {
+  if (strain_given_.empty()) return;
+  for (int d = 0; d < dof_count_; ++d)
+    strain_rate_[d] = span > 0.0 ? (strain_given_[d] - strain_old_[d] - matrix_anticipated_[d]) / span : 0.0;
   strain_fetched_ = strain_given_;
-  poro_fetched_pressure_ = poro_mechanics_pressure_;
 }
 
 bool FlowSolver::clip_apertures(double t, double span, const std::vector<char>& wet) {
@@ -159,7 +148,8 @@ std::vector<double> FlowSolver::conductance_diagonal(std::vector<double>& edge_c
     const double w = aperture_[e];
     edge_conductance[e] = w * w * w / (twelve_mu * edges_.length[e]);
     const double storage =
-        0.5 * (w * options_.fluid_compressibility + (compliance_.empty() ? 0.0 : compliance_[e])) * edges_.length[e];
+        0.5 * (w * options_.fluid_compressibility + (split_fracture_storage_.empty() ? 0.0 : split_fracture_storage_[e])) *
+        edges_.length[e];
     for (int v : {edges_.vertex0[e], edges_.vertex1[e]}) {
       diagonal[dof_of_vertex_[v]] += edge_conductance[e];
       fracture_storage_[dof_of_vertex_[v]] += storage;
@@ -249,7 +239,7 @@ void FlowSolver::set_storage_vector() {
   for (int d = first_; d < last_; ++d)
     storage[d - first_] = dirichlet_source_[d] != -1 ? 0.0
                                                     : matrix_storage_[d] + fracture_storage_[d] + regularised_[d] +
-                                                          (poro_storage_.empty() ? 0.0 : poro_storage_[d]);
+                                                          (split_matrix_storage_.empty() ? 0.0 : split_matrix_storage_[d]);
   HF_PETSC(VecRestoreArray(storage_, &storage));
 }
 

@@ -43,12 +43,12 @@ void FlowSolver::account_storage(FlowVolumes& v) {
   for (int d = 0; d < dof_count_; ++d) {
     // alpha eps_v (poroelastic): what the strain made, everywhere (at a held vertex it leaves as outflow),
     // plus what the fixed-stress storage anticipated
-    if (!poro_storage_.empty()) v.matrix += strain_fetched_[d] - strain_old_[d] - poro_anticipated_[d];
+    if (!strain_given_.empty()) v.matrix += strain_fetched_[d] - strain_old_[d] - matrix_anticipated_[d];
     if (dirichlet_source_[d] != -1) continue;
     const double change = pressure_[d] - pressure_old_[d];
     v.fracture += fracture_storage_[d] * change;
     v.matrix += matrix_storage_[d] * change;
-    if (!poro_storage_.empty()) v.matrix += poro_storage_[d] * change;
+    if (!split_matrix_storage_.empty()) v.matrix += split_matrix_storage_[d] * change;
   }
 }
 
@@ -92,9 +92,9 @@ void FlowSolver::account_matrix_leakoff(double dt, FlowVolumes& v) {
   for (int d = 0; d < dof_count_; ++d)
     if (fracture_dof[d]) {
       leakoff_vertex_[d] += matrix_storage_[d] * (pressure_[d] - pressure_old_[d]) / dt;
-      if (!poro_storage_.empty())
-        leakoff_vertex_[d] += (strain_fetched_[d] - strain_old_[d] - poro_anticipated_[d] +
-                               poro_storage_[d] * (pressure_[d] - pressure_old_[d])) / dt;
+      if (!strain_given_.empty())
+        leakoff_vertex_[d] += (strain_fetched_[d] - strain_old_[d] - matrix_anticipated_[d] +
+                               split_matrix_storage_[d] * (pressure_[d] - pressure_old_[d])) / dt;
       v.leaked += dt * leakoff_vertex_[d];
     }
 }

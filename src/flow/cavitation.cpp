@@ -28,7 +28,7 @@ Cavitation::Cavitation(const FlowView& view)
       penalty_boost_(view.dof_count, 1.0) {}
 
 double Cavitation::storage(int d) const {
-  return view_.matrix_storage[d] + view_.fracture_storage[d] + (view_.poro_storage.empty() ? 0.0 : view_.poro_storage[d]);
+  return view_.matrix_storage[d] + view_.fracture_storage[d] + (view_.split_storage.empty() ? 0.0 : view_.split_storage[d]);
 }
 
 void Cavitation::add_operator(OperatorTerms& terms) {
@@ -136,7 +136,7 @@ void Cavitation::account(double t0, double t1, FlowVolumes& volumes) {
     vapour_rate_[d] = state_[d] == kFilling && dt > 0.0 ? -vapour_[d] / dt : 0.0;
     if (state_[d] == kHeld)  // what the row's other terms leave: exact, whatever the solver's tolerance
       vapour_rate_[d] = (view_.matrix_storage[d] + view_.fracture_storage[d] + view_.regularised[d] +
-                         (view_.poro_storage.empty() ? 0.0 : view_.poro_storage[d])) *
+                         (view_.split_storage.empty() ? 0.0 : view_.split_storage[d])) *
                             (pressure[d] - pressure_old[d]) / dt -
                         view_.sources[d] + held_flux[d];
     vapour_[d] += vapour_rate_[d] * dt;

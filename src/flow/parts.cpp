@@ -46,7 +46,7 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
   for (const FlowFeature* feature : features_) feature->mark_held(held_by_feature);
   for (int d = 0; d < dof_count_; ++d) {
     int root = find_root(parent, d);
-    const double poro = poro_storage_.empty() ? 0.0 : poro_storage_[d];
+    const double poro = split_matrix_storage_.empty() ? 0.0 : split_matrix_storage_[d];
     if (dirichlet_source_[d] != -1 || matrix_storage_[d] + fracture_storage_[d] + poro > 0.0) held[root] = 1;
     if (held_by_feature[d]) held[root] = 1;
   }

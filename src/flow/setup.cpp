@@ -74,7 +74,7 @@ FlowSolver::FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions opt
       view_{mesh_,           options_,          edges_,           dof_count_,         first_,
             last_,           dof_of_vertex_,    vertex_of_dof_,   dirichlet_source_,  well_dofs_,
             well_shares_,    pressure_,         pressure_old_,    edge_open_,         matrix_storage_,
-            fracture_storage_, poro_storage_,   regularised_,     sources_,           time_,
+            fracture_storage_, split_matrix_storage_, regularised_,     sources_,           time_,
             step_start_,     dirichlet_scale_,  theta_,           one_step_,          deformable_fractures_,
             fracture_fluid_start_, volumes_} {
   LogEventScope scope(log_events().flow_setup);
@@ -117,8 +117,7 @@ void FlowSolver::build_fractures() {
     }
   }
   const size_t n = edges_.mesh_edge.size();
-  for (auto* v : {&aperture_, &aperture_old_, &aperture_rate_, &anticipated_, &mechanics_pressure_,
-                  &fetched_mechanics_pressure_, &start_mechanics_pressure_, &edge_sink0_, &edge_sink1_})
+  for (auto* v : {&aperture_, &aperture_old_, &aperture_rate_, &anticipated_, &edge_sink0_, &edge_sink1_})
     v->assign(n, 0.0);
   cubic_pc_.assign(n, -1.0);
 }

@@ -47,11 +47,11 @@ void FlowSolver::set_aperture_source(const ApertureSource* source) {
   for (int e = 0; e < edges_.count(); ++e) fracture_fluid_start_ += edges_.length[e] * aperture_[e];
 }
 
-void FlowSolver::set_fracture_compliance(std::vector<double> compliance) {
-  if (!compliance.empty() && compliance.size() != static_cast<size_t>(edges_.count()))
-    throw Error("set_fracture_compliance: one value per fracture edge is needed");
-  compliance_ = std::move(compliance);
-  if (compliance_.empty()) std::fill(anticipated_.begin(), anticipated_.end(), 0.0);
+void FlowSolver::set_fracture_storage(std::vector<double> storage) {
+  if (!storage.empty() && storage.size() != static_cast<size_t>(edges_.count()))
+    throw Error("set_fracture_storage: one value per fracture edge is needed");
+  split_fracture_storage_ = std::move(storage);
+  if (split_fracture_storage_.empty()) std::fill(anticipated_.begin(), anticipated_.end(), 0.0);
   operator_dirty_ = true;
   assemble_operator();
 }
@@ -219,7 +219,7 @@ PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
   if (flow->pc_source_.pending) {
-    flow->pc_source_ = {flow->aperture_, flow->compliance_, flow->dirichlet_scale_, shift, false};
+    flow->pc_source_ = {flow->aperture_, flow->split_fracture_storage_, flow->dirichlet_scale_, shift, false};
     for (FlowFeature* feature : flow->features_) feature->remember_preconditioner_terms();
   }
   PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
@@ -240,11 +240,6 @@ void FlowSolver::gather_pressure() {
 
 void FlowSolver::set_time_step(double dt) { HF_PETSC(TSSetTimeStep(ts_, dt)); }
 
-void FlowSolver::mechanics_followed() {
-  if (!poro_storage_.empty()) poro_mechanics_pressure_ = pressure_;
-  for (int e = 0; e < edges_.count(); ++e) mechanics_pressure_[e] = view_.edge_pressure(e);
-}
-
 void FlowSolver::save_checkpoint() { save_state(kCouplingPass); }
 
 void FlowSolver::restore_checkpoint() {
@@ -262,8 +257,8 @@ void FlowSolver::save_state(StateSlot slot) {
   c.time = time_, c.last_dt = last_dt_, c.step_start = step_start_, c.steps = steps_, c.volumes = volumes_;
   c.pressure = pressure_, c.pressure_old = pressure_old_, c.aperture = aperture_, c.aperture_old = aperture_old_;
   c.anticipated = anticipated_, c.open = edge_open_, c.open_now = edge_open_now_;
-  c.fetched_compliance = fetched_compliance_, c.fetched = fetched_mechanics_pressure_;
-  c.strain_fetched = strain_fetched_, c.poro_fetched_pressure = poro_fetched_pressure_;
+  c.strain_fetched = strain_fetched_;
+  if (split_) split_->save_state(slot);
   for (FlowFeature* feature : features_) feature->save_state(slot);
 }
 
@@ -273,8 +268,8 @@ void FlowSolver::restore_state(StateSlot slot) {
   time_ = c.time, last_dt_ = c.last_dt, step_start_ = c.step_start, steps_ = c.steps, volumes_ = c.volumes;
   pressure_ = c.pressure, pressure_old_ = c.pressure_old, aperture_ = c.aperture, aperture_old_ = c.aperture_old;
   anticipated_ = c.anticipated, edge_open_ = c.open, edge_open_now_ = c.open_now;
-  fetched_compliance_ = c.fetched_compliance, fetched_mechanics_pressure_ = c.fetched;
-  strain_fetched_ = c.strain_fetched, poro_fetched_pressure_ = c.poro_fetched_pressure;
+  strain_fetched_ = c.strain_fetched;
+  if (split_) split_->restore_state(slot);
   for (FlowFeature* feature : features_) feature->restore_state(slot);
   operator_terms_moved_ = true;  // the features' terms may differ from what is assembled
   HF_PETSC(TSSetTime(ts_, time_));
@@ -310,8 +305,8 @@ void FlowSolver::begin_and_solve() {
   for (FlowFeature* feature : features_) feature->begin_solve();
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());
-  start_mechanics_pressure_ = fetched_mechanics_pressure_;
-  if (!poro_storage_.empty()) strain_old_ = strain_fetched_, poro_start_pressure_ = poro_fetched_pressure_;
+  if (split_) split_->begin_step();
+  if (!strain_given_.empty()) strain_old_ = strain_fetched_;
   solve_step();
 }
 

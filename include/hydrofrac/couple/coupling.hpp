@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hydrofrac/core/archive.hpp"
+#include "hydrofrac/couple/fixed_stress.hpp"
 #include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -52,7 +53,7 @@ class CoupledLoop {
   };
   const Timings& timings() const { return timings_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off): the largest over the fracture edges.
-  double compliance() const { return compliance_; }
+  double compliance() const { return split_.max_compliance(); }
   double dt() const { return dt_; }  // the next coupling step, s
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges,
@@ -112,9 +113,9 @@ class CoupledLoop {
   std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
   std::vector<BoreholeWall> borehole_walls_;  // at most one: the mechanics holds one wall pressure
   MechanicsApertures apertures_;
-  double time_ = 0.0, compliance_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
+  FixedStressSplit split_;  // b = dw/dp per open edge, alpha^2/K_dr, and what the flow already stored
+  double time_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
   void adapt_step(const std::vector<double>& before, long broken_before);
-  std::vector<double> compliance_by_edge_;
   std::vector<char> wet_;
   double wet_length_ = 0.0;
   // The load passed to the mechanics, and the pressure at the vertices of the wet edges (per mesh vertex).
@@ -129,7 +130,6 @@ class CoupledLoop {
   std::vector<double> substep_ends_;
   std::vector<double> applied_pressure_;  // per fracture edge: mean pressure the mechanics answers
   double volume_start_ = 0.0, volume_expected_ = 0.0, substep_compliance_ = 0.0;
-  int open_edges_ = -1;
   long steps_ = 0;
   int last_iterations_ = 0;
   Timings timings_;

@@ -41,11 +41,11 @@ struct FlowView {
   const std::vector<double>& pressure;      // per dof, gathered: now
   const std::vector<double>& pressure_old;  // ... at the step start
   const std::vector<char>& edge_open;       // per fracture edge: open with fluid at some time
-  // Per dof: storage of the matrix, the fractures (and holes), the poroelastic split (or empty), and
+  // Per dof: storage of the matrix, the fractures (and holes), a coupling's split (or empty), and
   // what holds an unknown that nothing else does (m2/Pa); the sources of the last evaluation (m2/s).
   const std::vector<double>& matrix_storage;
   const std::vector<double>& fracture_storage;
-  const std::vector<double>& poro_storage;
+  const std::vector<double>& split_storage;
   const std::vector<double>& regularised;
   const std::vector<double>& sources;
   const double& time;        // s, the end of the last step solved

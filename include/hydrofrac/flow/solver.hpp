@@ -11,6 +11,7 @@
 #include "hydrofrac/flow/feature.hpp"
 #include "hydrofrac/flow/fractures.hpp"
 #include "hydrofrac/flow/options.hpp"
+#include "hydrofrac/flow/split.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 
 namespace hydrofrac {
@@ -28,22 +29,21 @@ class FlowSolver : private StepRedo {
   FlowSolver& operator=(const FlowSolver&) = delete;
 
   void set_aperture_source(const ApertureSource* source);  // nullptr: the scene's -flow_aperture
-  // Fixed-stress-style stabilisation of a staggered coupling: an estimate of dw/dp per fracture edge
-  // (m/Pa) stored as fracture storage; the opening the mechanics later makes in response to that
-  // pressure change is then taken off the opening source, so no volume is counted twice. Empty: off.
-  void set_fracture_compliance(std::vector<double> compliance);
+  // A staggered coupling's split (see split.hpp): extra storage per fracture edge (m/Pa) and per
+  // unknown (m2/Pa); the split tells the flow, at each fetch, how much of the openings and strains
+  // that storage already holds. Empty storage: none.
+  void set_split(StorageSplit* split) { split_ = split; }
+  void set_fracture_storage(std::vector<double> storage);
   // Poroelastic coupling (darcy matrix flow): the matrix fluid content is S p + alpha eps_v, with eps_v
-  // the mechanics' volumetric strain, split fixed-stress style: alpha^2 / K_dr is added to the storage
-  // and the strain the mechanics then makes in answer to that pressure change is not booked twice.
-  void set_poroelastic(double biot, double drained_bulk_modulus);
+  // the mechanics' volumetric strain; the split's storage per unknown holds its answer to the pressure.
+  void set_poroelastic(double biot, std::vector<double> split_storage);
   // The mechanics' volumetric strain per triangle after its latest solve (poroelastic), -.
   void set_volumetric_strain(const std::vector<double>& strain);
-  bool poroelastic() const { return !poro_storage_.empty(); }
+  bool poroelastic() const { return !strain_given_.empty(); }
+  const FlowView& view() const { return view_; }
   // Throws InputError when fluid is injected into a part with no storage and no pressure condition
   // (checked again before every step; call it once the aperture source is in place).
   void check_well_posed() const;
-  // For a coupling: the mechanics now answers the current fracture pressure (it was just applied).
-  void mechanics_followed();
   // Fixed-point iterations of a coupling step: keep the state at the start, and go back to it.
   void save_checkpoint();
   void restore_checkpoint();
@@ -114,8 +114,8 @@ class FlowSolver : private StepRedo {
 
   // Assembly (assembly.cpp, operator.cpp)
   void update_apertures(double t);
-  void anticipate_fracture_opening(const std::vector<char>& wet);  // fixed-stress
-  void anticipate_matrix_strain(double span);                      // poroelastic
+  void anticipate_opening(const std::vector<char>& wet);  // the split's share; dry edges held
+  void pass_matrix_strain(double span);                   // poroelastic
   bool clip_apertures(double t, double span, const std::vector<char>& wet);  // true: not as assembled
   void assemble_operator();
   std::vector<double> conductance_diagonal(std::vector<double>& edge_conductance);  // and the fracture storage
@@ -193,27 +193,24 @@ class FlowSolver : private StepRedo {
   std::vector<char> edge_open_;            // per fracture edge: the scene's aperture has been > 0
   std::vector<char> edge_open_now_;        // per fracture edge: ... and is > 0 at the last fetch
   std::vector<double> assembled_aperture_;  // apertures in the assembled operator
-  std::vector<double> compliance_;          // per fracture edge, m/Pa (stabilisation), or empty
-  std::vector<double> fetched_compliance_;  // per fracture edge: compliance_ at the last aperture fetch
-  std::vector<double> anticipated_;         // per fracture edge: opening already stored through compliance_, m
-  std::vector<double> mechanics_pressure_;  // per fracture edge: the pressure the mechanics' latest state answers
-  std::vector<double> fetched_mechanics_pressure_, start_mechanics_pressure_;  // ... of the apertures fetched, at the step start
+  StorageSplit* split_ = nullptr;              // a coupling's split, or none
+  std::vector<double> split_fracture_storage_;  // per fracture edge, m/Pa, or empty
+  std::vector<double> anticipated_;             // per fracture edge: opening already stored through it, m
   struct Checkpoint {  // the solver's own state at the start of a step; the features keep theirs
     Vec solution = nullptr;
     double time = 0.0, last_dt = 0.0, step_start = 0.0, ts_dt = 0.0;
     long steps = 0;
     FlowVolumes volumes;
-    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated, fetched;
+    std::vector<double> pressure, pressure_old, aperture, aperture_old, anticipated;
     std::vector<char> open, open_now;
-    std::vector<double> fetched_compliance;
-    std::vector<double> strain_fetched, poro_fetched_pressure;
+    std::vector<double> strain_fetched;
   };
   Checkpoint saved_[kStateSlots];  // a coupling's fixed-point pass; the step's own, to solve it again
   std::vector<double> matrix_diagonal_;   // per dof: conductance diagonal of the triangles (darcy)
-  // Poroelastic, per dof (empty when off): alpha^2/K_dr A/3; alpha eps_v A/3 given, fetched, at the step
-  // start; the source this step; the pressure the mechanics answers, at the fetch, at the step start.
-  std::vector<double> poro_storage_, strain_given_, strain_fetched_, strain_old_, strain_rate_;
-  std::vector<double> poro_mechanics_pressure_, poro_fetched_pressure_, poro_start_pressure_, poro_anticipated_;
+  // Poroelastic, per dof (empty when off): the split's storage; alpha eps_v A/3 given, fetched, at the
+  // step start; the source this step; the share of the strain the split's storage already holds.
+  std::vector<double> split_matrix_storage_, strain_given_, strain_fetched_, strain_old_, strain_rate_;
+  std::vector<double> matrix_anticipated_;
   double biot_ = 0.0;
   double first_dt_ = 0.0;
   double fracture_fluid_start_ = 0.0;  // m2, at the aperture source's first fetch

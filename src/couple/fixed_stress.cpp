@@ -1,0 +1,106 @@
+// The fixed-stress split's state and bookkeeping (see fixed_stress.hpp).
+#include "hydrofrac/couple/fixed_stress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "hydrofrac/mesh/geometry.hpp"
+
+namespace hydrofrac {
+
+FixedStressSplit::FixedStressSplit(FlowSolver& flow) : flow_(flow), view_(flow.view()) {
+  const size_t edges = flow_.fractures().count();
+  for (auto* v : {&mechanics_pressure_, &fetched_mechanics_pressure_, &start_mechanics_pressure_}) v->assign(edges, 0.0);
+  flow_.set_split(this);
+}
+
+FixedStressSplit::~FixedStressSplit() { flow_.set_split(nullptr); }
+
+void FixedStressSplit::update_compliance(const std::vector<double>& face_modulus, double factor) {
+  const FractureEdges& edges = flow_.fractures();
+  double length = 0.0;
+  int open = 0;
+  for (int e = 0; e < edges.count(); ++e)
+    if (face_modulus[e] > 0.0) length += edges.length[e], ++open;
+  if (open == open_edges_ && !compliance_.empty()) return;
+  open_edges_ = open;
+  max_compliance_ = 0.0;
+  compliance_.assign(edges.count(), 0.0);
+  for (int e = 0; e < edges.count(); ++e) {
+    if (!(face_modulus[e] > 0.0)) continue;
+    compliance_[e] = factor * M_PI * 0.5 * length / face_modulus[e];
+    max_compliance_ = std::max(max_compliance_, compliance_[e]);
+  }
+  flow_.set_fracture_storage(compliance_);
+}
+
+void FixedStressSplit::set_matrix(const ContinuumMesh& mesh, double biot, double drained_bulk_modulus) {
+  matrix_storage_.assign(view_.dof_count, 0.0);
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const double share = triangle_geometry(mesh, t).area / 3.0 * biot * biot / drained_bulk_modulus;
+    for (int a = 0; a < 3; ++a) matrix_storage_[view_.dof_of_vertex[mesh.triangle_vertices[3 * t + a]]] += share;
+  }
+  matrix_mechanics_pressure_ = view_.pressure, matrix_fetched_pressure_ = view_.pressure;
+  matrix_start_pressure_ = view_.pressure;
+  flow_.set_poroelastic(biot, matrix_storage_);
+}
+
+void FixedStressSplit::mechanics_followed() {
+  if (!matrix_storage_.empty()) matrix_mechanics_pressure_ = view_.pressure;
+  for (int e = 0; e < view_.edges.count(); ++e) mechanics_pressure_[e] = view_.edge_pressure(e);
+}
+
+// The stored opening is w_m + b (p - p_m), (w_m, p_m) the mechanics' state at a fetch and b = dw/dp
+// then. At the step-start pressure p_s, going from the last fetch (w0, p0, b0) to this one (w1, p1, b1)
+// books w1 - w0 + b1 (p_s - p1) - b0 (p_s - p0) as new opening: b changes as the fracture grows, and
+// a new edge had none. The matrix does the same with a constant alpha^2/K_dr.
+void FixedStressSplit::anticipate(std::vector<double>& fracture, std::vector<double>& matrix) {
+  fetched_mechanics_pressure_ = mechanics_pressure_;
+  for (int e = 0; e < view_.edges.count(); ++e) {
+    const double start = view_.pressure.empty() ? 0.0 : view_.edge_pressure(e);
+    const double now = compliance_.empty() ? 0.0 : compliance_[e];
+    const double before = fetched_compliance_.empty() ? 0.0 : fetched_compliance_[e];
+    fracture[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
+  }
+  fetched_compliance_ = compliance_;
+  if (matrix_storage_.empty()) return;
+  for (int d = 0; d < view_.dof_count; ++d)
+    matrix[d] = matrix_storage_[d] * (matrix_mechanics_pressure_[d] - matrix_start_pressure_[d]);
+  matrix_fetched_pressure_ = matrix_mechanics_pressure_;
+}
+
+void FixedStressSplit::begin_step() {
+  start_mechanics_pressure_ = fetched_mechanics_pressure_;
+  if (!matrix_storage_.empty()) matrix_start_pressure_ = matrix_fetched_pressure_;
+}
+
+void FixedStressSplit::save_state(StateSlot slot) {
+  saved_[slot] = {fetched_compliance_, fetched_mechanics_pressure_, matrix_fetched_pressure_};
+}
+
+void FixedStressSplit::restore_state(StateSlot slot) {
+  const Saved& s = saved_[slot];
+  fetched_compliance_ = s.fetched_compliance, fetched_mechanics_pressure_ = s.fetched_mechanics_pressure;
+  matrix_fetched_pressure_ = s.matrix_fetched_pressure;
+}
+
+// Under the names the flow and the coupling stored them by before the split had its own object, so
+// that earlier checkpoints restart.
+void FixedStressSplit::archive(StateArchive& a) {
+  using Named = std::pair<const char*, std::vector<double>*>;
+  for (auto [name, values] : {Named{"flow.mechanics_pressure", &mechanics_pressure_},
+                              Named{"flow.fetched_mechanics_pressure", &fetched_mechanics_pressure_},
+                              Named{"flow.start_mechanics_pressure", &start_mechanics_pressure_}})
+    a.item(name, *values, true);
+  for (auto [name, values] : {Named{"couple.compliance_by_edge", &compliance_},
+                              Named{"flow.fetched_compliance", &fetched_compliance_},
+                              Named{"flow.poro_mechanics_pressure", &matrix_mechanics_pressure_},
+                              Named{"flow.poro_fetched_pressure", &matrix_fetched_pressure_},
+                              Named{"flow.poro_start_pressure", &matrix_start_pressure_}})
+    a.item(name, *values);
+  a.item("couple.open_edges", open_edges_);
+  if (a.loading()) max_compliance_ = compliance_.empty() ? 0.0 : *std::max_element(compliance_.begin(), compliance_.end());
+}
+
+}  // namespace hydrofrac
