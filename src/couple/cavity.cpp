@@ -5,6 +5,7 @@
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mech/walls.hpp"
 
 namespace hydrofrac {
 
@@ -37,22 +38,6 @@ double polygon_area(const double* x, const double* y, const int* node, int count
   return 0.5 * twice;
 }
 }  // namespace
-
-std::vector<int> wall_edges(const FdemTopology& topology, int group) {
-  std::vector<int> wall;
-  for (int b = 0; b < topology.boundary_edge_count(); ++b)
-    if (topology.boundary_group[b] == group) wall.push_back(b);
-  return wall;
-}
-
-double hole_volume(const NodeState& nodes, const FdemTopology& topology, const std::vector<int>& wall) {
-  double twice = 0.0;
-  for (int b : wall) {
-    const int p = topology.boundary_node0[b], q = topology.boundary_node1[b];
-    twice -= nodes.x[p] * nodes.y[q] - nodes.x[q] * nodes.y[p];
-  }
-  return 0.5 * twice;
-}
 
 CavityOptions read_cavity_options(MPI_Comm comm) {
   CavityOptions o;

@@ -8,7 +8,7 @@
 #include "hydrofrac/core/choice.hpp"
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
-#include "hydrofrac/couple/cavity.hpp"
+#include "hydrofrac/mech/walls.hpp"
 
 namespace hydrofrac {
 

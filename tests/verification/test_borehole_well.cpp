@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "hydrofrac/couple/cavity.hpp"
+#include "hydrofrac/mech/walls.hpp"
 #include "hydrofrac/couple/coupling.hpp"
 #include "test_support.hpp"
 

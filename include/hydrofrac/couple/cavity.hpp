@@ -25,12 +25,6 @@ struct CavityOptions {
 
 CavityOptions read_cavity_options(MPI_Comm comm);
 
-// The boundary edges of the physical curve `group` (a hole's wall), and the area the wall encloses
-// at the current node positions (Green's theorem; the solid's boundary runs counter-clockwise, so a
-// hole's wall runs clockwise around it), m2 per unit thickness.
-std::vector<int> wall_edges(const FdemTopology& topology, int group);
-double hole_volume(const NodeState& nodes, const FdemTopology& topology, const std::vector<int>& wall);
-
 class CavityModel {
  public:
   CavityModel(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options);
