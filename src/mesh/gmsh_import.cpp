@@ -28,7 +28,7 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
   PetscCall(PetscOptionsString("-file", "Geometry .geo (meshed with gmsh) or mesh .msh (format 4.1)", "", file, file,
                                sizeof file, nullptr));
   PetscCall(PetscOptionsReal("-size", "Target element size (m)", "", o.size, &o.size, nullptr));
-  PetscCall(PetscOptionsStringArray("-refine", "Physical curves/points to refine near (comma list)", "", groups,
+  PetscCall(PetscOptionsStringArray("-refine", "Physical surfaces (refined all through), curves and points (refined near) to refine (comma list)", "", groups,
                                     &group_count, &have_groups));
   PetscCall(PetscOptionsReal("-refine_size", "Element size at the refined groups (m)", "", o.refine_size,
                              &o.refine_size, nullptr));
@@ -140,7 +140,7 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
   gmsh::option::setNumber("Mesh.Algorithm", o.algorithm);
   if (o.refine_groups.empty()) return;
-  std::vector<double> curves, points;
+  std::vector<double> curves, points, surfaces;
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups);
   for (const std::string& wanted : o.refine_groups) {
@@ -148,15 +148,24 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
     for (auto [dim, tag] : groups) {
       std::string name;
       gmsh::model::getPhysicalName(dim, tag, name);
-      if (name != wanted || dim > 1) continue;
+      if (name != wanted) continue;
       std::vector<int> entities;
       gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-      for (int e : entities) (dim == 1 ? curves : points).push_back(e);
+      for (int e : entities) (dim == 2 ? surfaces : dim == 1 ? curves : points).push_back(e);
       found = true;
     }
     if (!found)
-      throw InputError("option -mesh_refine: no physical curve or point named '" + wanted + "' in " + source);
+      throw InputError("option -mesh_refine: no physical surface, curve or point named '" + wanted + "' in " + source);
   }
+  // A surface is meshed at the refined size all through (a band the fracture may take any path in),
+  // and the size grows back from its boundary.
+  std::vector<double> surface_curves;
+  for (double s : surfaces) {
+    gmsh::vectorpair boundary;
+    gmsh::model::getBoundary({{2, static_cast<int>(s)}}, boundary, false, false, false);
+    for (auto [dim, tag] : boundary) surface_curves.push_back(std::abs(tag));
+  }
+  curves.insert(curves.end(), surface_curves.begin(), surface_curves.end());
   int distance = gmsh::model::mesh::field::add("Distance");
   if (!curves.empty()) gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
   if (!points.empty()) gmsh::model::mesh::field::setNumbers(distance, "PointsList", points);
@@ -167,7 +176,16 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::model::mesh::field::setNumber(threshold, "SizeMax", o.size);
   gmsh::model::mesh::field::setNumber(threshold, "DistMin", 0.0);
   gmsh::model::mesh::field::setNumber(threshold, "DistMax", o.refine_distance);
-  gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
+  if (surfaces.empty()) return gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
+  int inside = gmsh::model::mesh::field::add("MathEval");
+  gmsh::model::mesh::field::setString(inside, "F", format_number(o.refine_size));
+  int restrict = gmsh::model::mesh::field::add("Restrict");
+  gmsh::model::mesh::field::setNumber(restrict, "InField", inside);
+  gmsh::model::mesh::field::setNumbers(restrict, "SurfacesList", surfaces);
+  gmsh::model::mesh::field::setNumbers(restrict, "CurvesList", surface_curves);
+  int smallest = gmsh::model::mesh::field::add("Min");
+  gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", {static_cast<double>(threshold), static_cast<double>(restrict)});
+  gmsh::model::mesh::field::setAsBackgroundMesh(smallest);
 }
 
 // Places the DFN inside its surface and embeds it, split where segments cross (built-in kernel).
