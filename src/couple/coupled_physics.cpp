@@ -47,10 +47,6 @@ void CoupledPhysics::start_lines(const Stepper& /*clock*/, Lines& lines) const {
                             options_.dt, coupling_mode_name(options_.mode),
                             dynamic() ? " (explicit sub-steps)" : " (one implicit solve per step, KSP prefix mech_)",
                             options_.stabilise ? "on" : "off", loop_->compliance()));
-  if (loop_->derived_damping_length() > 0.0)
-    lines.push_back(formatted("coupling: mechanics damping from the step, mu = rho h^2 / dt_c = %.4g kg/(m s) (h = %.4g m, "
-                              "the median fracture edge; -mech_damping or -mech_damping_critical to set it)",
-                              mechanics_.damping(), loop_->derived_damping_length()));
 }
 
 void CoupledPhysics::end_lines(const Stepper& /*clock*/, Lines& lines) const {

@@ -151,7 +151,6 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   dt_ = options_.dt;
   if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
-  if (options_.mode == CouplingMode::Dynamic) derive_damping();
   update_compliance();
   initial_volume_ = crack_volume();
   if (options_.iterations > 1 && !flow_.one_step_scheme())
@@ -169,26 +168,6 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   }
 }
 
-// Dynamic mode without a damping of the user's: mu = rho h^2 / dt_c, h the median fracture edge. The
-// nodal damping rate mu / m (m = rho A / 3 per triangle node) is then about 7 / dt_c: within each
-// coupling step the rock relaxes to the equilibrium the fluid pressure asks for, which is what a
-// quasi-static propagation needs from the explicit sub-steps. Measured on the free-path KGD (h = 2 cm):
-// mu = 2700, 5400, 10800, 21600 kg/(m s) give pressure swings of 1.2, 0.7, 0.7, 0.5 % a step and
-// crack volumes within 11, 8, 9, 8 % of the fluid (within 2 % after breakdown at 5400), while the
-// pressure climbs with the heavier ones (1.66, 1.72, 1.75, 1.98e5 Pa at 0.04 s); the path scenes'
-// 0.001 of element-critical, which scales with the whole mesh's mean edge, stopped the free path.
-void CoupledLoop::derive_damping() {
-  const MechOptions& m = mechanics_.options();
-  if (m.damping > 0.0 || m.damping_critical >= 0.0) return;  // the user's
-  std::vector<double> lengths = flow_.fractures().length;
-  if (lengths.empty()) return;
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  double density = 0.0;
-  for (const Material& material : m.materials) density = std::max(density, material.density);
-  derived_damping_length_ = lengths[lengths.size() / 2];
-  mechanics_.set_damping(density * derived_damping_length_ * derived_damping_length_ / options_.dt);
-}
-
 // The plane-strain modulus E' = E / (1 - nu^2) the faces of a crack element open against: of its
 // material, or between two materials (grains) the harmonic mean, as each face opens by its own 1/E'.
 double CoupledLoop::face_modulus(int crack) const {
@@ -202,18 +181,13 @@ double CoupledLoop::face_modulus(int crack) const {
   return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
 }
 
-// dw/dp of each open edge from its faces' E' (per material): broken crack elements, and the wet ones
-// that open in their process zone (-mech_aperture_on_yield), which the fluid loads like the broken
-// ones: without a dw/dp the sub-step pressure following has no stiffness on them, and on a free path,
-// where the process zone spans several elements, a burst of them outruns the fluid. Intact, dry
-// edges get none. Fixed-stress splits stay stable with any value above about half the true one.
+// dw/dp of each open edge from the broken (open) crack elements and their faces' E' (per material);
+// intact edges get none. Fixed-stress splits stay stable with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
   std::vector<double> modulus(crack_of_edge_.size(), 0.0);
   for (size_t e = 0; e < crack_of_edge_.size(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken ||
-        (!wet_.empty() && wet_[e] && mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0))
-      modulus[e] = face_modulus(crack_of_edge_[e]);
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) modulus[e] = face_modulus(crack_of_edge_[e]);
   split_.update_compliance(modulus, options_.stabilisation_factor);
 }
 

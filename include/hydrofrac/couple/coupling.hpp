@@ -54,7 +54,6 @@ class CoupledLoop {
   const Timings& timings() const { return timings_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off): the largest over the fracture edges.
   double compliance() const { return split_.max_compliance(); }
-  double derived_damping_length() const { return derived_damping_length_; }  // m; 0: the user's damping
   double dt() const { return dt_; }  // the next coupling step, s
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges,
@@ -94,7 +93,6 @@ class CoupledLoop {
   void apply_pressure();
   void update_compliance();
   double face_modulus(int crack) const;
-  void derive_damping();
   void advance_mechanics(double t_end);
   void wet_new_breaks();
   double wet_volume() const;
@@ -117,7 +115,6 @@ class CoupledLoop {
   MechanicsApertures apertures_;
   FixedStressSplit split_;  // b = dw/dp per open edge, alpha^2/K_dr, and what the flow already stored
   double time_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
-  double derived_damping_length_ = 0.0;
   void adapt_step(const std::vector<double>& before, long broken_before);
   std::vector<char> wet_;
   double wet_length_ = 0.0;
