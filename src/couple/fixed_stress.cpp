@@ -36,18 +36,18 @@ void FixedStressSplit::update_compliance(const std::vector<double>& face_modulus
 }
 
 void FixedStressSplit::set_matrix(const ContinuumMesh& mesh, double biot, double drained_bulk_modulus) {
-  matrix_storage_.assign(view_.dof_count, 0.0);
+  std::vector<double> storage(view_.dof_count, 0.0);
   for (int t = 0; t < mesh.triangle_count(); ++t) {
     const double share = triangle_geometry(mesh, t).area / 3.0 * biot * biot / drained_bulk_modulus;
-    for (int a = 0; a < 3; ++a) matrix_storage_[view_.dof_of_vertex[mesh.triangle_vertices[3 * t + a]]] += share;
+    for (int a = 0; a < 3; ++a) storage[view_.dof_of_vertex[mesh.triangle_vertices[3 * t + a]]] += share;
   }
   matrix_mechanics_pressure_ = view_.pressure, matrix_fetched_pressure_ = view_.pressure;
   matrix_start_pressure_ = view_.pressure;
-  flow_.set_poroelastic(biot, matrix_storage_);
+  flow_.set_poroelastic(biot, std::move(storage));
 }
 
 void FixedStressSplit::mechanics_followed() {
-  if (!matrix_storage_.empty()) matrix_mechanics_pressure_ = view_.pressure;
+  if (!view_.split_storage.empty()) matrix_mechanics_pressure_ = view_.pressure;
   for (int e = 0; e < view_.edges.count(); ++e) mechanics_pressure_[e] = view_.edge_pressure(e);
 }
 
@@ -64,15 +64,15 @@ void FixedStressSplit::anticipate(std::vector<double>& fracture, std::vector<dou
     fracture[e] = now * (mechanics_pressure_[e] - start) - before * (start_mechanics_pressure_[e] - start);
   }
   fetched_compliance_ = compliance_;
-  if (matrix_storage_.empty()) return;
+  if (view_.split_storage.empty()) return;
   for (int d = 0; d < view_.dof_count; ++d)
-    matrix[d] = matrix_storage_[d] * (matrix_mechanics_pressure_[d] - matrix_start_pressure_[d]);
+    matrix[d] = view_.split_storage[d] * (matrix_mechanics_pressure_[d] - matrix_start_pressure_[d]);
   matrix_fetched_pressure_ = matrix_mechanics_pressure_;
 }
 
 void FixedStressSplit::begin_step() {
   start_mechanics_pressure_ = fetched_mechanics_pressure_;
-  if (!matrix_storage_.empty()) matrix_start_pressure_ = matrix_fetched_pressure_;
+  if (!view_.split_storage.empty()) matrix_start_pressure_ = matrix_fetched_pressure_;
 }
 
 void FixedStressSplit::save_state(StateSlot slot) {

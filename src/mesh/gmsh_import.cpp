@@ -28,8 +28,10 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
   PetscCall(PetscOptionsString("-file", "Geometry .geo (meshed with gmsh) or mesh .msh (format 4.1)", "", file, file,
                                sizeof file, nullptr));
   PetscCall(PetscOptionsReal("-size", "Target element size (m)", "", o.size, &o.size, nullptr));
-  PetscCall(PetscOptionsStringArray("-refine", "Physical surfaces (refined all through), curves and points (refined near) to refine (comma list)", "", groups,
-                                    &group_count, &have_groups));
+  PetscCall(PetscOptionsStringArray("-refine",
+                                    "Physical surfaces (refined all through), curves and points (refined near) to "
+                                    "refine (comma list)",
+                                    "", groups, &group_count, &have_groups));
   PetscCall(PetscOptionsReal("-refine_size", "Element size at the refined groups (m)", "", o.refine_size,
                              &o.refine_size, nullptr));
   PetscCall(PetscOptionsReal("-refine_distance", "Distance over which the size grows back to -mesh_size (m)", "",
@@ -132,6 +134,31 @@ MeshOptions read_mesh_options(MPI_Comm comm) {
 }
 
 namespace {
+// The boundary curves of the surfaces.
+std::vector<double> boundary_curves(const std::vector<double>& surfaces) {
+  std::vector<double> curves;
+  for (double s : surfaces) {
+    gmsh::vectorpair boundary;
+    gmsh::model::getBoundary({{2, static_cast<int>(s)}}, boundary, false, false, false);
+    for (auto [dim, tag] : boundary) curves.push_back(std::abs(tag));
+  }
+  return curves;
+}
+
+// The refined size all through the surfaces (and on their boundaries), the smaller of it and `outside`.
+int refine_inside(const std::vector<double>& surfaces, const std::vector<double>& their_curves, double size,
+                  int outside) {
+  int inside = gmsh::model::mesh::field::add("MathEval");
+  gmsh::model::mesh::field::setString(inside, "F", format_number(size));
+  int restrict = gmsh::model::mesh::field::add("Restrict");
+  gmsh::model::mesh::field::setNumber(restrict, "InField", inside);
+  gmsh::model::mesh::field::setNumbers(restrict, "SurfacesList", surfaces);
+  gmsh::model::mesh::field::setNumbers(restrict, "CurvesList", their_curves);
+  int smallest = gmsh::model::mesh::field::add("Min");
+  gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", {static_cast<double>(outside), static_cast<double>(restrict)});
+  return smallest;
+}
+
 void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::option::setNumber("Mesh.MeshSizeMax", o.size);
   gmsh::option::setNumber("Mesh.MeshSizeMin", 0.0);
@@ -159,12 +186,7 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   }
   // A surface is meshed at the refined size all through (a band the fracture may take any path in),
   // and the size grows back from its boundary.
-  std::vector<double> surface_curves;
-  for (double s : surfaces) {
-    gmsh::vectorpair boundary;
-    gmsh::model::getBoundary({{2, static_cast<int>(s)}}, boundary, false, false, false);
-    for (auto [dim, tag] : boundary) surface_curves.push_back(std::abs(tag));
-  }
+  const std::vector<double> surface_curves = boundary_curves(surfaces);
   curves.insert(curves.end(), surface_curves.begin(), surface_curves.end());
   int distance = gmsh::model::mesh::field::add("Distance");
   if (!curves.empty()) gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
@@ -176,16 +198,8 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::model::mesh::field::setNumber(threshold, "SizeMax", o.size);
   gmsh::model::mesh::field::setNumber(threshold, "DistMin", 0.0);
   gmsh::model::mesh::field::setNumber(threshold, "DistMax", o.refine_distance);
-  if (surfaces.empty()) return gmsh::model::mesh::field::setAsBackgroundMesh(threshold);
-  int inside = gmsh::model::mesh::field::add("MathEval");
-  gmsh::model::mesh::field::setString(inside, "F", format_number(o.refine_size));
-  int restrict = gmsh::model::mesh::field::add("Restrict");
-  gmsh::model::mesh::field::setNumber(restrict, "InField", inside);
-  gmsh::model::mesh::field::setNumbers(restrict, "SurfacesList", surfaces);
-  gmsh::model::mesh::field::setNumbers(restrict, "CurvesList", surface_curves);
-  int smallest = gmsh::model::mesh::field::add("Min");
-  gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", {static_cast<double>(threshold), static_cast<double>(restrict)});
-  gmsh::model::mesh::field::setAsBackgroundMesh(smallest);
+  gmsh::model::mesh::field::setAsBackgroundMesh(
+      surfaces.empty() ? threshold : refine_inside(surfaces, surface_curves, o.refine_size, threshold));
 }
 
 // Places the DFN inside its surface and embeds it, split where segments cross (built-in kernel).

@@ -44,8 +44,8 @@ class FixedStressSplit final : public StorageSplit {
   // the one the fetched state answers, and the one at the step start.
   std::vector<double> compliance_, fetched_compliance_;
   std::vector<double> mechanics_pressure_, fetched_mechanics_pressure_, start_mechanics_pressure_;
-  // Per unknown (poroelastic, else empty): alpha^2/K_dr A/3, and the matrix pressures as above.
-  std::vector<double> matrix_storage_;
+  // Per unknown (poroelastic, else empty), the matrix pressures as above; the storage alpha^2/K_dr A/3
+  // is the flow's (view_.split_storage), which set_matrix gives it.
   std::vector<double> matrix_mechanics_pressure_, matrix_fetched_pressure_, matrix_start_pressure_;
   struct Saved {
     std::vector<double> fetched_compliance, fetched_mechanics_pressure, matrix_fetched_pressure;
