@@ -244,6 +244,8 @@ void CoupledLoop::apply_pressure() {
   front_pressure_.resize(mesh_.vertex_count());
   if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
   wet_length_ = volume_start_ = substep_compliance_ = 0.0;
+  open_at_load_.resize(edges.count());
+  for (int e = 0; e < edges.count(); ++e) open_at_load_[e] = mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0;
   double anticipated = 0.0;  // what the flow expects the mechanics to open: b (p - p_m) on the wet edges
   for (int e = 0; e < edges.count(); ++e) {
     if (!wet_[e]) {
@@ -326,7 +328,8 @@ void CoupledLoop::wet_new_breaks() {
     grew = false;
     for (int e = 0; e < edges.count(); ++e) {
       const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
-      if (wet_[e] || !(wet_vertex_[v0] || wet_vertex_[v1]) || mechanics_.crack_aperture(crack_of_edge_[e]) <= 0.0)
+      if (wet_[e] || open_at_load_[e] || !(wet_vertex_[v0] || wet_vertex_[v1]) ||
+          mechanics_.crack_aperture(crack_of_edge_[e]) <= 0.0)
         continue;
       const double p = wet_vertex_[v0] ? front_pressure_[v0] : front_pressure_[v1];
       wet_[e] = 1, grew = changed = true;

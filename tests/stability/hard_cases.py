@@ -165,7 +165,10 @@ for factor in (30, 100):
 
 # A hydraulic fracture reaching a natural fracture: the kgd block with a cohesionless frictional joint
 # (0.6 m, across the path at x = 0.5 m). The fluid enters the joint at about 0.016 s and the right wing
-# is arrested there; the joint, dry until then, must not hand the mechanics a suction when it joins.
+# is arrested there; the joint, dry until then, must not hand the mechanics a suction when it joins, nor
+# take the path's pressure within the sub-steps before the flow has filled it (wet_new_breaks once did: the
+# loaded joint opened ahead of its fluid, the tip went to suction and its nodes rang at the explicit step's
+# limit, energy balance 1.6 when the flow's residual changed by rounding).
 code, lines, out = run("natural_fracture", "-scene", os.path.join(input_dir, "kgd.yaml"), "-mesh_file",
                        os.path.join(os.path.dirname(os.path.abspath(__file__)), "kgd_natural_fracture.geo"),
                        "-mesh_refine", "path,notch,natural", "-flow_fractures", "notch,path,natural",

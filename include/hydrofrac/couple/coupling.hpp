@@ -122,6 +122,10 @@ class CoupledLoop {
   std::vector<int> loaded_cracks_;
   std::vector<double> loaded_ends_, front_pressure_;
   std::vector<char> wet_vertex_;
+  // Per fracture edge: open when the step's pressure was applied. Only an element that opens later (a
+  // new break) fills within the sub-steps; one already open and dry (a closed joint at its residual
+  // aperture, a lagging tip) waits for the flow, which knows how much fluid reaches it.
+  std::vector<char> open_at_load_;
   long broken_seen_ = 0;
   double initial_volume_ = 0.0;  // crack volume at the start, m2
   std::vector<double> initial_pore_pressure_;  // per mesh vertex (poroelastic): the in-situ state carries it
