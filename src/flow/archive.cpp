@@ -78,6 +78,7 @@ void FlowSolver::rebuild_preconditioner() {
   swap_preconditioner_terms();
   assemble_operator();
   HF_PETSC(MatCopy(operator_, jacobian_, SAME_NONZERO_PATTERN));
+  add_fracture_jacobian(jacobian_);
   HF_PETSC(VecCopy(storage_, work_));
   HF_PETSC(VecScale(work_, pc_source_.shift));
   HF_PETSC(MatDiagonalSet(jacobian_, work_, ADD_VALUES));

@@ -124,7 +124,8 @@ bool FlowSolver::operator_moved() const {
 
 void FlowSolver::assemble_operator() {
   LogEventScope scope(events_.flow_assemble);
-  std::vector<double> edge_conductance(edges_.count());
+  std::vector<double>& edge_conductance = fracture_conductance_;
+  edge_conductance.resize(edges_.count());
   const std::vector<double> diagonal = conductance_diagonal(edge_conductance);
   if (operator_dirty_) set_dirichlet_scale(diagonal);
   HF_PETSC(MatZeroEntries(operator_));
@@ -179,8 +180,9 @@ void FlowSolver::set_dirichlet_scale(const std::vector<double>& diagonal) {
   dirichlet_scale_ = count ? sum / count : (storage_sum > 0.0 ? storage_sum / dof_count_ / first_dt_ : 1.0);
 }
 
-// Triangles and fracture edges into the owned rows (a Dirichlet column lifted to the right-hand
-// side), every row of a Dirichlet vertex kept for the outflow, and the Dirichlet rows' diagonal.
+// Triangles into the owned rows (a Dirichlet column lifted to the right-hand side), every row of a
+// Dirichlet vertex kept for the outflow, and the Dirichlet rows' diagonal. The fracture edges stay out
+// of the operator: the residual takes them in flux form (add_fracture_fluxes), the Jacobian as entries.
 void FlowSolver::add_conductances(const std::vector<double>& edge_conductance) {
   auto is_dirichlet = [&](int d) { return dirichlet_source_[d] != -1; };
   lift_.clear();
@@ -208,10 +210,8 @@ void FlowSolver::add_conductances(const std::vector<double>& edge_conductance) {
   for (int e = 0; e < edges_.count(); ++e) {
     const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
     const double c = edge_conductance[e];
-    for (auto [row, column, value] : {Coupling{a, a, c}, Coupling{a, b, -c}, Coupling{b, b, c}, Coupling{b, a, -c}}) {
+    for (auto [row, column, value] : {Coupling{a, a, c}, Coupling{a, b, -c}, Coupling{b, b, c}, Coupling{b, a, -c}})
       add_dirichlet_row(row, column, value);
-      if (std::binary_search(local_edges_.begin(), local_edges_.end(), e)) add_owned(row, column, value);
-    }
   }
   for (int d = first_; d < last_; ++d)
     if (is_dirichlet(d)) HF_PETSC(MatSetValue(operator_, d, d, dirichlet_scale_, ADD_VALUES));
@@ -241,6 +241,48 @@ void FlowSolver::set_storage_vector() {
                                                     : matrix_storage_[d] + fracture_storage_[d] + regularised_[d] +
                                                           (split_matrix_storage_.empty() ? 0.0 : split_matrix_storage_[d]);
   HF_PETSC(VecRestoreArray(storage_, &storage));
+}
+
+// The fracture edges in flux form: q = c (p_a - p_b), added to one end and taken from the other, so
+// that the sum over the unknowns cancels to the rounding of the fluxes. An assembled row would leave
+// eps c p in every fracture row instead (its diagonal is a rounded sum of conductances, and p the
+// absolute pressure: 1e8 Pa against the differences that drive the flow), and the mass balance would
+// drift by that much every step. A held end enters with its held value, as a lifted column would.
+void FlowSolver::add_fracture_fluxes(double t, Vec pressure, Vec residual) {
+  if (local_edges_.empty()) return;
+  Vec every = pressure;
+  if (last_ - first_ != dof_count_) {  // several ranks: the other ends may be another rank's
+    HF_PETSC(VecScatterBegin(to_all_, pressure, pressure_all_, INSERT_VALUES, SCATTER_FORWARD));
+    HF_PETSC(VecScatterEnd(to_all_, pressure, pressure_all_, INSERT_VALUES, SCATTER_FORWARD));
+    every = pressure_all_;
+  }
+  const PetscScalar* p = nullptr;
+  PetscScalar* f = nullptr;
+  HF_PETSC(VecGetArrayRead(every, &p));
+  HF_PETSC(VecGetArray(residual, &f));
+  auto held = [&](int d) { return dirichlet_source_[d] != -1; };
+  auto value = [&](int d) { return held(d) ? dirichlet_value(d, t) : p[d]; };
+  for (int e : local_edges_) {
+    const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
+    const double flux = fracture_conductance_[e] * (value(a) - value(b));
+    if (view_.owned(a) && !held(a)) f[a - first_] += flux;
+    if (view_.owned(b) && !held(b)) f[b - first_] -= flux;
+  }
+  HF_PETSC(VecRestoreArray(residual, &f));
+  HF_PETSC(VecRestoreArrayRead(every, &p));
+}
+
+// ... and their entries in a Jacobian (owned rows; a held column is lifted).
+void FlowSolver::add_fracture_jacobian(Mat jacobian) {
+  auto held = [&](int d) { return dirichlet_source_[d] != -1; };
+  for (int e : local_edges_) {
+    const int a = dof_of_vertex_[edges_.vertex0[e]], b = dof_of_vertex_[edges_.vertex1[e]];
+    const double c = fracture_conductance_[e];
+    for (auto [row, column, value] : {Coupling{a, a, c}, Coupling{a, b, -c}, Coupling{b, b, c}, Coupling{b, a, -c}})
+      if (view_.owned(row) && !held(row) && !held(column)) HF_PETSC(MatSetValue(jacobian, row, column, value, ADD_VALUES));
+  }
+  HF_PETSC(MatAssemblyBegin(jacobian, MAT_FINAL_ASSEMBLY));
+  HF_PETSC(MatAssemblyEnd(jacobian, MAT_FINAL_ASSEMBLY));
 }
 
 }  // namespace hydrofrac

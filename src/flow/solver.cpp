@@ -158,7 +158,10 @@ void FlowSolver::configure_linear_solver() {
   HF_PETSC(SNESGetKSP(snes, &ksp));
   HF_PETSC(KSPSetType(ksp, KSPCG));
   HF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
-  HF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
+  // rtol is relative to the step's first residual, which a coupling step where a broken element joins
+  // the fracture makes about 1e4 times the injection rate: at 1e-10 one such step of the shale scene
+  // left 6.5e-8 m2 (2e-7 of the volume pumped) unbalanced; 1e-12 keeps the balance under 1e-9.
+  HF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-50, PETSC_DEFAULT, 1000));
   HF_PETSC(KSPGetPC(ksp, &pc));
 #if defined(PETSC_HAVE_HYPRE)
   HF_PETSC(PCSetType(pc, PCHYPRE));
@@ -200,13 +203,15 @@ PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// F = S dp/dt + A p - rhs(t): S the storage, A the conductance with Dirichlet rows lifted.
+// F = S dp/dt + A p - rhs(t): S the storage, A the conductance with Dirichlet rows lifted (its fracture
+// edges in flux form).
 PetscErrorCode flow_ifunction(TS, PetscReal t, Vec pressure, Vec rate, Vec residual, void* context) {
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
   PetscCall(VecPointwiseMult(residual, flow->storage_, rate));
   PetscCall(MatMultAdd(flow->operator_, pressure, residual, residual));
   try {
+    flow->add_fracture_fluxes(t, pressure, residual);
     flow->assemble_rhs(t, flow->work_);
   } catch (const std::exception& e) {
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
@@ -223,6 +228,11 @@ PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat
     for (FlowFeature* feature : flow->features_) feature->remember_preconditioner_terms();
   }
   PetscCall(MatCopy(flow->operator_, jacobian, SAME_NONZERO_PATTERN));
+  try {
+    flow->add_fracture_jacobian(jacobian);  // before the storage, as an assembled row would sum them
+  } catch (const std::exception& e) {
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "%s", e.what());
+  }
   PetscCall(VecCopy(flow->storage_, flow->work_));
   PetscCall(VecScale(flow->work_, shift));
   PetscCall(MatDiagonalSet(jacobian, flow->work_, ADD_VALUES));

@@ -63,16 +63,10 @@ for spacing, layout in layouts.items():
     added = np.max(np.abs(inner_rate + outer_rate - RATE)) / RATE
     check(added < 1e-9, f"S = {spacing:g} m: the perforation rates add up to the well's: worst {added:.1e} (tolerance 1e-9)")
     inner_reach_at[spacing], inner_frames[spacing] = inner_reach, frames
-    # KNOWN DEFECT, tolerance kept as it stands at 4dc8069 (1e-6, against 1e-9 in every other run) until the
-    # coupled balance is fixed in src/ (issue 16). Measured: 2.9e-9 at 20 m, 2.3e-7 at 10 m. The causes,
-    # measured against the flow's summed residual: (1) the jumps (1.4e-8 and 6.5e-8 m2 at 13.08 and
-    # 14.20 s, 10 m) are the linear solve: rtol 1e-10 of a first residual that is 1e4 times the injection
-    # rate in the step a broken element joins (gone at rtol 1e-14); (2) the drift (about 1e-11 m2 a step at
-    # 150 MPa) is the assembled fracture rows, whose rounded diagonals leave eps c p per row (gone with the
-    # fracture edges in flux form: 1e-17 a step). Both fixes (branch issue16-flux-balance: 4e-11 over 20 s)
-    # move stability.hard_cases' natural-fracture case from an energy balance of 7.8e-3 to 1.96 (at the
-    # joint's join, 0.02 s) for a reason not yet found, so they are not on main.
-    check_balances(rows, col, mass_tolerance=1e-6)
+    # 1e-9, as in every run. It was 1e-6 until the flow took its fracture edges in flux form and its KSP
+    # to rtol 1e-12 (issue 16): the assembled rows drifted by eps c p a step (about 1e-11 m2 at 150 MPa),
+    # and rtol 1e-10 left 6.5e-8 m2 in the step a broken element joined.
+    check_balances(rows, col)
     held = abs(col("crack_volume")[-1] - col("crack_volume")[0] - col("fracture_volume")[-1]) / col("fracture_volume")[-1]
     check(held < 0.05, f"S = {spacing:g} m: crack volume opened against the fluid the fractures hold: {held:.2e} "
           f"(tolerance 5e-2)")

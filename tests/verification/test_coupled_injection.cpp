@@ -43,9 +43,9 @@ MechOptions mechanics_options(const ContinuumMesh& mesh) {
   return o;
 }
 
-FlowOptions flow_options(const ContinuumMesh& mesh, double dt) {
+FlowOptions flow_options(const ContinuumMesh& mesh, double dt, double viscosity) {
   FlowOptions o;
-  o.viscosity = 1e-8;  // nearly uniform pressure along the crack (the viscous drop is 1e-4 of p)
+  o.viscosity = viscosity;
   o.fluid_compressibility = kFluidCompressibility;
   o.fracture_curves = {"crack"};
   o.aperture = Expression::parse("1e-5", "-flow_aperture");  // until the mechanics supplies it
@@ -76,10 +76,11 @@ struct Injection {
   int passes = 0;  // most fixed-point passes in a step
 };
 
+// 1e-8 Pa s: nearly uniform pressure along the crack (the viscous drop is 1e-4 of p).
 Injection run(const ContinuumMesh& mesh, const FdemTopology& topology, bool stabilise, int steps, double dt,
-              int iterations = 1, bool adapt = false, bool guard = false) {
+              int iterations = 1, bool adapt = false, bool guard = false, double viscosity = 1e-8) {
   FdemSolver mechanics(PETSC_COMM_WORLD, mesh, topology, mechanics_options(mesh));
-  FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt), steps * dt);
+  FlowSolver flow(PETSC_COMM_WORLD, mesh, flow_options(mesh, dt, viscosity), steps * dt);
   CouplingOptions c;
   c.dt = dt;
   c.stabilise = stabilise;
@@ -194,7 +195,11 @@ TEST(CoupledInjection, NaiveSplitOscillatesAndDiverges) {
   ContinuumMesh mesh = crack_mesh();
   FdemTopology topology = build_fdem_topology(mesh);
   const double compliance = crack_compliance(mesh, topology);
-  const Injection naive = run(mesh, topology, false, 10, 1.0);
+  // Water's viscosity here: the naive split opens the crack a hundred times too wide in its first
+  // step, and at 1e-8 Pa s the fracture conductance (w^3 / 12 mu L, 3e5 m2/(Pa s)) is then 1e17 times
+  // the storage, so the flow's own system is singular to rounding (eps c > S / dt) and CG breaks down
+  // on it; at 1e-3 Pa s the flow system stays well posed and what diverges is the split.
+  const Injection naive = run(mesh, topology, false, 10, 1.0, 1, false, false, 1e-3);
   int sign_changes = 0;
   double worst_ratio = 0.0;
   std::printf("naive split (no stabilisation), well pressure after each step:");
@@ -209,7 +214,7 @@ TEST(CoupledInjection, NaiveSplitOscillatesAndDiverges) {
   EXPECT_GT(worst_ratio, 100.0);
   // With the volume guard on (the default), the run stops at the step where solid and fluid part.
   try {
-    run(mesh, topology, false, 10, 1.0, 1, false, true);
+    run(mesh, topology, false, 10, 1.0, 1, false, true, 1e-3);
     ADD_FAILURE() << "the volume guard let the diverging split run on";
   } catch (const InstabilityError& e) {
     std::printf("with the guard: %s\n", e.what());

@@ -121,6 +121,8 @@ class FlowSolver : private StepRedo {
   std::vector<double> conductance_diagonal(std::vector<double>& edge_conductance);  // and the fracture storage
   void set_dirichlet_scale(const std::vector<double>& diagonal);
   void add_conductances(const std::vector<double>& edge_conductance);
+  void add_fracture_fluxes(double t, Vec pressure, Vec residual);  // owned rows of the residual
+  void add_fracture_jacobian(Mat jacobian);
   void add_feature_terms(const std::vector<double>& edge_conductance, const std::vector<double>& diagonal);
   void set_storage_vector();
   double feature_time_step() const;  // the step the operator serves
@@ -161,6 +163,7 @@ class FlowSolver : private StepRedo {
   FractureEdges edges_;
   std::vector<double> aperture_, aperture_old_, aperture_rate_;  // per fracture edge
   std::vector<double> cubic_pc_;  // w^3 when the preconditioner was last built
+  std::vector<double> fracture_conductance_;  // per fracture edge, as assembled, m2/(Pa s)
   double dt_pc_ = -1.0;  // time step when the preconditioner was last built
   // What the preconditioner in use was built from (the Jacobian's inputs at that step), so that a
   // restart can build the same one: a kept preconditioner otherwise differs by the solver tolerance.
