@@ -20,12 +20,15 @@ namespace hydrofrac {
 PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
 PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
 PetscErrorCode flow_prestage(TS, PetscReal);
+PetscErrorCode flow_ksp_converged(KSP, PetscInt, PetscReal, KSPConvergedReason*, void*);
 
 FlowSolver::~FlowSolver() { (void)destroy_petsc_objects(); }  // a destructor does not throw
 
 PetscErrorCode FlowSolver::destroy_petsc_objects() {
   PetscFunctionBeginUser;
   PetscCall(TSDestroy(&ts_));
+  if (default_convergence_) PetscCall(KSPConvergedDefaultDestroy(default_convergence_));
+  default_convergence_ = nullptr;
   PetscCall(MatDestroy(&operator_));
   PetscCall(MatDestroy(&jacobian_));
   PetscCall(VecDestroy(&solution_));
@@ -159,15 +162,40 @@ void FlowSolver::configure_linear_solver() {
   HF_PETSC(KSPSetType(ksp, KSPCG));
   HF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
   // rtol is relative to the step's first residual, which a coupling step where a broken element joins
-  // the fracture makes about 1e4 times the injection rate: at 1e-10 one such step of the shale scene
-  // left 6.5e-8 m2 (2e-7 of the volume pumped) unbalanced; 1e-12 keeps the balance under 1e-9.
+  // the fracture makes 1e4 times the injection rate or more: at 1e-10 one such step of the shale scene
+  // left 6.5e-8 m2 (2e-7 of the volume pumped) unbalanced, at 1e-12 still 9e-10 m2. So the test also
+  // asks for what the mass balance can afford (flow_ksp_converged).
   HF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-50, PETSC_DEFAULT, 1000));
+  double rate = 0.0;  // the largest total rate the wells pump, m2/s
+  for (const FlowWell& well : options_.wells)
+    if (well.kind == FlowWell::Kind::Rate) {
+      double largest = 0.0;
+      for (double q : well.schedule_rate) largest = std::max(largest, std::abs(q));
+      rate += largest;
+    }
+  mass_residual_ = kMassShare * rate / std::sqrt(std::max(dof_count_, 1));
+  HF_PETSC(KSPConvergedDefaultCreate(&default_convergence_));
+  HF_PETSC(KSPSetConvergenceTest(ksp, flow_ksp_converged, this, nullptr));
   HF_PETSC(KSPGetPC(ksp, &pc));
 #if defined(PETSC_HAVE_HYPRE)
   HF_PETSC(PCSetType(pc, PCHYPRE));
 #else
   HF_PETSC(PCSetType(pc, PCGAMG));
 #endif
+}
+
+// PETSc's test (rtol of the first residual), and then a residual small enough for the mass balance:
+// sqrt(n) |r| dt, which bounds what the step leaves unbalanced, below kMassShare of what the wells pump
+// in the step. Below 1e-15 of the first residual the solve stops in any case (round-off).
+PetscErrorCode flow_ksp_converged(KSP ksp, PetscInt iteration, PetscReal norm, KSPConvergedReason* reason,
+                                  void* context) {
+  auto* flow = static_cast<FlowSolver*>(context);
+  PetscFunctionBeginUser;
+  PetscCall(KSPConvergedDefault(ksp, iteration, norm, reason, flow->default_convergence_));
+  if (iteration == 0) flow->first_residual_ = norm;
+  if (*reason > 0 && norm > flow->mass_residual_ && norm > 1e-15 * flow->first_residual_)
+    *reason = KSP_CONVERGED_ITERATING;
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 PetscErrorCode flow_prestage(TS ts, PetscReal stage_time) {

@@ -64,8 +64,8 @@ for spacing, layout in layouts.items():
     check(added < 1e-9, f"S = {spacing:g} m: the perforation rates add up to the well's: worst {added:.1e} (tolerance 1e-9)")
     inner_reach_at[spacing], inner_frames[spacing] = inner_reach, frames
     # 1e-9, as in every run. It was 1e-6 until the flow took its fracture edges in flux form and its KSP
-    # to rtol 1e-12 (issue 16): the assembled rows drifted by eps c p a step (about 1e-11 m2 at 150 MPa),
-    # and rtol 1e-10 left 6.5e-8 m2 in the step a broken element joined.
+    # a mass-balance target (issue 16): the assembled rows drifted by eps c p a step (about 1e-11 m2 at
+    # 150 MPa), and rtol 1e-10 left 6.5e-8 m2 in the step a broken element joined.
     check_balances(rows, col)
     held = abs(col("crack_volume")[-1] - col("crack_volume")[0] - col("fracture_volume")[-1]) / col("fracture_volume")[-1]
     check(held < 0.05, f"S = {spacing:g} m: crack volume opened against the fluid the fractures hold: {held:.2e} "

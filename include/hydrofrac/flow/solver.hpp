@@ -90,6 +90,8 @@ class FlowSolver : private StepRedo {
   friend PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
   friend PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
   friend PetscErrorCode flow_prestage(TS, PetscReal);
+  friend PetscErrorCode flow_ksp_converged(KSP, PetscInt, PetscReal, KSPConvergedReason*, void*);
+  static constexpr double kMassShare = 1e-12;  // of the pumped volume a linear solve may leave unbalanced
   using Coupling = MatrixEntry;
 
   // Set-up (setup.cpp)
@@ -230,6 +232,8 @@ class FlowSolver : private StepRedo {
 
   double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0, stop_time_ = 0.0;
   double theta_ = 1.0;      // flux_weight() of the TS, once it is set up
+  double mass_residual_ = 0.0, first_residual_ = 0.0;  // m2/s: the KSP's mass-balance target; its first residual
+  void* default_convergence_ = nullptr;                // PETSc's default test, which flow_ksp_converged extends
   bool one_step_ = true;    // one_step_scheme() of the TS, once it is set up
   long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
   bool operator_dirty_ = true;
