@@ -21,6 +21,7 @@ PetscErrorCode flow_ifunction(TS, PetscReal, Vec, Vec, Vec, void*);
 PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
 PetscErrorCode flow_prestage(TS, PetscReal);
 PetscErrorCode flow_ksp_converged(KSP, PetscInt, PetscReal, KSPConvergedReason*, void*);
+PetscErrorCode flow_snes_converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal, SNESConvergedReason*, void*);
 
 FlowSolver::~FlowSolver() { (void)destroy_petsc_objects(); }  // a destructor does not throw
 
@@ -144,6 +145,7 @@ void FlowSolver::create_time_stepper() {
   HF_PETSC(TSGetAdapt(ts_, &adapt));
   HF_PETSC(TSAdaptSetType(adapt, TSADAPTNONE));
   HF_PETSC(TSSetFromOptions(ts_));
+  configure_refinement();
   HF_PETSC(TSSetSolution(ts_, solution_));
   HF_PETSC(TSSetUp(ts_));
   theta_ = flux_weight();
@@ -184,6 +186,38 @@ void FlowSolver::configure_linear_solver() {
 #endif
 }
 
+// The system is linear, but one solve from the step's start leaves eps |J| |dp| in the residual, and a
+// step where a dry part joins moves the pressure by its whole value (the KGD at 100 x its rate: 3e7 m2/s
+// at the start, 7.7e-9 after the solve, 2.7e-8 of the pumped volume unbalanced). Unless the user chose a
+// SNES, Newton with full steps refines such a step (flow_snes_converged): 1.1e-10 after the second pass.
+void FlowSolver::configure_refinement() {
+  SNES snes;
+  PetscBool linear_only;
+  HF_PETSC(TSGetSNES(ts_, &snes));
+  HF_PETSC(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(snes), SNESKSPONLY, &linear_only));
+  if (!linear_only) return;  // -flow_snes_type of the user's
+  SNESLineSearch line_search;
+  HF_PETSC(SNESSetType(snes, SNESNEWTONLS));
+  HF_PETSC(SNESGetLineSearch(snes, &line_search));
+  HF_PETSC(SNESLineSearchSetType(line_search, SNESLINESEARCHBASIC));
+  HF_PETSC(SNESSetConvergenceTest(snes, flow_snes_converged, this, nullptr));
+}
+
+// After a pass the step is done unless its linear solve stopped at the round-off of a large first residual
+// short of the mass-balance target (flow_ksp_converged), and another pass still gains (no gain: the
+// rounding of the pressures themselves).
+PetscErrorCode flow_snes_converged(SNES, PetscInt pass, PetscReal, PetscReal, PetscReal residual,
+                                   SNESConvergedReason* reason, void* context) {
+  auto* flow = static_cast<FlowSolver*>(context);
+  PetscFunctionBeginUser;
+  *reason = SNES_CONVERGED_ITERATING;
+  const bool refine = flow->short_of_target_ && residual > flow->mass_residual_ &&
+                      residual < 0.5 * flow->pass_residual_ && pass < FlowSolver::kRefinementPasses;
+  if (pass > 0 ? !refine : residual == 0.0) *reason = SNES_CONVERGED_FNORM_ABS;
+  flow->pass_residual_ = residual;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 // PETSc's test (rtol of the first residual), and then a residual small enough for the mass balance:
 // sqrt(n) |r| dt, which bounds what the step leaves unbalanced, below kMassShare of what the wells pump
 // in the step. Below 1e-15 of the first residual the solve stops in any case (round-off).
@@ -195,6 +229,7 @@ PetscErrorCode flow_ksp_converged(KSP ksp, PetscInt iteration, PetscReal norm, K
   if (iteration == 0) flow->first_residual_ = norm;
   if (*reason > 0 && norm > flow->mass_residual_ && norm > 1e-15 * flow->first_residual_)
     *reason = KSP_CONVERGED_ITERATING;
+  if (*reason > 0) flow->short_of_target_ = flow->mass_residual_ > 0.0 && norm > flow->mass_residual_;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

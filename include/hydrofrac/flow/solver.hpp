@@ -91,6 +91,9 @@ class FlowSolver : private StepRedo {
   friend PetscErrorCode flow_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void*);
   friend PetscErrorCode flow_prestage(TS, PetscReal);
   friend PetscErrorCode flow_ksp_converged(KSP, PetscInt, PetscReal, KSPConvergedReason*, void*);
+  friend PetscErrorCode flow_snes_converged(SNES, PetscInt, PetscReal, PetscReal, PetscReal, SNESConvergedReason*,
+                                            void*);
+  static constexpr int kRefinementPasses = 3;  // Newton passes at most in one step (the first and refinements)
   static constexpr double kMassShare = 1e-12;  // of the pumped volume a linear solve may leave unbalanced
   using Coupling = MatrixEntry;
 
@@ -112,6 +115,7 @@ class FlowSolver : private StepRedo {
   void set_initial_pressure();
   void create_time_stepper();
   void configure_linear_solver();
+  void configure_refinement();
   PetscErrorCode destroy_petsc_objects();
 
   // Assembly (assembly.cpp, operator.cpp)
@@ -234,6 +238,8 @@ class FlowSolver : private StepRedo {
   double theta_ = 1.0;      // flux_weight() of the TS, once it is set up
   double mass_residual_ = 0.0, first_residual_ = 0.0;  // m2/s: the KSP's mass-balance target; its first residual
   void* default_convergence_ = nullptr;                // PETSc's default test, which flow_ksp_converged extends
+  double pass_residual_ = 0.0;  // |F| after the step's previous Newton pass, m2/s
+  bool short_of_target_ = false;  // the last linear solve stopped at round-off above mass_residual_
   bool one_step_ = true;    // one_step_scheme() of the TS, once it is set up
   long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
   bool operator_dirty_ = true;
