@@ -134,13 +134,17 @@ MeshOptions read_mesh_options(MPI_Comm comm) {
 }
 
 namespace {
-// The boundary curves of the surfaces.
-std::vector<double> boundary_curves(const std::vector<double>& surfaces) {
+// The curves that bound the surfaces or lie embedded in them (a notch, a well).
+std::vector<double> curves_of(const std::vector<double>& surfaces) {
   std::vector<double> curves;
   for (double s : surfaces) {
     gmsh::vectorpair boundary;
     gmsh::model::getBoundary({{2, static_cast<int>(s)}}, boundary, false, false, false);
     for (auto [dim, tag] : boundary) curves.push_back(std::abs(tag));
+    gmsh::vectorpair embedded;  // a notch or a well inside the surface takes its size too
+    gmsh::model::mesh::getEmbedded(2, static_cast<int>(s), embedded);
+    for (auto [dim, tag] : embedded)
+      if (dim == 1) curves.push_back(tag);
   }
   return curves;
 }
@@ -186,7 +190,7 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   }
   // A surface is meshed at the refined size all through (a band the fracture may take any path in),
   // and the size grows back from its boundary.
-  const std::vector<double> surface_curves = boundary_curves(surfaces);
+  const std::vector<double> surface_curves = curves_of(surfaces);
   curves.insert(curves.end(), surface_curves.begin(), surface_curves.end());
   int distance = gmsh::model::mesh::field::add("Distance");
   if (!curves.empty()) gmsh::model::mesh::field::setNumbers(distance, "CurvesList", curves);
