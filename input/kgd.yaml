@@ -2,8 +2,9 @@
 # Q0 = 1e-3 m2/s (both wings) into a 0.2 m notch; the fracture runs along a path of crack elements with
 # K_Ic = sqrt(E' G) = 1.73e5 Pa m^0.5 (ft = 1 MPa, l_ch = E' G / ft^2 = 3 cm). Closed form (K vertex):
 # l = 0.9324 (E' Q0 t / K')^(2/3), w0 = 0.6828 (K'^2 Q0 t / E'^2)^(1/3), K' = 4 sqrt(2/pi) K_Ic.
-# Explicit FDEM sub-cycled in each coupling step, with selective mass scaling and light damping.
-# Measured at t = 0.03-0.04 s (h = 1 cm, l / l_ch = 22-26): l within 2.3 %, w0 within 2.9 % of the K
+# Explicit FDEM sub-cycled in each coupling step, with selective mass scaling and the damping the coupling
+# derives from the mesh and its step (rho h^2 / dt_c).
+# Measured at t = 0.03-0.04 s (h = 1 cm, l / l_ch = 22-26): l within 0.8 %, w0 within 3.9 % of the K
 # vertex (tests/verification/kgd_toughness.py); about 25 s on one core.
 mesh:
   file: kgd.geo
@@ -31,7 +32,6 @@ mech:
   aperture_on_yield: true       # the fluid fills the process zone too (no lag)
   mass_scaling_dt: 7e-7         # s: quasi-static propagation (inertia only)
   dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
-  damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:
     outer: fixed
 flow:

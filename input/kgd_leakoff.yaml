@@ -30,7 +30,6 @@ mech:
   aperture_on_yield: true       # the fluid fills the process zone too (no lag)
   mass_scaling_dt: 7e-7         # s: quasi-static propagation (inertia only)
   dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
-  damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:
     outer: fixed
 flow:

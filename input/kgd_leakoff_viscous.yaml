@@ -32,7 +32,6 @@ mech:
   insitu_stress: -20e6,-20e6,0  # Pa, the confining stress (tension positive)
   mass_scaling_dt: 7e-7         # s: quasi-static propagation (inertia only)
   dt_safety: 0.8                # every mass-scaled element runs at its limit: keep a margin
-  damping_critical: 0.001       # of critical: the staggered split needs a little
   bc:
     outer: fixed
 flow:

@@ -151,6 +151,7 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   dt_ = options_.dt;
   if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
+  if (options_.mode == CouplingMode::Dynamic) derive_damping();
   update_compliance();
   initial_volume_ = crack_volume();
   if (options_.iterations > 1 && !flow_.one_step_scheme())
@@ -168,6 +169,35 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   }
 }
 
+// Dynamic mode without a damping of the user's: mu = rho h^2 / dt_c, h the median fracture edge. The
+// nodal damping rate mu / m (m = rho A / 3 per triangle node) is then about 7 / dt_c: within each
+// coupling step the rock relaxes to the equilibrium the fluid pressure asks for, which is what a
+// quasi-static propagation needs from the explicit sub-steps. Measured on the free-path KGD (h = 2 cm):
+// mu = 2700, 5400, 10800, 21600 kg/(m s) give pressure swings of 1.2, 0.7, 0.7, 0.5 % a step and
+// crack volumes within 11, 8, 9, 8 % of the fluid (within 2 % after breakdown at 5400), while the
+// pressure climbs with the heavier ones (1.66, 1.72, 1.75, 1.98e5 Pa at 0.04 s); the path scenes'
+// 0.001 of element-critical, which scales with the whole mesh's mean edge, stopped the free path.
+// A long coupling step would take the damping below what the element-scale waves of a break need: it
+// keeps at least 1 % of the critical 2 h sqrt(rho E) (Munjiza 2004) of the fracture's elements. The kgd
+// scene at 100 x its step (2e-2 s) measured energy balances of 24, 1.1, 8.7e-2 and 9.2e-3 at 0.013, 0.29,
+// 0.59 and 1.1 % of it.
+constexpr double kElementDampingFloor = 0.01;
+
+void CoupledLoop::derive_damping() {
+  const MechOptions& m = mechanics_.options();
+  if (m.damping > 0.0 || m.damping_critical >= 0.0) return;  // the user's
+  std::vector<double> lengths = flow_.fractures().length;
+  if (lengths.empty()) return;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  double density = 0.0, impedance = 0.0;
+  for (const Material& material : m.materials) {
+    density = std::max(density, material.density);
+    impedance = std::max(impedance, std::sqrt(material.density * material.youngs_modulus));
+  }
+  const double h = derived_damping_length_ = lengths[lengths.size() / 2];
+  mechanics_.set_damping(std::max(density * h * h / options_.dt, kElementDampingFloor * 2.0 * h * impedance));
+}
+
 // The plane-strain modulus E' = E / (1 - nu^2) the faces of a crack element open against: of its
 // material, or between two materials (grains) the harmonic mean, as each face opens by its own 1/E'.
 double CoupledLoop::face_modulus(int crack) const {
@@ -181,57 +211,19 @@ double CoupledLoop::face_modulus(int crack) const {
   return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
 }
 
-// dw/dp of each open edge from the broken (open) crack elements and their faces' E' (per material);
-// intact edges get none. Fixed-stress splits stay stable with any value above about half the true one.
+// dw/dp of each open edge from its faces' E' (per material): broken crack elements, and the wet ones
+// that open in their process zone (-mech_aperture_on_yield), which the fluid loads like the broken
+// ones: without a dw/dp the sub-step pressure following has no stiffness on them, and on a free path,
+// where the process zone spans several elements, a burst of them outruns the fluid. Intact, dry
+// edges get none. Fixed-stress splits stay stable with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
   std::vector<double> modulus(crack_of_edge_.size(), 0.0);
   for (size_t e = 0; e < crack_of_edge_.size(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken) modulus[e] = face_modulus(crack_of_edge_[e]);
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken ||
+        (!wet_.empty() && wet_[e] && mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0))
+      modulus[e] = face_modulus(crack_of_edge_[e]);
   split_.update_compliance(modulus, options_.stabilisation_factor);
-}
-
-// Beyond a wet tip vertex the element ahead is intact, so the wet length moves in whole elements. The
-// near-tip opening follows the LEFM asymptote w^2 ~ (l - x) (Rice 1968; the K vertex's tip, Detournay
-// 2016): fitted to the midpoint openings of the last two wet elements, its zero is the tip of the
-// equivalent sharp crack, kept between the start of the last wet element and the end of the one ahead.
-// (A cohesive tip opens less than the sharp crack, so that tip often lies inside the last wet element.)
-double CoupledLoop::fracture_length() const {
-  const FractureEdges& edges = flow_.fractures();
-  if (wet_.size() != static_cast<size_t>(edges.count())) return wet_length_;
-  std::unordered_map<int, std::vector<int>> wet_at, dry_at;  // fracture edges at each vertex of a wet edge
-  for (int e = 0; e < edges.count(); ++e)
-    if (wet_[e]) wet_at[edges.vertex0[e]].push_back(e), wet_at[edges.vertex1[e]].push_back(e);
-  for (int e = 0; e < edges.count(); ++e)
-    for (int v : {edges.vertex0[e], edges.vertex1[e]})
-      if (!wet_[e] && wet_at.count(v)) dry_at[v].push_back(e);
-  double length = wet_length_;
-  for (const auto& [tip, at_tip] : wet_at) {
-    if (at_tip.size() != 1) continue;  // not a tip: the fracture goes on (or branches) here
-    const int last = at_tip.front();
-    const int behind_vertex = edges.vertex0[last] == tip ? edges.vertex1[last] : edges.vertex0[last];
-    const std::vector<int>& at_behind = wet_at.at(behind_vertex);
-    if (at_behind.size() != 2) continue;  // no second element to fit the profile on
-    const int previous = at_behind[0] == last ? at_behind[1] : at_behind[0];
-    double ahead = 0.0, w1, w2, slip;
-    if (dry_at.count(tip))
-      for (int e : dry_at.at(tip)) ahead = std::max(ahead, edges.length[e]);
-    mechanics_.crack_opening_slip(crack_of_edge_[last], w1, slip);
-    mechanics_.crack_opening_slip(crack_of_edge_[previous], w2, slip);
-    const double s1 = 0.5 * edges.length[last], s2 = edges.length[last] + 0.5 * edges.length[previous];
-    if (w1 <= 0.0 || w2 <= w1) continue;  // not a closing tip profile
-    const double slope = (w2 * w2 - w1 * w1) / (s2 - s1);
-    length += std::clamp(w1 * w1 / slope - s1, -edges.length[last], ahead);
-  }
-  return length;
-}
-
-double CoupledLoop::crack_volume() const {
-  const FractureEdges& edges = flow_.fractures();
-  double volume = 0.0;
-  for (int e = 0; e < edges.count(); ++e) volume += edges.length[e] * mechanics_.crack_aperture(crack_of_edge_[e]);
-  for (const BoreholeWall& wall : borehole_walls_) volume += apertures_.hole_volume(wall.well);
-  return volume;
 }
 
 // The fluid loads only the wet crack elements: open and joined to the fluid's source. A broken element
@@ -343,19 +335,6 @@ void CoupledLoop::wet_new_breaks() {
     }
   }
   if (changed) load_faces();
-}
-
-double CoupledLoop::vertex_opening(int vertex) const {
-  const FractureEdges& edges = flow_.fractures();
-  double sum = 0.0;
-  int count = 0;
-  for (int e = 0; e < edges.count(); ++e)
-    if (edges.vertex0[e] == vertex || edges.vertex1[e] == vertex) {
-      double opening, slip;
-      mechanics_.crack_opening_slip(crack_of_edge_[e], opening, slip);
-      sum += std::max(opening, 0.0), ++count;
-    }
-  return count ? sum / count : 0.0;
 }
 
 void CoupledLoop::advance_mechanics(double t_end) {

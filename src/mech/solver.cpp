@@ -396,6 +396,12 @@ void FdemSolver::rescale_to_target() {
   }
 }
 
+void FdemSolver::set_damping(double mu) {
+  options_.damping = mu;
+  options_.damping_critical = -1.0;
+  setup_damping();
+}
+
 void FdemSolver::setup_damping() {
   damping_ = options_.damping;
   if (options_.damping_critical > 0) {

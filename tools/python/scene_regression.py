@@ -39,6 +39,8 @@ SCENES = {
                                                               "-mech_mass_scaling_dt", "4e-8", "-time_end", "0.0016"],
                                  "4e-4", 900, 1),
     "kgd": ("kgd", ["-time_end", "0.012"], "0.004", 25, 1),
+    "kgd_free": ("kgd_free", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6", "-time_end", "0.008"],
+                 "0.004", 20, 1),
     "kgd_viscous": ("kgd_viscous", ["-time_end", "0.012"], "0.004", 25, 1),
     "kgd_leakoff": ("kgd_leakoff", ["-time_end", "0.02"], "0.005", 50, 1),
     "kgd_leakoff_viscous": ("kgd_leakoff_viscous", ["-time_end", "0.02"], "0.005", 50, 1),

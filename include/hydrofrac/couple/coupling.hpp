@@ -54,6 +54,7 @@ class CoupledLoop {
   const Timings& timings() const { return timings_; }
   // dw/dp used by the stabilisation, m/Pa (0 when off): the largest over the fracture edges.
   double compliance() const { return split_.max_compliance(); }
+  double derived_damping_length() const { return derived_damping_length_; }  // m; 0: the user's damping
   double dt() const { return dt_; }  // the next coupling step, s
   void set_end_time(double t) { end_time_ = t; }  // no step goes past it
   // Fluid volume the mechanics' apertures hold now: sum of aperture x length over the fracture edges,
@@ -64,7 +65,10 @@ class CoupledLoop {
   // The fracture's length to sub-element precision, m: the wet length plus, at each wet tip, how far the
   // near-tip opening profile reaches into the intact element ahead.
   double fracture_length() const;
-  // Mean opening of the fracture edges that meet at a vertex (the well), m.
+  // The largest distance between two sharp-crack tips (each placed as fracture_length places it), m: the
+  // tip-to-tip extent of a fracture that zig-zags through the mesh, which its length overstates.
+  double fracture_extent() const;
+  // Mean opening of the wet fracture edges that meet at a vertex (the well; all of them while none is wet), m.
   double vertex_opening(int vertex) const;
   // Checkpoints: stores (or restores) the loop's own state; the mechanics and the flow archive theirs.
   void archive(StateArchive& a);
@@ -90,9 +94,15 @@ class CoupledLoop {
   };
   void find_borehole_walls();
   void load_borehole_walls();
+  struct WetTip {
+    int vertex, behind;  // the tip vertex, and the other vertex of its last wet edge
+    double extension;    // m beyond the tip vertex to the equivalent sharp crack's tip (negative: short of it)
+  };
+  std::vector<WetTip> wet_tips() const;
   void apply_pressure();
   void update_compliance();
   double face_modulus(int crack) const;
+  void derive_damping();
   void advance_mechanics(double t_end);
   void wet_new_breaks();
   double wet_volume() const;
@@ -115,6 +125,7 @@ class CoupledLoop {
   MechanicsApertures apertures_;
   FixedStressSplit split_;  // b = dw/dp per open edge, alpha^2/K_dr, and what the flow already stored
   double time_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
+  double derived_damping_length_ = 0.0;
   void adapt_step(const std::vector<double>& before, long broken_before);
   std::vector<char> wet_;
   double wet_length_ = 0.0;

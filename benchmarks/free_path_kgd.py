@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""The KGD toughness-dominated case on a free path (issue 17): the kgd scene's block and fluid, but the
+rock breakable everywhere in a 2.6 m x 0.6 m band round the notch (input/kgd_free.geo), meshed with
+unstructured triangles of one size, with no path and no mesh line laid along the axis. Compared with
+the K vertex (Detournay 2016) as the path test is, but with the half-length taken as half the
+tip-to-tip extent (series column fracture_extent: the two farthest sharp-crack tips), since a free
+fracture zig-zags and may grow one wing further than the other (with a uniform pressure both tips see
+the same K, so only the total extent is set by the K vertex). Per mesh generator (gmsh's
+Frontal-Delaunay, Delaunay, MeshAdapt), per element size, and rotated 30 degrees against the mesh axes:
+
+  - half-extent and well opening against the K vertex at 0.02, 0.03, 0.04 s;
+  - tortuosity (broken length with the notch over the span of the broken elements) and the mean
+    direction (principal axis of the broken elements, weighted by length) against the notch's;
+  - the largest distance of a broken element from the notch's line;
+  - the split: crack volume against the fluid held after breakdown (median and worst), the step-to-step
+    pressure change (median), mass and energy balances; wall time.
+
+Writes benchmarks/results/free_path_kgd.csv and prints a markdown table.
+
+    python3 benchmarks/free_path_kgd.py [build/hydrofrac] [--sizes 0.02,0.01] [--jobs 2]
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import h5py
+import numpy as np
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+E, NU, G = 10e9, 0.25, 2.81  # input/kgd_free.yaml's band
+e_prime = E / (1 - NU * NU)
+k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * G)
+
+
+def rotated_geometry(angle_deg, folder):
+    """input/kgd_free.geo with its band, notch and well turned by angle_deg about the well."""
+    text = open(os.path.join(root, "input", "kgd_free.geo")).read().replace("; Point(", ";\nPoint(")
+    c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
+    turned = {5: (-1.3, -0.3), 6: (1.3, -0.3), 7: (1.3, 0.3), 8: (-1.3, 0.3), 9: (-0.1, 0), 11: (0.1, 0)}
+    lines = []
+    for line in text.splitlines():
+        for point, (x, y) in turned.items():
+            if line.startswith(f"Point({point}) ="):
+                line = f"Point({point}) = {{{c * x - s * y:.12g}, {s * x + c * y:.12g}, 0}};"
+        lines.append(line)
+    path = os.path.join(folder, f"kgd_free_{angle_deg:g}.geo")
+    open(path, "w").write("\n".join(lines) + "\n")
+    return path
+
+
+def fracture_shape(out, notch_angle):
+    """Direction (degrees, against the notch), largest offset from the notch's line (m), and tortuosity: the
+    broken length with the notch's 0.2 m over the span of the broken elements along their axis."""
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        xy, cracks, pre = f["mesh/xy"][:], f["mesh/cracks"][:], f["mesh/crack_preexisting"][:]
+        last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
+        broken = (last["crack_state"][:] == 2) & (pre == 0)
+    a, b = xy[cracks[broken, 0]], xy[cracks[broken, 1]]
+    mid, length = 0.5 * (a + b), np.hypot(*(b - a).T)
+    centre = np.average(mid, axis=0, weights=length)
+    spread = np.cov((mid - centre).T, aweights=length)
+    values, vectors = np.linalg.eigh(spread)
+    axis = vectors[:, np.argmax(values)]
+    direction = math.degrees(math.atan2(axis[1], axis[0]))
+    off = (direction - notch_angle + 90.0) % 180.0 - 90.0
+    normal = np.array([-math.sin(math.radians(notch_angle)), math.cos(math.radians(notch_angle))])
+    ends = np.vstack([a, b, xy[cracks[pre == 1].ravel()]])  # with the notch
+    along = ends @ axis
+    return off, float(np.max(np.abs(mid @ normal))), (float(np.sum(length)) + 0.2) / float(along.max() - along.min())
+
+
+def run(case, hydrofrac, work):
+    name, size, extra, angle = case
+    out = os.path.join(work, name)
+    scaled_dt = 7e-7 * size / 0.01  # as kgd.yaml at 1 cm: the mass-scaled step grows with the element
+    command = [hydrofrac, "-scene", os.path.join(root, "input", "kgd_free.yaml"), "-mesh_refine_size", str(size),
+               "-mech_mass_scaling_dt", f"{scaled_dt:.3g}", "-output_dir", out, "-output_progress_interval", "0",
+               "-output_plots", "0", "-output_fields_interval", "0.01", *extra]
+    start = time.time()
+    done = subprocess.run(command, capture_output=True, text=True)
+    wall = time.time() - start
+    return case, out, done, wall
+
+
+def summarise(case, out, done, wall):
+    name, size, extra, angle = case
+    row = {"case": name, "h_m": size, "exit": done.returncode, "wall_s": round(wall, 1)}
+    if done.returncode != 0:
+        row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
+        return row
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    col = lambda n: np.array([float(r[n]) for r in rows])  # noqa: E731
+    t, p, injected = col("time"), col("injection_pressure"), col("injected_volume")
+    peak = int(np.argmax(p))
+    after = slice(peak + 1, None)
+    mismatch = np.abs(col("crack_volume") - col("crack_volume")[0] - col("fracture_volume")) / np.maximum(
+        col("fracture_volume"), 1e-300)
+    row["swing_median_pct"] = round(100 * float(np.median(np.abs(np.diff(p[after])) / p[after][1:])), 2)
+    row["mismatch_median_pct"] = round(100 * float(np.median(mismatch[after])), 2)
+    row["mismatch_worst_pct"] = round(100 * float(np.max(mismatch[after])), 2)
+    row["mass_balance"] = float(np.max(np.abs(col("mass_balance_error"))))
+    row["energy_balance"] = float(np.max(np.abs(col("energy_balance_error"))))
+    for when in (0.02, 0.03, 0.04):
+        k = int(np.argmin(np.abs(t - when)))
+        exact_l = 0.9324 * (e_prime * injected[k] / k_prime) ** (2 / 3)
+        exact_w = 0.6828 * (k_prime ** 2 * injected[k] / e_prime ** 2) ** (1 / 3)
+        row[f"l_err_{when:g}_pct"] = round(100 * (0.5 * col("fracture_extent")[k] / exact_l - 1), 1)
+        row[f"w0_err_{when:g}_pct"] = round(100 * (col("well_opening")[k] / exact_w - 1), 1)
+    direction, offset, tortuosity = fracture_shape(out, angle)
+    row["direction_deg"] = round(direction, 1)
+    row["offset_m"] = round(offset, 3)
+    row["tortuosity"] = round(tortuosity, 3)
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
+    parser.add_argument("--sizes", default="0.02,0.01")
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args()
+    work = tempfile.mkdtemp(prefix="hydrofrac_free_path_")
+    rotated = rotated_geometry(30, work)
+    free = os.path.join(root, "input", "kgd_free.geo")
+    cases = []
+    for size in (float(s) for s in args.sizes.split(",")):
+        for algorithm, label in ((6, "Frontal-Delaunay"), (5, "Delaunay"), (1, "MeshAdapt")):
+            cases.append((f"{label} h={size:g}", size, ["-mesh_file", free, "-mesh_algorithm", str(algorithm)], 0.0))
+        cases.append((f"Delaunay rotated 30 h={size:g}", size, ["-mesh_file", rotated, "-mesh_algorithm", "5"], 30.0))
+    with ThreadPoolExecutor(args.jobs) as pool:
+        results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work), cases)]
+    keys = []
+    for r in results:
+        keys += [k for k in r if k not in keys]
+    path = os.path.join(root, "benchmarks", "results", "free_path_kgd.csv")
+    with open(path, "w", newline="") as f:
+        writer = csv.DictWriter(f, keys)
+        writer.writeheader()
+        writer.writerows(results)
+    print("| " + " | ".join(keys) + " |")
+    print("|" + "---|" * len(keys))
+    for r in results:
+        print("| " + " | ".join(str(r.get(k, "")) for k in keys) + " |")
+    print(f"written {path}")
+
+
+if __name__ == "__main__":
+    main()
