@@ -172,7 +172,8 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
 // Dynamic mode without a damping of the user's: mu = rho h^2 / dt_c, h the median fracture edge. The
 // nodal damping rate mu / m (m = rho A / 3 per triangle node) is then about 7 / dt_c: within each
 // coupling step the rock relaxes to the equilibrium the fluid pressure asks for, which is what a
-// quasi-static propagation needs from the explicit sub-steps. Measured on the free-path KGD (h = 2 cm):
+// quasi-static propagation needs from the explicit sub-steps. Measured on the free-path KGD (h = 2 cm, a
+// Frontal-Delaunay band with its notch at 5 cm):
 // mu = 2700, 5400, 10800, 21600 kg/(m s) give pressure swings of 1.2, 0.7, 0.7, 0.5 % a step and
 // crack volumes within 11, 8, 9, 8 % of the fluid (within 2 % after breakdown at 5400), while the
 // pressure climbs with the heavier ones (1.66, 1.72, 1.75, 1.98e5 Pa at 0.04 s); the path scenes'
