@@ -30,6 +30,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import h5py
 import numpy as np
+from rows_table import write_rows
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 E, NU, G = 10e9, 0.25, 2.81  # input/kgd_free.yaml's band
@@ -134,19 +135,7 @@ def main():
         cases.append((f"Delaunay rotated 30 h={size:g}", size, ["-mesh_file", rotated, "-mesh_algorithm", "5"], 30.0))
     with ThreadPoolExecutor(args.jobs) as pool:
         results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work), cases)]
-    keys = []
-    for r in results:
-        keys += [k for k in r if k not in keys]
-    path = os.path.join(root, "benchmarks", "results", "free_path_kgd.csv")
-    with open(path, "w", newline="") as f:
-        writer = csv.DictWriter(f, keys)
-        writer.writeheader()
-        writer.writerows(results)
-    print("| " + " | ".join(keys) + " |")
-    print("|" + "---|" * len(keys))
-    for r in results:
-        print("| " + " | ".join(str(r.get(k, "")) for k in keys) + " |")
-    print(f"written {path}")
+    write_rows(os.path.join(root, "benchmarks", "results", "free_path_kgd.csv"), results)
 
 
 if __name__ == "__main__":

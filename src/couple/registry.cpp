@@ -18,7 +18,8 @@ class MechanicsBuilder : public PhysicsBuilder {
   void help(MPI_Comm comm) override {
     read_for_help([&] { read_mech_options(comm, true, true); });
     PetscPrintf(comm, "Boundary conditions: -mech_bc_<curve> \"free | fixed | fixed_x | fixed_y | velocity VX VY | "
-                "velocity_x V | velocity_y V | traction TX TY | pressure P [ramp T | pulse T]\" (m/s, Pa, s)\n"
+                "velocity_x V | velocity_y V | strain_rate EXX EYY EXY | traction TX TY | pressure P [ramp T | pulse T]\" "
+                "(m/s, 1/s, Pa, s; strain_rate moves the curve with v = L x, L = [[EXX, EXY], [EXY, EYY]])\n"
                 "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
   }
   void read_options(SceneSetup& scene) override {

@@ -25,16 +25,25 @@ double BoundaryCondition::factor(double t) const {
 }
 
 bool BoundaryCondition::constrains_x() const {
-  return kind == BcKind::Fixed || kind == BcKind::FixedX || kind == BcKind::Velocity || kind == BcKind::VelocityX;
+  return kind == BcKind::Fixed || kind == BcKind::FixedX || kind == BcKind::Velocity || kind == BcKind::VelocityX ||
+         kind == BcKind::StrainRate;
 }
 bool BoundaryCondition::constrains_y() const {
-  return kind == BcKind::Fixed || kind == BcKind::FixedY || kind == BcKind::Velocity || kind == BcKind::VelocityY;
+  return kind == BcKind::Fixed || kind == BcKind::FixedY || kind == BcKind::Velocity || kind == BcKind::VelocityY ||
+         kind == BcKind::StrainRate;
+}
+
+// A strain rate moves the boundary with the affine field v = L x, L = [[exx, exy], [exy, eyy]] (no spin).
+double BoundaryCondition::velocity(int axis, double x, double y) const {
+  if (kind == BcKind::StrainRate) return axis == 0 ? value[0] * x + value[2] * y : value[2] * x + value[1] * y;
+  return kind >= BcKind::Velocity && kind <= BcKind::VelocityY ? value[axis] : 0.0;
 }
 
 namespace {
 const char* kBcGrammar =
-    "allowed: free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V | velocity_y V | traction TX TY | "
-    "pressure P, optionally followed by 'ramp T' or 'pulse T' (m/s, Pa, s)";
+    "allowed: free | fixed | fixed_x | fixed_y | velocity VX VY | velocity_x V | velocity_y V | "
+    "strain_rate EXX EYY EXY | traction TX TY | pressure P, optionally followed by 'ramp T' or 'pulse T' "
+    "(m/s, 1/s, Pa, s)";
 
 struct BcKindInfo {
   const char* word;
@@ -44,7 +53,8 @@ struct BcKindInfo {
 const BcKindInfo kBcKinds[] = {{"free", BcKind::Free, 0},          {"fixed", BcKind::Fixed, 0},
                                {"fixed_x", BcKind::FixedX, 0},     {"fixed_y", BcKind::FixedY, 0},
                                {"velocity", BcKind::Velocity, 2},  {"velocity_x", BcKind::VelocityX, 1},
-                               {"velocity_y", BcKind::VelocityY, 1}, {"traction", BcKind::Traction, 2},
+                               {"velocity_y", BcKind::VelocityY, 1}, {"strain_rate", BcKind::StrainRate, 3},
+                               {"traction", BcKind::Traction, 2},
                                {"pressure", BcKind::Pressure, 1}};
 }  // namespace
 

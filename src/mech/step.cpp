@@ -120,8 +120,7 @@ void FdemSolver::apply_constraints(double t_mid, double& reaction_power_before, 
       double& v = axis == 0 ? nodes_.vx[i] : nodes_.vy[i];
       double& pos = axis == 0 ? nodes_.x[i] : nodes_.y[i];
       const double v_prev = axis == 0 ? constraints_.v_prev_x[k] : constraints_.v_prev_y[k];
-      const double v_set = bcs[c].factor(t_mid) * bcs[c].value[axis] *
-                           (bcs[c].kind >= BcKind::Velocity ? 1.0 : 0.0);
+      const double v_set = bcs[c].factor(t_mid) * bcs[c].velocity(axis, nodes_.ref_x[i], nodes_.ref_y[i]);
       const double reaction = grow * mass * (v_set - v) / dt_;
       kinetic += 0.5 * mass * v_prev * (v_set - v);
       if (!damping_factor_.empty()) {

@@ -53,6 +53,41 @@ TEST(BoundaryLoads, PressureOnTopGivesUniformStress) {
   }
 }
 
+// strain_rate moves every side with v = L x; held for the pulse T, the strain is L 2T/pi everywhere (the
+// constant-strain triangles reproduce an affine field exactly), and once the waves have died down the
+// stress is Hooke's (plane strain): sigma = lambda tr(e) I + 2 G e, in any direction of the load. Under a
+// prescribed strain the crack elements' penalty adds a series compliance of about E / p (Munjiza 2004):
+// at the default p = 100 E it takes 2 % off the stress, so the test runs at p = 1e4 E (2e-4 expected).
+TEST(BoundaryLoads, StrainRateGivesHomogeneousStrain) {
+  ContinuumMesh mesh = test::rectangle(0.4, 0.4, 0.04);
+  FdemTopology topology = build_fdem_topology(mesh);
+  const double rate = 0.05, pulse = 1e-3, strain = rate * 2.0 * pulse / M_PI;  // 1/s, s, -
+  const double lambda = kE * kNu / ((1 + kNu) * (1 - 2 * kNu)), shear = kE / (2 * (1 + kNu));
+  for (double theta : {0.0, 30.0}) {
+    const double c = std::cos(theta * M_PI / 180), s = std::sin(theta * M_PI / 180);
+    const double exx = strain * c * c, eyy = strain * s * s, exy = strain * c * s;  // uniaxial strain along theta
+    char text[160];
+    std::snprintf(text, sizeof text, "strain_rate %.12g %.12g %.12g pulse %g", rate * c * c, rate * s * s,
+                  rate * c * s, pulse);
+    MechOptions o = test::elastic_options(kE, kNu, kRho);
+    o.damping_critical = 0.025;
+    o.penalty_normal = o.penalty_tangential = 1e4 * kE;
+    for (const char* side : {"left", "right", "bottom", "top"}) test::add_bc(o, mesh, side, text);
+    FdemSolver solver(PETSC_COMM_SELF, mesh, topology, o);
+    relax(solver, 6e-3);
+    double stress[3];
+    mean_stress(solver, 0.0, 0.4, stress);
+    const double expected[3] = {lambda * strain + 2 * shear * exx, lambda * strain + 2 * shear * eyy, 2 * shear * exy};
+    const double scale = lambda * strain + 2 * shear * strain;
+    const double error = std::max({std::abs(stress[0] - expected[0]), std::abs(stress[1] - expected[1]),
+                                   std::abs(stress[2] - expected[2])}) / scale;
+    std::printf("strain_rate along %g deg: mean stress (%.5e, %.5e, %.5e) Pa, Hooke (%.5e, %.5e, %.5e), error %.2e "
+                "of the largest (tolerance 1e-3)\n", theta, stress[0], stress[1], stress[2], expected[0], expected[1],
+                expected[2], error);
+    EXPECT_LT(error, 1e-3);
+  }
+}
+
 TEST(BoundaryLoads, GravityColumnIsLithostatic) {
   const double height = 1.0, g = 9.81;
   ContinuumMesh mesh = test::rectangle(0.2, height, 0.05);

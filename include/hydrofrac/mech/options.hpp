@@ -29,7 +29,8 @@ struct Material {
   double p_wave_speed() const;   // sqrt((lambda + 2G)/rho), m/s
 };
 
-enum class BcKind { Free, Fixed, FixedX, FixedY, Velocity, VelocityX, VelocityY, Traction, Pressure };
+// The kinds from Velocity to StrainRate prescribe a motion; Traction and Pressure a load.
+enum class BcKind { Free, Fixed, FixedX, FixedY, Velocity, VelocityX, VelocityY, StrainRate, Traction, Pressure };
 enum class BcShape { Constant, Ramp, Pulse };
 
 // A condition on one named boundary: -mech_bc_<name> "<kind> [values] [ramp T | pulse T]".
@@ -37,13 +38,15 @@ struct BoundaryCondition {
   std::string boundary;
   int curve_group = -1;
   BcKind kind = BcKind::Free;
-  double value[2] = {0.0, 0.0};  // m/s, Pa
+  double value[3] = {0.0, 0.0, 0.0};  // m/s, Pa; strain_rate: exx, eyy, exy in 1/s
   BcShape shape = BcShape::Constant;
   double shape_time = 0.0;       // s
   double factor(double t) const; // time function in [0, 1]
   bool constrains_x() const;
   bool constrains_y() const;
   bool is_displacement() const { return constrains_x() || constrains_y(); }
+  // Prescribed velocity component (0 x, 1 y) at reference position (x, y), before the time function.
+  double velocity(int axis, double x, double y) const;
 };
 
 // Parses the text of -mech_bc_<boundary>; the curve is looked up later by resolve_boundary_condition.
