@@ -30,8 +30,9 @@ void CoupledPhysics::series(const Stepper& /*clock*/, SeriesRow& row) const {
   row.add("crack_volume", loop_->crack_volume());
   row.add("broken_count", static_cast<double>(mechanics_.broken_count()));
   row.add("broken_length", mechanics_.broken_length(0) + mechanics_.broken_length(1) + mechanics_.broken_length(2));
-  row.add("fracture_length", loop_->fracture_length());  // sub-element: the near-tip profile
-  row.add("fracture_extent", loop_->fracture_extent());  // tip to tip
+  const CoupledLoop::FractureSize size = loop_->fracture_size();
+  row.add("fracture_length", size.length);  // sub-element: the near-tip profile
+  row.add("fracture_extent", size.extent);  // tip to tip
   row.add("wet_length", loop_->wet_length());             // whole wet elements
   if (injection_vertex_ >= 0) row.add("well_opening", loop_->vertex_opening(injection_vertex_));
   if (!dynamic()) return;
@@ -49,8 +50,9 @@ void CoupledPhysics::start_lines(const Stepper& /*clock*/, Lines& lines) const {
                             dynamic() ? " (explicit sub-steps)" : " (one implicit solve per step, KSP prefix mech_)",
                             options_.stabilise ? "on" : "off", loop_->compliance()));
   if (loop_->derived_damping_length() > 0.0)
-    lines.push_back(formatted("coupling: mechanics damping from the step, mu = max(rho h^2 / dt_c, 0.01 x 2 h sqrt(rho E)) = %.4g kg/(m s) (h = %.4g m, "
-                              "the median fracture edge; -mech_damping or -mech_damping_critical to set it)",
+    lines.push_back(formatted("coupling: mechanics damping from the step, mu = max(rho h^2 / dt_c, 0.01 x 2 h sqrt(rho E)) "
+                              "= %.4g kg/(m s) (h = %.4g m, the median fracture edge; -mech_damping or "
+                              "-mech_damping_critical to set it)",
                               mechanics_.damping(), loop_->derived_damping_length()));
 }
 

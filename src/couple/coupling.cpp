@@ -190,13 +190,11 @@ void CoupledLoop::derive_damping() {
   std::vector<double> lengths = flow_.fractures().length;
   if (lengths.empty()) return;
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  double density = 0.0, impedance = 0.0;
-  for (const Material& material : m.materials) {
-    density = std::max(density, material.density);
-    impedance = std::max(impedance, std::sqrt(material.density * material.youngs_modulus));
-  }
+  double density = 0.0;
+  for (const Material& material : m.materials) density = std::max(density, material.density);
   const double h = derived_damping_length_ = lengths[lengths.size() / 2];
-  mechanics_.set_damping(std::max(density * h * h / options_.dt, kElementDampingFloor * 2.0 * h * impedance));
+  mechanics_.set_damping(
+      std::max(density * h * h / options_.dt, kElementDampingFloor * 2.0 * h * mechanics_.stiffest_impedance()));
 }
 
 // The plane-strain modulus E' = E / (1 - nu^2) the faces of a crack element open against: of its

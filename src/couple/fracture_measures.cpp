@@ -44,25 +44,21 @@ std::vector<CoupledLoop::WetTip> CoupledLoop::wet_tips() const {
   return tips;
 }
 
-double CoupledLoop::fracture_length() const {
-  double length = wet_length_;
-  for (const WetTip& tip : wet_tips()) length += tip.extension;
-  return length;
-}
-
 // Each sharp-crack tip lies on the line of its last wet element, extension beyond the tip vertex.
-double CoupledLoop::fracture_extent() const {
+CoupledLoop::FractureSize CoupledLoop::fracture_size() const {
+  FractureSize size{wet_length_, 0.0};
   std::vector<double> x, y;
   for (const WetTip& tip : wet_tips()) {
+    size.length += tip.extension;
     const double tx = mesh_.vertex_x[tip.vertex], ty = mesh_.vertex_y[tip.vertex];
     const double dx = tx - mesh_.vertex_x[tip.behind], dy = ty - mesh_.vertex_y[tip.behind];
     const double scale = tip.extension / std::max(std::hypot(dx, dy), 1e-300);
     x.push_back(tx + scale * dx), y.push_back(ty + scale * dy);
   }
-  double extent = 0.0;
   for (size_t i = 0; i < x.size(); ++i)
-    for (size_t j = i + 1; j < x.size(); ++j) extent = std::max(extent, std::hypot(x[i] - x[j], y[i] - y[j]));
-  return extent;
+    for (size_t j = i + 1; j < x.size(); ++j)
+      size.extent = std::max(size.extent, std::hypot(x[i] - x[j], y[i] - y[j]));
+  return size;
 }
 
 double CoupledLoop::crack_volume() const {

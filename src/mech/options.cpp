@@ -310,8 +310,10 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                              o.penalty_normal, &o.penalty_normal, nullptr));
   PetscCall(PetscOptionsReal("-penalty_tangential", "Crack-element tangential penalty (Pa); 0 = the normal one", "",
                              o.penalty_tangential, &o.penalty_tangential, nullptr));
-  PetscCall(PetscOptionsReal("-damping", "Viscous damping coefficient mu of C = mu I (kg/(m s)); unset in a dynamic coupled run: rho h^2 / couple_dt", "", o.damping,
-                             &o.damping, nullptr));
+  PetscCall(PetscOptionsReal("-damping",
+                             "Viscous damping coefficient mu of C = mu I (kg/(m s)); unset in a dynamic coupled run: "
+                             "max(rho h^2 / couple_dt, 0.01 x 2 h sqrt(rho E)), h the median fracture edge",
+                             "", o.damping, &o.damping, nullptr));
   PetscCall(PetscOptionsReal("-damping_critical", "Damping as a fraction of 2 h sqrt(rho E), the critical value (-)",
                              "", o.damping_critical, &o.damping_critical, nullptr));
   PetscCall(PetscOptionsReal("-dt_safety", "Fraction of the computed stable time step (-), at most 1", "",

@@ -402,13 +402,16 @@ void FdemSolver::set_damping(double mu) {
   setup_damping();
 }
 
+double FdemSolver::stiffest_impedance() const {
+  double stiffest = 0.0;
+  for (const Material& m : options_.materials) stiffest = std::max(stiffest, std::sqrt(m.density * m.youngs_modulus));
+  return stiffest;
+}
+
 void FdemSolver::setup_damping() {
   damping_ = options_.damping;
-  if (options_.damping_critical > 0) {
-    double stiffest = 0.0;
-    for (const Material& m : options_.materials) stiffest = std::max(stiffest, std::sqrt(m.density * m.youngs_modulus));
-    damping_ = options_.damping_critical * 2.0 * mesh_.mean_edge_length() * stiffest;
-  }
+  if (options_.damping_critical > 0)
+    damping_ = options_.damping_critical * 2.0 * mesh_.mean_edge_length() * stiffest_impedance();
   if (damping_ > 0) {
     damping_factor_.resize(topology_.node_count());
     for (int n = 0; n < topology_.node_count(); ++n) damping_factor_[n] = 0.5 * damping_ * dt_ * nodes_.inv_mass[n];

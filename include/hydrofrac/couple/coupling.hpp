@@ -63,11 +63,13 @@ class CoupledLoop {
   // Length of the wet fracture edges (open and joined to the fluid's source), m.
   double wet_length() const { return wet_length_; }
   // The fracture's length to sub-element precision, m: the wet length plus, at each wet tip, how far the
-  // near-tip opening profile reaches into the intact element ahead.
-  double fracture_length() const;
-  // The largest distance between two sharp-crack tips (each placed as fracture_length places it), m: the
-  // tip-to-tip extent of a fracture that zig-zags through the mesh, which its length overstates.
-  double fracture_extent() const;
+  // near-tip opening profile reaches into the intact element ahead; and its extent, the largest distance
+  // between two such sharp-crack tips: tip to tip for a fracture that zig-zags through the mesh, which
+  // its length overstates.
+  struct FractureSize {
+    double length, extent;  // m
+  };
+  FractureSize fracture_size() const;
   // Mean opening of the wet fracture edges that meet at a vertex (the well; all of them while none is wet), m.
   double vertex_opening(int vertex) const;
   // Checkpoints: stores (or restores) the loop's own state; the mechanics and the flow archive theirs.

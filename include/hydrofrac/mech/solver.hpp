@@ -61,6 +61,7 @@ class FdemSolver {
   const StableStep& stable_step() const { return stable_; }
   double damping() const { return damping_; }
   void set_damping(double mu);  // kg/(m s), in place of the options' (a coupling's default)
+  double stiffest_impedance() const;  // sqrt(rho E) of the stiffest material: critical damping 2 h sqrt(rho E)
   double penalty_normal() const { return penalty_normal_; }
   // Mass added by -mech_mass_scaling(_dt), as a fraction of the true mass (0 without scaling).
   double added_mass_fraction() const { return added_mass_fraction_; }
