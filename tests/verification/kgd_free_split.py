@@ -4,7 +4,8 @@ breakable anywhere in a band of unstructured triangles, every mesh edge a fractu
 the scene's own settings and the damping the coupling derives, run beside the kgd scene (the prescribed
 path) at the same element size, 2 cm, to 0.04 s. Before the derived damping the free run stopped at
 7.4 ms (the guard: crack volume against fluid), with the path scenes' 0.001 of element-critical. Checked:
-  - the free run completes (no guard stop) and breaks beyond its notch;
+  - the free run completes (no guard stop) and breaks beyond its notch at least half as far as the K
+    vertex (input/kgd_free.yaml's band: E = 10 GPa, nu = 0.25, G = 2.81 J/m2);
   - its step-to-step pressure changes after breakdown are no larger than on the path (median; the issue's
     requirement);
   - its flow mass balance (1e-9) and energy balance (5e-2), the tolerances of the path test
@@ -13,6 +14,7 @@ path) at the same element size, 2 cm, to 0.04 s. Before the derived damping the 
     issue asks every step; the worst is printed: bursts of breakage, on the path too, reach 10-20 %).
 The K-vertex length and opening on free paths, and their mesh dependence, are measured by
 benchmarks/free_path_kgd.py."""
+import math
 import os
 import sys
 
@@ -42,8 +44,13 @@ out, rows, col = run_scene(hydrofrac, os.path.join(input_dir, "kgd_free.yaml"), 
                            tail=600)
 swing, mismatch, worst = after_breakdown(col)
 broken = col("broken_length")[-1]
-check(col("time")[-1] >= 0.04 * (1 - 1e-9) and broken > 0.5,
-      f"the free run completes: t = {col('time')[-1]:.4f} s, {broken:.3f} m broken beyond the notch (> 0.5)")
+# It must propagate, not merely survive: at least half of what the K vertex breaks beyond the 0.2 m notch by
+# the end (l = 0.9324 (E' Q0 t / K')^(2/3) per wing; the benchmark measures free paths up to 25 % short).
+E_PRIME, K_PRIME = 10e9 / (1 - 0.25 ** 2), 4 * math.sqrt(2 / math.pi) * math.sqrt(10e9 / (1 - 0.25 ** 2) * 2.81)
+k_vertex_broken = 2 * 0.9324 * (E_PRIME * col("injected_volume")[-1] / K_PRIME) ** (2 / 3) - 0.2
+check(col("time")[-1] >= 0.04 * (1 - 1e-9) and broken > 0.5 * k_vertex_broken,
+      f"the free run completes and propagates: t = {col('time')[-1]:.4f} s, {broken:.3f} m broken beyond the notch "
+      f"(> half the K vertex's {k_vertex_broken:.3f} m)")
 check(swing <= path_swing,
       f"pressure change from step to step after breakdown, median: free {100 * swing:.2f} %, path {100 * path_swing:.2f} % "
       f"(free <= path)")
