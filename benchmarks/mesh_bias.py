@@ -11,6 +11,8 @@ strength in every direction and cracks normal to the pull. Per generator and dir
     |angle| (0 = normal to the pull, a mode-I crack), and the share within 15 degrees;
   - the broken length over the diameter.
 
+Each generator also with its interior nodes jittered (-mesh_jitter 0.3: moved up to 0.3 of their
+shortest edge), which breaks the rows of edges a frontal generator lays.
 Per generator the spread of the strength over the directions, (max - min) / mean, measures the bias.
 Writes benchmarks/results/mesh_bias.csv and prints a markdown table.
 
@@ -42,12 +44,12 @@ DISC = ("Point(1) = {0, 0, 0}; Point(2) = {R, 0, 0}; Point(3) = {0, R, 0}; Point
 
 
 def run(case, hydrofrac, work, size):
-    label, algorithm, theta = case
-    out = os.path.join(work, f"{label}_{theta:g}")
+    label, algorithm, jitter, theta = case
+    out = os.path.join(work, f"{label}_{theta:g}".replace(" ", "_"))
     c, s = math.cos(math.radians(theta)), math.sin(math.radians(theta))
     strain = f"strain_rate {RATE * c * c:.9g} {RATE * s * s:.9g} {RATE * c * s:.9g} ramp {RAMP}"
     command = [hydrofrac, "-mesh_file", os.path.join(work, "disc.geo"), "-mesh_size", str(size),
-               "-mesh_algorithm", str(algorithm), "-effects_mechanics", "fdem", "-effects_fluid", "none", *ROCK,
+               "-mesh_algorithm", str(algorithm), "-mesh_jitter", str(jitter), "-effects_mechanics", "fdem", "-effects_fluid", "none", *ROCK,
                "-mech_bc_rim", strain, "-time_end", "4e-3", "-output_dir", out, "-output_progress_interval", "0",
                "-output_plots", "0", "-output_fields_interval", "4e-3", "-output_series_interval", "1e-5"]
     start = time.time()
@@ -56,7 +58,7 @@ def run(case, hydrofrac, work, size):
 
 
 def summarise(case, out, done, wall):
-    label, algorithm, theta = case
+    label, algorithm, jitter, theta = case
     row = {"generator": label, "theta_deg": theta, "exit": done.returncode, "wall_s": round(wall, 1)}
     if done.returncode != 0:
         row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
@@ -89,15 +91,19 @@ def main():
     parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
     parser.add_argument("--size", type=float, default=0.005)
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--jitter", default="0,0.3", help="-mesh_jitter values, each on every generator")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="hydrofrac_mesh_bias_")
     open(os.path.join(work, "disc.geo"), "w").write(f"R = {RADIUS};\n" + DISC)
-    generators = (("Frontal-Delaunay", 6), ("Delaunay", 5), ("MeshAdapt", 1))
-    cases = [(label, algorithm, theta) for label, algorithm in generators for theta in range(0, 180, 15)]
+    generators = []
+    for jitter in (float(j) for j in args.jitter.split(",")):
+        for label, algorithm in (("Frontal-Delaunay", 6), ("Delaunay", 5), ("MeshAdapt", 1)):
+            generators.append((label + (f" jitter {jitter:g}" if jitter > 0 else ""), algorithm, jitter))
+    cases = [(*generator, theta) for generator in generators for theta in range(0, 180, 15)]
     with ThreadPoolExecutor(args.jobs) as pool:
         results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work, args.size), cases)]
     write_rows(os.path.join(root, "benchmarks", "results", f"mesh_bias_h{args.size:g}.csv"), results)
-    for label, _ in generators:
+    for label, _, _ in generators:
         mine = [r for r in results if r["generator"] == label and "strength_over_ft" in r]
         strength = [r["strength_over_ft"] for r in mine]
         angles = [r["mean_angle_deg"] for r in mine if r["mean_angle_deg"] != ""]

@@ -41,6 +41,9 @@ void CoupledPhysics::series(const Stepper& /*clock*/, SeriesRow& row) const {
   row.add("elastic_energy", e.elastic);
   row.add("external_work", e.external_work);
   row.add("fluid_work", e.fluid_work);
+  row.add("damping_dissipation", e.damping_dissipation);
+  row.add("fracture_energy", e.fracture_dissipation);  // J/m: per unit broken length, the effective G
+  row.add("friction_energy", e.friction_dissipation);
   row.add("energy_balance_error", e.balance_error);
 }
 

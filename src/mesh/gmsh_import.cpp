@@ -12,6 +12,7 @@
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
+#include "jitter.hpp"
 
 namespace hydrofrac {
 
@@ -42,6 +43,12 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
                                sizeof save, nullptr));
   PetscCall(PetscOptionsInt("-verbosity", "gmsh messages: 0 none, 1 warnings, 2 progress", "", o.verbosity,
                             &o.verbosity, nullptr));
+  PetscCall(PetscOptionsReal("-jitter",
+                             "Move each interior node by a random vector of up to this fraction of its shortest "
+                             "edge (boundaries and curves keep theirs): a mesh without rows, and realisations by "
+                             "seed; 0 = off (-)",
+                             "", o.jitter, &o.jitter, nullptr));
+  PetscCall(PetscOptionsInt("-jitter_seed", "Seed of -mesh_jitter (-)", "", o.jitter_seed, &o.jitter_seed, nullptr));
   PetscCall(PetscOptionsInt("-dfn_count", "Number of DFN segments to generate; 0 = none (-)", "", o.dfn.count,
                             &o.dfn.count, nullptr));
   PetscCall(PetscOptionsString("-dfn_surface", "Physical surface to place them in (default: the first)", "", surface,
@@ -128,6 +135,9 @@ MeshOptions read_mesh_options(MPI_Comm comm) {
     require_nonnegative("mesh_dfn_orientation_std", o.dfn.orientation_std, "degrees");
     o.dfn.clearance = 0.5 * o.size;
   }
+  if (!(o.jitter >= 0.0 && o.jitter <= 0.4))
+    throw InputError("option -mesh_jitter = " + format_number(o.jitter) +
+                     " is out of range: a fraction of the shortest edge at a node, from 0 to 0.4");
   if (o.algorithm < 1 || o.algorithm > 9)
     throw InputError("option -mesh_algorithm = " + std::to_string(o.algorithm) + " is out of range: use 5 or 6");
   return o;
@@ -387,6 +397,7 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
         set_size_fields(options, options.file);
         gmsh::model::mesh::generate(2);
       }
+      if (options.jitter > 0.0) jitter_surface_nodes(options.jitter, options.jitter_seed);
       if (!options.save_file.empty()) {
         gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
         gmsh::write(options.save_file);

@@ -61,6 +61,8 @@ struct MeshOptions {
   int algorithm = 6;                 // -mesh_algorithm: gmsh 2D algorithm (5 Delaunay, 6 Frontal-Delaunay)
   std::string save_file;             // -mesh_save: write the generated mesh as .msh 4.1
   int verbosity = 1;                 // -mesh_verbosity: gmsh terminal output level
+  double jitter = 0.0;               // -mesh_jitter: interior nodes moved up to this fraction of their shortest edge
+  int jitter_seed = 1;               // -mesh_jitter_seed
   DfnOptions dfn;                    // -mesh_dfn_*: a generated fracture network (.geo only)
 };
 
