@@ -12,6 +12,7 @@ Frontal-Delaunay, Delaunay, MeshAdapt), per element size, and rotated 30 degrees
   - tortuosity (broken length with the notch over the span of the broken elements) and the mean
     direction (principal axis of the broken elements, weighted by length) against the notch's;
   - the largest distance of a broken element from the notch's line;
+  - where the fluid's work went: the fracture energy over G times the new extent, and the damping's share;
   - the split: crack volume against the fluid held after breakdown (median and worst), the step-to-step
     pressure change (median), mass and energy balances; wall time.
 
@@ -112,6 +113,11 @@ def summarise(case, out, done, wall):
         exact_w = 0.6828 * (k_prime ** 2 * injected[k] / e_prime ** 2) ** (1 / 3)
         row[f"l_err_{when:g}_pct"] = round(100 * (0.5 * col("fracture_extent")[k] / exact_l - 1), 1)
         row[f"w0_err_{when:g}_pct"] = round(100 * (col("well_opening")[k] / exact_w - 1), 1)
+    # Where the fluid's work went at the end: the fracture energy over G times the new extent (the
+    # effective toughness a free path pays, over the rock's) and the share the damping took.
+    extent, notch = col("fracture_extent")[-1], 0.2
+    row["fracture_energy_over_G_extent"] = round(float(col("fracture_energy")[-1] / (G * max(extent - notch, 1e-9))), 3)
+    row["damping_share_pct"] = round(100 * float(col("damping_dissipation")[-1] / col("fluid_work")[-1]), 1)
     direction, offset, tortuosity = fracture_shape(out, angle)
     row["direction_deg"] = round(direction, 1)
     row["offset_m"] = round(offset, 3)

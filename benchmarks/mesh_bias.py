@@ -6,7 +6,8 @@ v = L x, L = rate n n), theta from 0 to 165 degrees on the same mesh. An isotrop
 strength in every direction and cracks normal to the pull. Per generator and direction:
 
   - the nominal strength: (lambda + 2 G) times the strain at the peak of the elastic energy, over ft
-    (before cracking the disc is homogeneous, so this is the stress along theta at the peak);
+    (before cracking the disc is homogeneous, so this is the stress along theta at the peak); the first
+    peak, after which the energy falls by a fifth;
   - the broken elements' orientation against the normal of the pull: the length-weighted mean of
     |angle| (0 = normal to the pull, a mode-I crack), and the share within 15 degrees;
   - the broken length over the diameter.
@@ -66,7 +67,11 @@ def summarise(case, out, done, wall):
     rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
     t = np.array([float(r["time"]) for r in rows])
     energy = np.array([float(r["elastic_energy"]) for r in rows])
-    t_peak = float(t[int(np.argmax(energy))])
+    # The first peak: the disc's strength is where it first cracks through (a later rise of a disc held
+    # by a ligament is not its strength).
+    running = np.maximum.accumulate(energy)
+    fallen = np.nonzero(energy < 0.8 * running)[0]
+    t_peak = float(t[int(np.argmax(energy[:fallen[0]] if fallen.size else energy))])
     strain = RATE * (t_peak - 0.5 * RAMP)  # the ramp gives half its duration's worth
     p_modulus = E * (1 - NU) / ((1 + NU) * (1 - 2 * NU))  # lambda + 2 G
     row["strength_over_ft"] = round(p_modulus * strain / FT, 3)
