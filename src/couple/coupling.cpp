@@ -151,7 +151,14 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   dt_ = options_.dt;
   if (options_.dt_min == 0.0) options_.dt_min = dt_ / 1000.0;  // options built in code, not read
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
-  if (options_.mode == CouplingMode::Dynamic) derive_damping();
+  if (options_.mode == CouplingMode::Dynamic) {
+    derive_damping();
+    // Energy the coupled mechanics creates comes from the split's lag (at ft = 0.5 MPa on a free path,
+    // before edges joining the fluid got their dw/dp, half the coupling step held the run).
+    mechanics_.set_energy_hint("halve -couple_dt (" + format_number(options_.dt) +
+                               " s now), or raise the damping (-mech_damping_critical; the coupling uses " +
+                               format_number(mechanics_.damping()) + " kg/(m s))");
+  }
   update_compliance();
   initial_volume_ = crack_volume();
   if (options_.iterations > 1 && !flow_.one_step_scheme())
@@ -210,17 +217,23 @@ double CoupledLoop::face_modulus(int crack) const {
   return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
 }
 
-// dw/dp of each open edge from its faces' E' (per material): broken crack elements, and the wet ones
-// that open in their process zone (-mech_aperture_on_yield), which the fluid loads like the broken
-// ones: without a dw/dp the sub-step pressure following has no stiffness on them, and on a free path,
-// where the process zone spans several elements, a burst of them outruns the fluid. Intact, dry
-// edges get none. Fixed-stress splits stay stable with any value above about half the true one.
+// dw/dp of each open edge from its faces' E' (per material): broken crack elements, and the ones the
+// next flow step will find wet (open in the mechanics now and joined to the fluid), process-zone
+// elements with -mech_aperture_on_yield among them. Without a dw/dp the sub-step pressure following
+// has no stiffness on them, and an edge that joins the fluid without one stores its fluid only by its
+// compressibility: an opening of 1e-4 of its residual aperture then costs it 0.2 MPa (1 / c_f), and
+// with the conductance of that aperture the suction stays (free paths at ft = 0.5 MPa, 1 cm: wet
+// process-zone edges at -1 to -9 MPa and a mechanics that went unstable). Wet edges taken from the last
+// step (as before) missed each edge for the step it joined. Intact, dry edges get none. Fixed-stress
+// splits stay stable with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
+  std::vector<char> open(crack_of_edge_.size()), wet_next;
+  for (size_t e = 0; e < crack_of_edge_.size(); ++e) open[e] = mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0;
+  flow_.wet_edges(open, wet_next);
   std::vector<double> modulus(crack_of_edge_.size(), 0.0);
   for (size_t e = 0; e < crack_of_edge_.size(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken ||
-        (!wet_.empty() && wet_[e] && mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0))
+    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken || wet_next[e])
       modulus[e] = face_modulus(crack_of_edge_[e]);
   split_.update_compliance(modulus, options_.stabilisation_factor);
 }
@@ -445,8 +458,21 @@ void CoupledLoop::check_volumes() const {
         "mechanics opened (" + format_number(opened) + " m2) and the fluid the fractures hold (" +
         format_number(held) + " m2) " +
         (held > 0.0 ? "differ by " + format_number(100.0 * mismatch) + " %" : "(negative)") +
-        ": the staggered split failed; try a smaller -couple_dt, a larger -mech_damping_critical, "
-        "-couple_substep_pressure, or a gentler start of the injection");
+        ": the staggered split failed; try " + split_hint());
+}
+
+// The split needs the rock to settle within a coupling step: where the damping is the user's, that comes
+// first (the kgd scene at 100 x its rate with no damping fails at step 5; with the derived damping, or
+// 0.01 of critical, it runs with the volumes 3.7 % and 0.8 % apart, median; a 2 or 4 x shorter step
+// only fails later).
+std::string CoupledLoop::split_hint() const {
+  const MechOptions& m = mechanics_.options();
+  const std::string rest = "a smaller -couple_dt, -couple_substep_pressure, or a gentler start of the injection";
+  if (options_.mode == CouplingMode::Dynamic && (m.damping > 0.0 || m.damping_critical >= 0.0))
+    return "more damping: the run's " + format_number(mechanics_.damping()) +
+           " kg/(m s) is the user's (without -mech_damping and -mech_damping_critical the coupling derives it from the "
+           "mesh and the step, or raise -mech_damping_critical, e.g. 0.01); then " + rest;
+  return rest + ", or a larger -mech_damping_critical";
 }
 
 }  // namespace hydrofrac

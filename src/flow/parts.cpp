@@ -68,8 +68,10 @@ void FlowSolver::find_floating_parts(const std::vector<double>& edge_conductance
   }
 }
 
-void FlowSolver::wet_edges(std::vector<char>& wet) const {
-  std::vector<int> parent = connected_parts(edge_open_now_);
+void FlowSolver::wet_edges(std::vector<char>& wet) const { wet_edges(edge_open_now_, wet); }
+
+void FlowSolver::wet_edges(const std::vector<char>& open, std::vector<char>& wet) const {
+  std::vector<int> parent = connected_parts(open);
   std::vector<char> fed(dof_count_, 0);
   for (int d = 0; d < dof_count_; ++d)
     if (dirichlet_source_[d] != -1) fed[find_root(parent, d)] = 1;
@@ -78,7 +80,7 @@ void FlowSolver::wet_edges(std::vector<char>& wet) const {
   for (int v : flux_vertex_) fed[find_root(parent, dof_of_vertex_[v])] = 1;
   wet.assign(edges_.count(), 0);
   for (int e = 0; e < edges_.count(); ++e)
-    wet[e] = edge_open_now_[e] && fed[find_root(parent, dof_of_vertex_[edges_.vertex0[e]])];
+    wet[e] = open[e] && fed[find_root(parent, dof_of_vertex_[edges_.vertex0[e]])];
 }
 
 }  // namespace hydrofrac

@@ -331,6 +331,9 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
                             o.lanczos_iterations, &o.lanczos_iterations, nullptr));
   PetscCall(PetscOptionsInt("-guard_interval", "Steps between NaN/energy checks (-)", "", o.guard_interval,
                             &o.guard_interval, nullptr));
+  PetscCall(PetscOptionsReal("-max_energy_error",
+                             "Stop when the energy balance error (energy the scheme created, over the energy put in) "
+                             "exceeds this (-); 0 = off", "", o.max_energy_error, &o.max_energy_error, nullptr));
   PetscCall(PetscOptionsReal("-softening_a", "Evans-Marthe softening parameter a (-)", "", o.softening.a,
                              &o.softening.a, nullptr));
   PetscCall(PetscOptionsReal("-softening_b", "Evans-Marthe softening parameter b (-)", "", o.softening.b,
@@ -468,6 +471,7 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full)
                      " is out of range: it must lie in [5, 1000]");
   if (o.guard_interval < 1)
     throw InputError("option -mech_guard_interval = " + std::to_string(o.guard_interval) + " must be >= 1");
+  require_nonnegative("mech_max_energy_error", o.max_energy_error, "");
   for (auto& [boundary, text] : bc_texts) o.boundary_conditions.push_back(parse_boundary_condition(boundary, text));
   return o;
 }

@@ -279,16 +279,17 @@ void FdemSolver::step() {
 
 void FdemSolver::check_stability() {
   const double t = time_;
-  auto fail = [&](const std::string& what) {
-    std::string hint = options_.dt_allow_unstable && options_.dt_safety > 1.0
-                           ? "-mech_dt_safety " + format_number(options_.dt_safety) +
-                                 " is above the stable limit: lower it to 1 or less"
-                           : "lower -mech_dt_safety, refine or repair sliver triangles, or lower the penalty";
+  const bool above_limit = options_.dt_allow_unstable && options_.dt_safety > 1.0;
+  auto fail = [&](const std::string& what, const std::string& remedy) {
+    const std::string hint = above_limit ? "-mech_dt_safety " + format_number(options_.dt_safety) +
+                                               " is above the stable limit: lower it to 1 or less"
+                                         : remedy;
     throw InstabilityError("mechanics became unstable at step " + std::to_string(step_count_) + " (t = " +
                            format_number(t) + " s): " + what + "; dt = " + format_number(dt_) + " s; try: " + hint);
   };
+  const std::string integration = "lower -mech_dt_safety, refine or repair sliver triangles, or lower the penalty";
   if (!std::isfinite(last_.kinetic) || !std::isfinite(last_.elastic))
-    fail("the kinetic or elastic energy is NaN/Inf");
+    fail("the kinetic or elastic energy is NaN/Inf", integration);
   // The conserved energy 1/2 v- M v+ + U stays balanced even for an unstable mode (v+ = -2.4 v-),
   // so the guard watches the positive 1/2 v+ M v+ and U instead. Stable runs keep them within a
   // few times the energy put in (1/(1 - (omega dt/2)^2) ~ 5 at safety 0.9).
@@ -298,7 +299,18 @@ void FdemSolver::check_stability() {
   const double grown = std::max(kinetic_plus_, last_.elastic);
   if (!std::isfinite(kinetic_plus_) || grown > 100.0 * input)
     fail("energy grew to " + format_number(grown) + " J/m with " + format_number(input) +
-         " J/m put in (energy blow-up)");
+             " J/m put in (energy blow-up)",
+         integration);
+  // A slow instability (a mode that gains a little each step) can take many coupling steps to reach
+  // the blow-up above while it already rules the results: stop once the scheme has made half the
+  // energy put in. Stable runs stay far below (the suite's scenes 1e-7 to 1e-2; the kgd scene at 100 x
+  // its coupling step, the coarsest that is accepted, 8e-2).
+  if (options_.max_energy_error > 0.0 && last_.balance_error > options_.max_energy_error)
+    fail("the energy balance is off by " + format_number(last_.balance_error) +
+             " of the energy put in (energy created; -mech_max_energy_error " +
+             format_number(options_.max_energy_error) + "), kinetic energy " + format_number(kinetic_plus_) +
+             " J/m, largest speed " + format_number(last_.max_velocity) + " m/s",
+         energy_hint_);
 }
 
 void FdemSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,

@@ -11,13 +11,18 @@ path) at the same element size, 2 cm, to 0.04 s. Before the derived damping the 
   - its flow mass balance (1e-9) and energy balance (5e-2), the tolerances of the path test
     (verification.kgd_toughness), with the path run's worst printed beside;
   - the crack volume against the fluid the fractures hold after breakdown: median within 5 % (the
-    issue asks every step; the worst is printed: bursts of breakage, on the path too, reach 10-20 %).
+    issue asks every step; the worst is printed: bursts of breakage, on the path too, reach 10-20 %);
+  - no open edge holds a suction, in any frame: in the K vertex the pressure is nearly uniform and
+    positive, and an edge the fluid reaches fills at the pressure there; nothing in the rock pulls. Edges
+    that joined the fluid without the split's dw/dp stored their fluid only by its compressibility and
+    went to -0.55 of the peak pressure here (-9 MPa and an unstable mechanics at ft = 0.5 MPa, 1 cm).
 The K-vertex length and opening on free paths, and their mesh dependence, are measured by
 benchmarks/free_path_kgd.py."""
 import math
 import os
 import sys
 
+import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
@@ -59,4 +64,17 @@ check_balances(rows, col)
 check(mismatch < 0.05,
       f"crack volume against the fluid held after breakdown, median {100 * mismatch:.2f} % (tolerance 5 %); worst "
       f"{100 * worst:.1f} % (path: median {100 * path_mismatch:.2f} %, worst {100 * path_worst:.1f} %)")
+least, when = math.inf, 0.0
+with h5py.File(os.path.join(out, "fields.h5"), "r") as fields:
+    for name in (k for k in fields if k.startswith("frame")):
+        frame = fields[name]
+        if frame.attrs["time"][0] <= 0.0:  # the notch before injection: open, at zero pressure
+            continue
+        open_edges = frame["crack_aperture"][:] > 0
+        if open_edges.any() and frame["fracture_pressure"][:][open_edges].min() < least:
+            least, when = float(frame["fracture_pressure"][:][open_edges].min()), float(frame.attrs["time"][0])
+peak = float(np.max(col("injection_pressure")))
+check(least >= -1e-6 * peak,
+      f"least fracture pressure on an open edge over the frames: {least / peak:+.3f} of the peak {peak:.3e} Pa "
+      f"(at t = {when:.3f} s; no suction: >= -1e-6 of the peak, rounding)")
 sys.exit(1 if failures else 0)

@@ -108,6 +108,7 @@ class CoupledLoop {
   void advance_mechanics(double t_end);
   void wet_new_breaks();
   double wet_volume() const;
+  std::string split_hint() const;  // what helps a failed split
   void correct_substep_pressure(double t0, double t1);
   void load_faces();
   // Clipped at the flow's cavitation pressure (its hold is a penalty, a little below): the faces never

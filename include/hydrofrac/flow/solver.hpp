@@ -78,6 +78,8 @@ class FlowSolver : private StepRedo {
   // the permeable matrix, with darcy leak-off) to a well, a flux or a pressure condition. An open edge
   // that is not wet is dry: fluid has not reached it (fluid lag).
   void wet_edges(std::vector<char>& wet) const;
+  // The same for the given open flags (the mechanics' openings now: what the next step will fetch).
+  void wet_edges(const std::vector<char>& open, std::vector<char>& wet) const;
   const std::vector<double>& aperture() const { return aperture_; }
   // Per vertex: void the fluid has not filled (cavitation), m2; empty when -flow_cavitation_pressure is off.
   void vapour(std::vector<double>& per_vertex) const;

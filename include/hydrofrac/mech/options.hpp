@@ -88,6 +88,7 @@ struct MechOptions {
   double mass_scaling_dt = 0.0;     // -mech_mass_scaling_dt: raise each triangle's mass to reach this step (s)
   int lanczos_iterations = 60;
   int guard_interval = 20;          // steps between energy/NaN checks
+  double max_energy_error = 0.5;    // -mech_max_energy_error: stop when the scheme made this share of the energy put in
   double gravity[2] = {0.0, 0.0};   // m/s2
   bool gravity_on = false;
   double insitu_stress[3] = {0.0, 0.0, 0.0};  // sxx, syy, sxy in Pa, tension positive

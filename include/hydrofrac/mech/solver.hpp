@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "hydrofrac/mech/contact.hpp"
@@ -70,8 +72,11 @@ class FdemSolver {
   const EnergyTerms& energies() const { return last_; }
   void request_energy() { energy_requested_ = true; }
   bool energy_evaluated() const { return energy_evaluated_; }  // by the last step
-  // Throws InstabilityError naming the step and quantity when the state is NaN/Inf or energy blew up.
+  // Throws InstabilityError naming the step and quantity when the state is NaN/Inf, energy blew up, or
+  // the scheme created more than -mech_max_energy_error of the energy put in.
   void check_stability();
+  // What the energy-creation stop suggests; a coupling names its own remedies.
+  void set_energy_hint(std::string hint) { energy_hint_ = std::move(hint); }
 
   // Internal forces at the current positions (triangles and/or crack elements, with prestress), N/m.
   void internal_forces(bool triangles, bool cracks, std::vector<double>& fx, std::vector<double>& fy) const;
@@ -260,6 +265,7 @@ class FdemSolver {
   bool energy_requested_ = false, energy_evaluated_ = false;
   EnergyTerms last_;
   double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
+  std::string energy_hint_ = "lower -mech_dt_safety, or raise the damping (-mech_damping_critical)";
   double fluid_work_ = 0.0;
   double kinetic_plus_ = 0.0, external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0, initial_half_work_ = 0.0;
 };
