@@ -12,7 +12,9 @@ Frontal-Delaunay, Delaunay, MeshAdapt), per element size, and rotated 30 degrees
   - tortuosity (broken length with the notch over the span of the broken elements) and the mean
     direction (principal axis of the broken elements, weighted by length) against the notch's;
   - the largest distance of a broken element from the notch's line;
-  - where the fluid's work went: the fracture energy over G times the new extent, and the damping's share;
+  - where the fluid's work went: the fracture energy over G times the new extent, the part of it held by
+    elements that yielded but did not break (process zones and the damaged wake beside the path), and
+    the damping's share;
   - the split: crack volume against the fluid held after breakdown (median and worst), the step-to-step
     pressure change (median), mass and energy balances; wall time.
 
@@ -76,6 +78,31 @@ def fracture_shape(out, notch_angle):
     return off, float(np.max(np.abs(mid @ normal))), (float(np.sum(length)) + 0.2) / float(along.max() - along.min())
 
 
+def softening_share(damage, a=0.63, b=1.8, c=6.0):
+    """Of G, what an element dissipated in reaching damage D under monotonic opening: the Evans-Marthe
+    curve f (the crack law's defaults, src/mech/crack_law.hpp) integrated to D, less the energy its
+    secant still stores, 1/2 f(D) D, over the curve's whole integral (the small pre-peak part left out)."""
+    grid = np.linspace(0.0, 1.0, 4001)
+
+    def curve(d):
+        return (1 - (a + b - 1) / (a + b) * np.exp(d * (a + c * b) / ((a + b) * (1 - a - b)))) * \
+            (a * (1 - d) + b * (1 - d) ** c)
+    values = curve(grid)
+    running = np.concatenate([[0.0], np.cumsum(0.5 * (values[1:] + values[:-1]) * np.diff(grid))])
+    return (np.interp(damage, grid, running) - 0.5 * curve(damage) * damage) / running[-1]
+
+
+def yielded_energy(out):
+    """G times the softened share of every element that yielded but did not break, at the end (J/m)."""
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        xy, cracks = f["mesh/xy"][:], f["mesh/cracks"][:]
+        last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
+        yielded = last["crack_state"][:] == 1
+        damage = last["crack_damage"][:][yielded]
+    length = np.hypot(*(xy[cracks[yielded, 0]] - xy[cracks[yielded, 1]]).T)
+    return G * float(np.sum(length * softening_share(damage)))
+
+
 def run(case, hydrofrac, work):
     name, size, extra, angle = case
     out = os.path.join(work, name)
@@ -117,6 +144,7 @@ def summarise(case, out, done, wall):
     # effective toughness a free path pays, over the rock's) and the share the damping took.
     extent, notch = col("fracture_extent")[-1], 0.2
     row["fracture_energy_over_G_extent"] = round(float(col("fracture_energy")[-1] / (G * max(extent - notch, 1e-9))), 3)
+    row["yielded_energy_over_G_extent"] = round(yielded_energy(out) / (G * max(extent - notch, 1e-9)), 3)
     row["damping_share_pct"] = round(100 * float(col("damping_dissipation")[-1] / col("fluid_work")[-1]), 1)
     direction, offset, tortuosity = fracture_shape(out, angle)
     row["direction_deg"] = round(direction, 1)
