@@ -18,6 +18,10 @@ Frontal-Delaunay, Delaunay, MeshAdapt), per element size, and rotated 30 degrees
   - the split: crack volume against the fluid held after breakdown (median and worst), the step-to-step
     pressure change (median), mass and energy balances; wall time.
 
+With --seeds 1,2,3: instead, the Delaunay mesh with its interior nodes moved by up to 0.3 of their
+shortest edge (-mesh_jitter 0.3), one mesh per seed (-mesh_jitter_seed), into free_path_kgd_seeds.csv:
+the spread of the length over meshes of one kind.
+
 Writes benchmarks/results/free_path_kgd.csv and prints a markdown table.
 
     python3 benchmarks/free_path_kgd.py [build/hydrofrac] [--sizes 0.02,0.01] [--jobs 2]
@@ -158,11 +162,23 @@ def main():
     parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
     parser.add_argument("--sizes", default="0.02,0.01")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--seeds", default="", help="instead: the Delaunay mesh jittered by 0.3 (-mesh_jitter), "
+                        "one run per seed, into free_path_kgd_seeds.csv")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="hydrofrac_free_path_")
     rotated = rotated_geometry(30, work)
     free = os.path.join(root, "input", "kgd_free.geo")
     cases = []
+    if args.seeds:
+        for size in (float(s) for s in args.sizes.split(",")):
+            for seed in args.seeds.split(","):
+                cases.append((f"Delaunay jitter 0.3 seed {seed} h={size:g}", size,
+                              ["-mesh_file", free, "-mesh_algorithm", "5", "-mesh_jitter", "0.3",
+                               "-mesh_jitter_seed", seed], 0.0))
+        with ThreadPoolExecutor(args.jobs) as pool:
+            results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work), cases)]
+        write_rows(os.path.join(root, "benchmarks", "results", "free_path_kgd_seeds.csv"), results)
+        return
     for size in (float(s) for s in args.sizes.split(",")):
         for algorithm, label in ((6, "Frontal-Delaunay"), (5, "Delaunay"), (1, "MeshAdapt")):
             cases.append((f"{label} h={size:g}", size, ["-mesh_file", free, "-mesh_algorithm", str(algorithm)], 0.0))

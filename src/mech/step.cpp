@@ -304,7 +304,7 @@ void FdemSolver::check_stability() {
   // A slow instability (a mode that gains a little each step) can take many coupling steps to reach
   // the blow-up above while it already rules the results: stop once the scheme has made half the
   // energy put in. Stable runs stay far below (the suite's scenes 1e-7 to 1e-2; the kgd scene at 100 x
-  // its coupling step, the coarsest that is accepted, 8e-2).
+  // its coupling step, the coarsest that is accepted, 1.4e-2).
   if (options_.max_energy_error > 0.0 && last_.balance_error > options_.max_energy_error)
     fail("the energy balance is off by " + format_number(last_.balance_error) +
              " of the energy put in (energy created; -mech_max_energy_error " +

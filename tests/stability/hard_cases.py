@@ -140,7 +140,7 @@ for factor in (10, 100):
     if code == 0:
         rows, finite = finite_output(out)
         balance, energy = worst(rows, "mass_balance_error"), worst(rows, "energy_balance_error")
-        # Less accurate, bounded: at 100 x (two coupling steps in the run) the balances are 1e-6 and 8e-2.
+        # Less accurate, bounded: at 100 x (two coupling steps in the run) the balances are 7e-15 and 1.4e-2.
         check(finite and balance < 1e-5 and energy < 0.2,
               f"dynamic split at {factor} x the coupling step: ran to the end, finite {finite}, mass balance "
               f"{balance:.1e} (1e-5), energy {energy:.1e} (0.2), fracture length {column(rows, 'fracture_length')[-1]:.3f} m")
