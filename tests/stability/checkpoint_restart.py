@@ -111,8 +111,10 @@ stop_and_restart("kgd", KGD, 25)
 stop_and_restart("borehole", ["-scene", scene("borehole_breakdown"), "-mech_mass_scaling_dt", "1e-6",
                               "-mech_dt_safety", "0.8", "-cavity_mass_rate", "100", "-time_end", "0.004",
                               "-output_fields_interval", "0.001"], 2600)
+# Every element mass-scaled to its own limit at 2e-7 s: at -mech_dt_safety 0.8 the fragments' phase
+# created 0.76 of the energy put in (the energy-balance guard stops it at 0.5); at 0.5, 0.027.
 stop_and_restart("contact", ["-scene", scene("brazilian_disc"), "-effects_contact", "full",
-                             "-mech_mass_scaling_dt", "2e-7", "-mech_dt_safety", "0.8",
+                             "-mech_mass_scaling_dt", "2e-7", "-mech_dt_safety", "0.5",
                              "-output_fields_interval", "3e-4"], 4000)
 stop_and_restart("poroelastic", ["-scene", scene("ghassemi_poroelastic"), "-time_end", "493087.5"], 2)
 FLOW = ["-scene", scene("ghassemi_leakoff"), "-output_fields_interval", "3.1556e6"]
