@@ -153,8 +153,9 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
   if (options_.dt_max == 0.0) options_.dt_max = dt_ * 1000.0;
   if (options_.mode == CouplingMode::Dynamic) {
     derive_damping();
-    // Energy the coupled mechanics creates comes from the split's lag (at ft = 0.5 MPa on a free path,
-    // before edges joining the fluid got their dw/dp, half the coupling step held the run).
+    // Energy the coupled mechanics creates comes from the split's lag. Measured once, on a chaotic run
+    // (ft = 0.5 MPa on a free path, before edges joining the fluid got their dw/dp, restarted at 0.026 s):
+    // half the coupling step held it, and so did a damping near the derived one, so neither is proven.
     mechanics_.set_energy_hint("halve -couple_dt (" + format_number(options_.dt) +
                                " s now), or raise the damping (-mech_damping_critical; the coupling uses " +
                                format_number(mechanics_.damping()) + " kg/(m s))");
@@ -191,9 +192,13 @@ CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const Continuu
 // 0.59 and 1.1 % of it.
 constexpr double kElementDampingFloor = 0.01;
 
+namespace {
+bool damping_is_users(const MechOptions& m) { return m.damping > 0.0 || m.damping_critical >= 0.0; }
+}  // namespace
+
 void CoupledLoop::derive_damping() {
   const MechOptions& m = mechanics_.options();
-  if (m.damping > 0.0 || m.damping_critical >= 0.0) return;  // the user's
+  if (damping_is_users(m)) return;
   std::vector<double> lengths = flow_.fractures().length;
   if (lengths.empty()) return;
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
@@ -223,9 +228,9 @@ double CoupledLoop::face_modulus(int crack) const {
 // has no stiffness on them, and an edge that joins the fluid without one stores its fluid only by its
 // compressibility: an opening of 1e-4 of its residual aperture then costs it 0.2 MPa (1 / c_f), and
 // with the conductance of that aperture the suction stays (free paths at ft = 0.5 MPa, 1 cm: wet
-// process-zone edges at -1 to -9 MPa and a mechanics that went unstable). Wet edges taken from the last
-// step (as before) missed each edge for the step it joined. Intact, dry edges get none. Fixed-stress
-// splits stay stable with any value above about half the true one.
+// process-zone edges at -1 to -9 MPa and a mechanics that went unstable). The last step's wet set
+// misses each edge for the step it joins. Intact, dry edges get none. Fixed-stress splits stay stable
+// with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
   std::vector<char> open(crack_of_edge_.size()), wet_next;
@@ -468,7 +473,7 @@ void CoupledLoop::check_volumes() const {
 std::string CoupledLoop::split_hint() const {
   const MechOptions& m = mechanics_.options();
   const std::string rest = "a smaller -couple_dt, -couple_substep_pressure, or a gentler start of the injection";
-  if (options_.mode == CouplingMode::Dynamic && (m.damping > 0.0 || m.damping_critical >= 0.0))
+  if (options_.mode == CouplingMode::Dynamic && damping_is_users(m))
     return "more damping: the run's " + format_number(mechanics_.damping()) +
            " kg/(m s) is the user's (without -mech_damping and -mech_damping_critical the coupling derives it from the "
            "mesh and the step, or raise -mech_damping_critical, e.g. 0.01); then " + rest;

@@ -71,8 +71,9 @@ with h5py.File(os.path.join(out, "fields.h5"), "r") as fields:
         if frame.attrs["time"][0] <= 0.0:  # the notch before injection: open, at zero pressure
             continue
         open_edges = frame["crack_aperture"][:] > 0
-        if open_edges.any() and frame["fracture_pressure"][:][open_edges].min() < least:
-            least, when = float(frame["fracture_pressure"][:][open_edges].min()), float(frame.attrs["time"][0])
+        lowest = float(frame["fracture_pressure"][:][open_edges].min()) if open_edges.any() else math.inf
+        if lowest < least:
+            least, when = lowest, float(frame.attrs["time"][0])
 peak = float(np.max(col("injection_pressure")))
 check(least >= -1e-6 * peak,
       f"least fracture pressure on an open edge over the frames: {least / peak:+.3f} of the peak {peak:.3e} Pa "
