@@ -31,6 +31,7 @@ import csv
 import math
 import os
 import subprocess
+import sys
 import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -40,6 +41,9 @@ import numpy as np
 from rows_table import write_rows
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
+from fracture_paths import split_figures  # noqa: E402
+
 E, NU, G = 10e9, 0.25, 2.81  # input/kgd_free.yaml's band
 e_prime = E / (1 - NU * NU)
 k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * G)
@@ -129,15 +133,7 @@ def summarise(case, out, done, wall):
     rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
     col = lambda n: np.array([float(r[n]) for r in rows])  # noqa: E731
     t, p, injected = col("time"), col("injection_pressure"), col("injected_volume")
-    peak = int(np.argmax(p))
-    after = slice(peak + 1, None)
-    mismatch = np.abs(col("crack_volume") - col("crack_volume")[0] - col("fracture_volume")) / np.maximum(
-        col("fracture_volume"), 1e-300)
-    row["swing_median_pct"] = round(100 * float(np.median(np.abs(np.diff(p[after])) / p[after][1:])), 2)
-    row["mismatch_median_pct"] = round(100 * float(np.median(mismatch[after])), 2)
-    row["mismatch_worst_pct"] = round(100 * float(np.max(mismatch[after])), 2)
-    row["mass_balance"] = float(np.max(np.abs(col("mass_balance_error"))))
-    row["energy_balance"] = float(np.max(np.abs(col("energy_balance_error"))))
+    row.update(split_figures(col, int(np.argmax(p))))
     for when in (0.02, 0.03, 0.04):
         k = int(np.argmin(np.abs(t - when)))
         exact_l = 0.9324 * (e_prime * injected[k] / k_prime) ** (2 / 3)

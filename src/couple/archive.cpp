@@ -29,6 +29,7 @@ void CoupledLoop::archive(StateArchive& a) {
   timings_ = {wall[0], wall[1], wall[2]};
   a.item("couple.broken_seen", broken_seen_);
   a.item("couple.steps", steps_);
+  a.item("couple.volume_mismatch", last_mismatch_);
   a.item("couple.last_iterations", last_iterations_);
 }
 

@@ -60,7 +60,8 @@ PetscErrorCode read_block(MPI_Comm comm, CouplingOptions& o, char* mode, size_t 
   PetscCall(PetscOptionsReal("-biot_coefficient", "Biot's alpha of the rock (-), in [0, 1] (-effects_poroelastic on)", "",
                              o.biot, &o.biot, nullptr));
   PetscCall(PetscOptionsReal("-max_volume_mismatch",
-                             "Stop when the crack volume and the fluid the flow holds differ by more (relative; 0 = never)",
+                             "Stop when the crack volume and the fluid the flow holds differ by more and part "
+                             "further (relative; 0 = never)",
                              "", o.max_volume_mismatch, &o.max_volume_mismatch, nullptr));
   PetscOptionsEnd();
   o.stabilise = stabilise && o.face_pressure;
@@ -446,10 +447,15 @@ void CoupledLoop::step() {
 }
 
 // The fluid the fractures hold and the crack volume the mechanics opened differ only by the split's lag;
-// when they part by more than -couple_max_volume_mismatch the split has failed (the fluid would be in
-// deep tension, or the crack far fuller than the fluid in it), and the run stops with a hint.
-void CoupledLoop::check_volumes() const {
-  if (options_.max_volume_mismatch <= 0.0 || steps_ < 3) return;
+// when they part by more than -couple_max_volume_mismatch and keep parting, the split has failed (the
+// fluid would be in deep tension, or the crack far fuller than the fluid in it), and the run stops with
+// a hint. A failing split diverges: a burst that outran the fluid on a free path went 20 -> 117 % in four
+// steps. A lag being made up shrinks every step: where the confinement holds a notch shut, the fluid
+// sits in the split's storage until its pressure passes the closure stress and the notch opens (an
+// inclined notch under in-situ stress, kgd_turning: 1000, 1138, 410, 172, 118, 63 % over its first six
+// steps), which the guard must not read as a failure.
+void CoupledLoop::check_volumes() {
+  if (options_.max_volume_mismatch <= 0.0) return;
   const double held = initial_volume_ + flow_.volumes().fracture, opened = crack_volume();
   if (held == 0.0 && opened == 0.0) return;
   // Relative to the smaller of the two, but not below 1 % of the fluid pumped in: where leak-off takes
@@ -457,23 +463,33 @@ void CoupledLoop::check_volumes() const {
   // zero. Fluid the fractures hold cannot be negative.
   const double scale = std::max(std::min(held, std::max(opened, 1e-300)), 0.01 * flow_.volumes().injected);
   const double mismatch = held > 0.0 ? std::abs(opened - held) / scale : INFINITY;
+  const bool shrinking = mismatch < last_mismatch_;
+  last_mismatch_ = mismatch;
+  if (steps_ < 3 || (shrinking && std::isfinite(opened))) return;
   if (mismatch > options_.max_volume_mismatch || !std::isfinite(opened))
     throw InstabilityError(
         "coupling step " + std::to_string(steps_) + " at t = " + format_number(time_) + " s: the crack volume the " +
         "mechanics opened (" + format_number(opened) + " m2) and the fluid the fractures hold (" +
         format_number(held) + " m2) " +
         (held > 0.0 ? "differ by " + format_number(100.0 * mismatch) + " %" : "(negative)") +
-        ": the staggered split failed; try " + split_hint());
+        ": the staggered split failed; try " + split_hint(held > opened));
 }
 
 // The split needs the rock to settle within a coupling step: where the damping is the user's, that comes
 // first (the kgd scene at 100 x its rate with no damping fails at step 5; with the derived damping, or
 // 0.01 of critical, it runs with the volumes 3.7 % and 0.8 % apart, median; a 2 or 4 x shorter step
 // only fails later).
-std::string CoupledLoop::split_hint() const {
+// Where the fractures hold more than the rock opened, the likelier cause is a fracture the confinement
+// holds shut (measured on kgd_turning at 2 cm: a 2e-4 s coupling step runs through the notch's opening,
+// 1e-4 and 5e-5 s stop at step 3, a gentler start of the rate at step 5).
+std::string CoupledLoop::split_hint(bool fluid_ahead) const {
   const MechOptions& m = mechanics_.options();
+  if (fluid_ahead && options_.mode == CouplingMode::Dynamic)
+    return "a longer -couple_dt if the confinement holds a fracture shut (a notch under in-situ stress): the split "
+           "stores the fluid until its pressure passes the closure stress, and more, shorter steps let that lag "
+           "grow; or -couple_max_volume_mismatch 0 to let the run make it up";
   const std::string rest = "a smaller -couple_dt, -couple_substep_pressure, or a gentler start of the injection";
-  if (options_.mode == CouplingMode::Dynamic && damping_is_users(m))
+  if (options_.mode == CouplingMode::Dynamic && derived_damping_length_ == 0.0 && damping_is_users(m))
     return "more damping: the run's " + format_number(mechanics_.damping()) +
            " kg/(m s) is the user's (without -mech_damping and -mech_damping_critical the coupling derives it from the "
            "mesh and the step, or raise -mech_damping_critical, e.g. 0.01); then " + rest;

@@ -108,13 +108,13 @@ class CoupledLoop {
   void advance_mechanics(double t_end);
   void wet_new_breaks();
   double wet_volume() const;
-  std::string split_hint() const;  // what helps a failed split
+  std::string split_hint(bool fluid_ahead = false) const;  // what helps a failed split (fluid_ahead: held > opened)
   void correct_substep_pressure(double t0, double t1);
   void load_faces();
   // Clipped at the flow's cavitation pressure (its hold is a penalty, a little below): the faces never
   // feel a suction the fluid cannot pull; one held on opening faces pumps energy into the rock.
   void felt_pressure(std::vector<double>& ends) const;
-  void check_volumes() const;
+  void check_volumes();
   void pass_strain();  // the rock's volumetric strain to the matrix storage (poroelastic)
 
   FdemSolver& mechanics_;
@@ -149,6 +149,7 @@ class CoupledLoop {
   std::vector<double> applied_pressure_;  // per fracture edge: mean pressure the mechanics answers
   double volume_start_ = 0.0, volume_expected_ = 0.0, substep_compliance_ = 0.0;
   long steps_ = 0;
+  double last_mismatch_ = INFINITY;  // check_volumes' at the step before
   int last_iterations_ = 0;
   Timings timings_;
 };

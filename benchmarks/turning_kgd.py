@@ -1,0 +1,93 @@
+#!/usr/bin/python3
+"""Turning toward the largest compressive stress (issue 17, item 2): input/kgd_turning.yaml, a
+pressurised notch (a0 = 0.1 m) at 60 degrees to sigma_H in rock that can break anywhere round it, under
+sigma_h = 0.5 MPa and sigma_H / sigma_h = 1.2, 1.4, 1.6 (a difference of 0.1, 0.2, 0.3 MPa). Per run
+and wing (the two tips see the same K_I and K_II, and turn the same way):
+
+  - the kink: the direction from the tip to the centre of the broken elements within 0.3 a0 of it (a
+    dozen 2.5 mm tip elements), the mean of both wings against the maximum-tangential-stress angle
+    (Erdogan and Sih 1963) for K_I = (p - sigma_n) sqrt(pi a), K_II = tau sqrt(pi a) at the criterion's
+    own initiation pressure (K_Ic = sqrt(E' G)); the angle at the run's first-break pressure reported;
+  - the direction turned to by 1.5-2.5 a0 (tip to the centre of the elements there, mean of the wings
+    that reach it): a larger stress difference should turn the path sooner, so this angle falls;
+  - the final direction: the principal axis of the outer half of the leading wing, against sigma_H's;
+  - the split after breakdown (crack volume against the fluid held, step-to-step pressure change), mass
+    and energy balances, wall time.
+
+Also, on the same scene: the 1.4 and 1.6 ratios on two more meshes (interior nodes jittered by 0.3 of
+their edge, seeds 2 and 3), and all three on a mesh without the tip refinement (h_tip = h_band = 1 cm),
+where the path's first elements can take only the tip's few edge directions.
+
+Writes benchmarks/results/turning_kgd.csv and prints a markdown table.
+
+    python3 benchmarks/turning_kgd.py [build/hydrofrac] [--jobs 2]
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+from rows_table import write_rows
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
+from fracture_paths import turning_summary  # noqa: E402
+
+SIGMA_h, BETA, A0 = 0.5e6, 60.0, 0.1  # input/kgd_turning.yaml and .geo
+E, NU, G = 10e9, 0.25, 2.81  # the band's rock
+K_IC = math.sqrt(E / (1 - NU * NU) * G)
+KINK_RADIUS, TURN_BAND = 0.3 * A0, (1.5 * A0, 2.5 * A0)
+
+
+def geometry(h_tip, folder):
+    """input/kgd_turning.geo with another tip size."""
+    text = open(os.path.join(root, "input", "kgd_turning.geo")).read()
+    assert "h_tip = 0.0025;" in text
+    path = os.path.join(folder, f"kgd_turning_tip{h_tip:g}.geo")
+    open(path, "w").write(text.replace("h_tip = 0.0025;", f"h_tip = {h_tip:g};"))
+    return path
+
+
+def run(case, hydrofrac, work):
+    name, ratio, extra = case
+    out = os.path.join(work, name.replace(" ", "_"))
+    command = [hydrofrac, "-scene", os.path.join(root, "input", "kgd_turning.yaml"), "-mech_insitu_stress",
+               f"{-ratio * SIGMA_h:g},{-SIGMA_h:g},0", "-output_dir", out, "-output_progress_interval", "0",
+               "-output_plots", "0", *extra]
+    start = time.time()
+    done = subprocess.run(command, capture_output=True, text=True)
+    return case, out, done, time.time() - start
+
+
+def summarise(case, out, done, wall):
+    name, ratio, extra = case
+    row = {"case": name, "sigma_H_over_sigma_h": ratio, "exit": done.returncode, "wall_s": round(wall, 1)}
+    if done.returncode != 0:
+        row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
+        return row
+    row.update(turning_summary(out, ratio * SIGMA_h, SIGMA_h, BETA, A0, K_IC, KINK_RADIUS, TURN_BAND))
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
+    parser.add_argument("--jobs", type=int, default=2)
+    args = parser.parse_args()
+    work = tempfile.mkdtemp(prefix="hydrofrac_turning_")
+    coarse_tips = ["-mesh_file", geometry(0.01, work)]
+    cases = [(f"ratio {r:g}", r, []) for r in (1.2, 1.4, 1.6)]
+    cases += [(f"ratio {r:g} jitter 0.3 seed {seed}", r, ["-mesh_jitter", "0.3", "-mesh_jitter_seed", str(seed)])
+              for r in (1.4, 1.6) for seed in (2, 3)]
+    cases += [(f"ratio {r:g} tips at 1 cm", r, coarse_tips) for r in (1.2, 1.4, 1.6)]
+    with ThreadPoolExecutor(args.jobs) as pool:
+        results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work), cases)]
+    write_rows(os.path.join(root, "benchmarks", "results", "turning_kgd.csv"), results)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,160 @@
+"""Where a free fracture went: the broken crack elements of a run's last frame, split into the two wings
+of a notch, measured against the notch tips (the kink at initiation, the direction it settles in, the
+distance it takes to turn), and the closed forms they are compared with: the stress intensity factors
+of a pressurised inclined crack under in-situ stress and the maximum-tangential-stress kink angle of
+Erdogan and Sih (1963). Used by benchmarks/turning_kgd.py and tests/verification/kgd_turning.py."""
+import math
+import os
+
+import h5py
+import numpy as np
+
+
+def inclined_notch_sif(pressure, sigma_H, sigma_h, beta_deg, half_length):
+    """K_I, K_II (Pa m^0.5) at the tips of a straight crack of half-length a at beta from sigma_H (its
+    direction the x axis; compression positive), loaded inside by a uniform fluid pressure, in an infinite
+    plate: K_I = (p - sigma_n) sqrt(pi a), K_II = tau sqrt(pi a), sigma_n = sigma_H sin^2 beta + sigma_h
+    cos^2 beta, tau = (sigma_H - sigma_h) sin beta cos beta (Tada, Paris and Irwin 2000). K_II > 0 turns
+    the tip at +beta toward the x axis."""
+    b = math.radians(beta_deg)
+    sigma_n = sigma_H * math.sin(b) ** 2 + sigma_h * math.cos(b) ** 2
+    tau = (sigma_H - sigma_h) * math.sin(b) * math.cos(b)
+    root = math.sqrt(math.pi * half_length)
+    return (pressure - sigma_n) * root, tau * root
+
+
+def mts_kink(k_one, k_two):
+    """The kink angle (radians) of the maximum-tangential-stress criterion (Erdogan and Sih 1963):
+    K_I sin(theta) + K_II (3 cos(theta) - 1) = 0, the root with the largest hoop stress; negative for
+    K_II > 0 (measured from the crack's own direction, counter-clockwise positive)."""
+    if k_two == 0.0:
+        return 0.0
+    return 2.0 * math.atan((k_one - math.sqrt(k_one * k_one + 8.0 * k_two * k_two)) / (4.0 * k_two))
+
+
+def mts_initiation(sigma_H, sigma_h, beta_deg, half_length, k_ic):
+    """The fluid pressure at which the notch starts to grow by the maximum-tangential-stress criterion,
+    K_I cos^3(theta/2) - 3/2 K_II cos(theta/2) sin(theta) = K_Ic at the kink angle theta (Erdogan and Sih
+    1963), found by bisection from the normal stress on the notch (K_I = 0) up; with the kink angle."""
+    def excess(pressure):
+        k_one, k_two = inclined_notch_sif(pressure, sigma_H, sigma_h, beta_deg, half_length)
+        theta = mts_kink(k_one, k_two)
+        half = 0.5 * theta
+        return k_one * math.cos(half) ** 3 - 1.5 * k_two * math.cos(half) * math.sin(theta) - k_ic
+    b = math.radians(beta_deg)
+    low = sigma_H * math.sin(b) ** 2 + sigma_h * math.cos(b) ** 2
+    high = low + 2.0 * k_ic / math.sqrt(math.pi * half_length)
+    for _ in range(200):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if excess(middle) < 0.0 else (low, middle)
+    pressure = 0.5 * (low + high)
+    return pressure, mts_kink(*inclined_notch_sif(pressure, sigma_H, sigma_h, beta_deg, half_length))
+
+
+def last_frame_broken(out):
+    """Midpoints and lengths of the crack elements broken in the last frame that were not pre-existing."""
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        xy, cracks, pre = f["mesh/xy"][:], f["mesh/cracks"][:], f["mesh/crack_preexisting"][:]
+        last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
+        broken = (last["crack_state"][:] == 2) & (pre == 0)
+    a, b = xy[cracks[broken, 0]], xy[cracks[broken, 1]]
+    return 0.5 * (a + b), np.hypot(*(b - a).T)
+
+
+def wings(out, beta_deg, half_length):
+    """Per wing (+1: the tip at +beta, -1: the other), the broken elements beyond that tip as
+    (distances from the tip, positions relative to the tip turned by 180 degrees for the -1 wing, so that
+    both wings read as the +1 one, lengths); the wing a point belongs to is the side of the notch's normal
+    plane through the well."""
+    mid, length = last_frame_broken(out)
+    axis = np.array([math.cos(math.radians(beta_deg)), math.sin(math.radians(beta_deg))])
+    result = {}
+    for sign in (1, -1):
+        side = sign * (mid @ axis) > 0
+        rel = sign * mid[side] - half_length * axis
+        result[sign] = (np.hypot(*rel.T), rel, length[side])
+    return result
+
+
+def direction(rel, length):
+    """Direction (degrees from the x axis, in (-90, 90]) of the length-weighted principal axis."""
+    if len(length) < 2:
+        return math.nan
+    values, vectors = np.linalg.eigh(np.cov(rel.T, aweights=length))
+    axis = vectors[:, np.argmax(values)]
+    return (math.degrees(math.atan2(axis[1], axis[0])) + 90.0) % 180.0 - 90.0
+
+
+def chord_direction(rel, length):
+    """Direction (degrees from the x axis) from the tip to the length-weighted centre of the elements."""
+    centre = np.average(rel, axis=0, weights=length)
+    return math.degrees(math.atan2(centre[1], centre[0]))
+
+
+def wing_measures(wing, kink_radius, turn_band, final_share=0.5):
+    """The kink (direction from the tip to the centre of the elements within kink_radius of it), the
+    direction turned to by turn_band (from the tip to the centre of the elements at distances between
+    its two ends: a smaller angle at the same distance is a path that turned sooner), the final
+    direction (principal axis of the outer final_share of the wing) and the wing's reach; nan where the
+    wing has no element there."""
+    r, rel, length = wing
+    if len(r) == 0:
+        return {"reach": 0.0, "kink_dir": math.nan, "turned_dir": math.nan, "final_dir": math.nan}
+    reach = float(r.max())
+
+    def chord(select):
+        return chord_direction(rel[select], length[select]) if select.sum() >= 2 else math.nan
+    outer = r >= (1.0 - final_share) * reach
+    return {"reach": reach, "kink_dir": chord(r <= kink_radius),
+            "turned_dir": chord((r >= turn_band[0]) & (r <= turn_band[1])),
+            "final_dir": direction(rel[outer], length[outer])}
+
+
+def series_columns(out):
+    import csv
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    return lambda name: np.array([float(r[name]) for r in rows])
+
+
+def turning_summary(out, sigma_H, sigma_h, beta_deg, half_length, k_ic, kink_radius, turn_band):
+    """The turning measures of a run of input/kgd_turning.yaml (or a variant). The kink of each wing and
+    their mean against the maximum-tangential-stress angle at the criterion's own initiation pressure
+    (reported also at the pressure of the run's first break beyond the notch, which the cohesive zone
+    puts higher); the direction turned to by turn_band, averaged over the wings that reach it; the final
+    direction of the leading wing (with one pressure in both, the shorter wing's K falls behind and it
+    may arrest); the split's figures after breakdown."""
+    col = series_columns(out)
+    t, p, broken = col("time"), col("injection_pressure"), col("broken_count")
+    first = int(np.argmax(broken > 0))
+    initiation, kink = mts_initiation(sigma_H, sigma_h, beta_deg, half_length, k_ic)
+    predicted = beta_deg + math.degrees(kink)
+    k_one, k_two = inclined_notch_sif(p[first], sigma_H, sigma_h, beta_deg, half_length)
+    row = {"mts_initiation_Pa": round(initiation), "mts_direction_deg": round(predicted, 1),
+           "first_break_s": round(float(t[first]), 5), "first_break_pressure_Pa": round(float(p[first])),
+           "mts_direction_at_first_break_deg": round(beta_deg + math.degrees(mts_kink(k_one, k_two)), 1)}
+    measures = [wing_measures(w, kink_radius, turn_band) for w in wings(out, beta_deg, half_length).values()]
+    for m, name in zip(measures, ("wing_a", "wing_b")):
+        for key in ("kink_dir", "turned_dir", "final_dir", "reach"):
+            row[f"{name}_{key}{'_m' if key == 'reach' else '_deg'}"] = round(m[key], 3 if key == "reach" else 1)
+    row["kink_dir_mean_deg"] = round(float(np.mean([m["kink_dir"] for m in measures])), 1)
+    row["kink_err_deg"] = round(row["kink_dir_mean_deg"] - predicted, 1)
+    turned = [m["turned_dir"] for m in measures if not math.isnan(m["turned_dir"])]
+    row["turned_dir_deg"] = round(float(np.mean(turned)), 1) if turned else math.nan
+    lead = max(measures, key=lambda m: m["reach"])
+    row["lead_final_dir_deg"] = round(lead["final_dir"], 1)
+    row["lead_reach_m"] = round(lead["reach"], 3)
+    row.update(split_figures(col, first))  # breakdown: the confinement's early pressure peak opens only the notch
+    return row
+
+
+def split_figures(col, breakdown):
+    """The coupled split after the series row `breakdown`: step-to-step pressure change and crack volume
+    against the fluid the fractures hold (median, worst, %), and the worst mass and energy balances."""
+    p, after = col("injection_pressure"), slice(breakdown + 1, None)
+    mismatch = np.abs(col("crack_volume") - col("crack_volume")[0] - col("fracture_volume")) / np.maximum(
+        col("fracture_volume"), 1e-300)
+    return {"swing_median_pct": round(100 * float(np.median(np.abs(np.diff(p[after])) / p[after][1:])), 2),
+            "mismatch_median_pct": round(100 * float(np.median(mismatch[after])), 2),
+            "mismatch_worst_pct": round(100 * float(np.max(mismatch[after])), 2),
+            "mass_balance": float(np.max(np.abs(col("mass_balance_error")))),
+            "energy_balance": float(np.max(np.abs(col("energy_balance_error"))))}
