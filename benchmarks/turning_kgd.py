@@ -22,16 +22,13 @@ Writes benchmarks/results/turning_kgd.csv and prints a markdown table.
 
     python3 benchmarks/turning_kgd.py [build/hydrofrac] [--jobs 2]
 """
-import argparse
 import math
 import os
 import subprocess
 import sys
-import tempfile
 import time
-from concurrent.futures import ThreadPoolExecutor
 
-from rows_table import write_rows
+from rows_table import benchmark_arguments, run_all, run_row
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(root, "tools", "python"))
@@ -65,28 +62,22 @@ def run(case, hydrofrac, work):
 
 def summarise(case, out, done, wall):
     name, ratio, extra = case
-    row = {"case": name, "sigma_H_over_sigma_h": ratio, "exit": done.returncode, "wall_s": round(wall, 1)}
+    row = run_row(name, done, wall, sigma_H_over_sigma_h=ratio)
     if done.returncode != 0:
-        row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
         return row
     row.update(turning_summary(out, ratio * SIGMA_h, SIGMA_h, BETA, A0, K_IC, KINK_RADIUS, TURN_BAND))
     return row
 
 
 def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
-    parser.add_argument("--jobs", type=int, default=2)
-    args = parser.parse_args()
-    work = tempfile.mkdtemp(prefix="hydrofrac_turning_")
+    args, work = benchmark_arguments(root, "hydrofrac_turning_")
     coarse_tips = ["-mesh_file", geometry(0.01, work)]
     cases = [(f"ratio {r:g}", r, []) for r in (1.2, 1.4, 1.6)]
     cases += [(f"ratio {r:g} jitter 0.3 seed {seed}", r, ["-mesh_jitter", "0.3", "-mesh_jitter_seed", str(seed)])
               for r in (1.4, 1.6) for seed in (2, 3)]
     cases += [(f"ratio {r:g} tips at 1 cm", r, coarse_tips) for r in (1.2, 1.4, 1.6)]
-    with ThreadPoolExecutor(args.jobs) as pool:
-        results = [summarise(*r) for r in pool.map(lambda c: run(c, args.hydrofrac, work), cases)]
-    write_rows(os.path.join(root, "benchmarks", "results", "turning_kgd.csv"), results)
+    run_all(cases, lambda c: run(c, args.hydrofrac, work), summarise, args.jobs,
+            os.path.join(root, "benchmarks", "results", "turning_kgd.csv"))
 
 
 if __name__ == "__main__":

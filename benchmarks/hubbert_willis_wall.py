@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Hubbert-Willis breakdown on a wall refined all round (issue 17, item 4): verification.hubbert_willis
+refines its wall to 1.5 mm only where the cracks are expected (on the x axis, along sigma_H) and to 6 mm
+elsewhere, which tells the rock where to break. Here the same scene and loading (G = 4 J/m2, R / l_ch =
+19.5, mass scaled to 2e-7 s) run on tests/verification/hubbert_willis.geo with the whole wall at 1.5 mm,
+beside the test's own mesh: the breakdown pressure against p_b = 3 sigma_h - sigma_H + T = 10 MPa
+(Hubbert and Willis 1957), and the angles from sigma_H of the broken elements at the wall.
+
+Writes benchmarks/results/hubbert_willis_wall.csv and prints a markdown table.
+
+    python3 benchmarks/hubbert_willis_wall.py [build/hydrofrac] [--jobs 2]
+"""
+import csv
+import os
+import subprocess
+import time
+
+import h5py
+import numpy as np
+from rows_table import benchmark_arguments, run_all, run_row
+
+root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+R, P_HW = 0.1, 10e6  # input/borehole_breakdown.yaml: 3 x 5 - 10 + 5 MPa
+
+
+def uniform_wall(folder):
+    """The test's mesh with the whole wall at its finest size (hw = hf)."""
+    text = open(os.path.join(root, "tests", "verification", "hubbert_willis.geo")).read()
+    assert "hw = 0.006;" in text
+    path = os.path.join(folder, "hubbert_willis_uniform.geo")
+    open(path, "w").write(text.replace("hw = 0.006;", "hw = hf;"))
+    return path
+
+
+def run(case, hydrofrac, work):
+    name, geo = case
+    out = os.path.join(work, name.replace(" ", "_"))
+    command = [hydrofrac, "-scene", os.path.join(root, "input", "borehole_breakdown.yaml"), "-mesh_file", geo,
+               "-mech_fracture_energy_mode1", "4", "-mech_mass_scaling_dt", "2e-7", "-mech_dt_safety", "0.8",
+               "-time_end", "0.02", "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"]
+    start = time.time()
+    done = subprocess.run(command, capture_output=True, text=True)
+    return case, out, done, time.time() - start
+
+
+def summarise(case, out, done, wall):
+    row = run_row(case[0], done, wall)
+    if done.returncode != 0:
+        return row
+    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
+    pressure = np.array([float(r["cavity_pressure"]) for r in rows])
+    row["breakdown_error"] = round(float(pressure.max() / P_HW - 1), 3)
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        cracks, xy = f["mesh/cracks"][:], f["mesh/xy"][:]
+        last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
+        broken = np.where(last["crack_state"][:] == 2)[0]
+        row["triangles"] = int(f["mesh/triangles"].shape[0]) if "mesh/triangles" in f else ""
+    mid = 0.5 * (xy[cracks[broken, 0]] + xy[cracks[broken, 1]])
+    at_wall = np.hypot(mid[:, 0], mid[:, 1]) < R + 0.003
+    angle = np.degrees(np.arctan2(np.abs(mid[at_wall, 1]), np.abs(mid[at_wall, 0])))
+    row["wall_breaks"] = int(at_wall.sum())
+    row["wall_angle_max_deg"] = round(float(angle.max()), 1) if angle.size else ""
+    row["wall_angle_mean_deg"] = round(float(angle.mean()), 1) if angle.size else ""
+    return row
+
+
+def main():
+    args, work = benchmark_arguments(root, "hydrofrac_hw_wall_")
+    cases = [("refined on sigma_H (the test's mesh)", os.path.join(root, "tests", "verification", "hubbert_willis.geo")),
+             ("refined all round", uniform_wall(work))]
+    run_all(cases, lambda c: run(c, args.hydrofrac, work), summarise, args.jobs,
+            os.path.join(root, "benchmarks", "results", "hubbert_willis_wall.csv"))
+
+
+if __name__ == "__main__":
+    main()
