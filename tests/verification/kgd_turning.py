@@ -2,7 +2,8 @@
 """Turning toward the largest compressive stress (issue 17, item 2): the kgd_turning scene, a pressurised
 notch (a0 = 0.1 m) at 60 degrees to sigma_H = 0.8 MPa (sigma_h = 0.5 MPa) in rock that breaks anywhere
 round it (1 cm unstructured triangles, 2.5 mm at the tips), fed by the K-vertex fluid of the kgd scenes,
-to 0.02 s. Checked, with the closed forms of tools/python/fracture_paths.py:
+to 0.02 s. Checked, with the closed forms of tools/python/fracture_paths.py (first the forms themselves:
+pure mode II kinks by -70.53 deg, and the initiation pressure meets the criterion to 1e-9):
   - the run completes (the confinement holds the notch shut at first: no guard stop);
   - the kink: the mean over both wings of the direction from the tip to the broken elements within
     0.3 a0, against the maximum-tangential-stress angle (Erdogan and Sih 1963) for the notch's K_I and
@@ -23,11 +24,21 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "support"))
 sys.path.insert(0, os.path.join(here, "..", "..", "tools", "python"))
 from checks import check, check_balances, failures, run_scene  # noqa: E402
-from fracture_paths import turning_summary  # noqa: E402
+from fracture_paths import inclined_notch_sif, mts_initiation, mts_kink, turning_summary  # noqa: E402
 
 hydrofrac, input_dir = sys.argv[1], sys.argv[2]
 SIGMA_H, SIGMA_h, BETA, A0 = 0.8e6, 0.5e6, 60.0, 0.1  # input/kgd_turning.yaml and .geo
 K_IC = math.sqrt(10e9 / (1 - 0.25 ** 2) * 2.81)  # the band's rock: sqrt(E' G)
+
+# The closed forms first: pure mode II kinks by -70.5 deg (Erdogan and Sih 1963), and at the criterion's
+# initiation pressure its equivalent K is K_Ic.
+pure_shear = math.degrees(mts_kink(0.0, 1.0))
+check(abs(pure_shear + 70.53) < 0.01, f"maximum-tangential-stress kink in pure mode II: {pure_shear:.3f} deg (-70.53)")
+initiation, kink = mts_initiation(SIGMA_H, SIGMA_h, BETA, A0, K_IC)
+k_one, k_two = inclined_notch_sif(initiation, SIGMA_H, SIGMA_h, BETA, A0)
+equivalent = k_one * math.cos(kink / 2) ** 3 - 1.5 * k_two * math.cos(kink / 2) * math.sin(kink)
+check(abs(equivalent / K_IC - 1) < 1e-9, f"at the initiation pressure {initiation / 1e6:.4f} MPa the equivalent K is "
+      f"{equivalent / K_IC:.12f} K_Ic (1e-9)")
 
 out, rows, col = run_scene(hydrofrac, os.path.join(input_dir, "kgd_turning.yaml"), prefix="hydrofrac_turning_",
                            tail=600)
