@@ -18,10 +18,10 @@ Writes benchmarks/results/brazilian_mesh.csv and prints a markdown table.
 
     python3 benchmarks/brazilian_mesh.py [build/hydrofrac] [--jobs 2] [--fine]
 """
-import csv
 import math
 import os
 import subprocess
+import sys
 import time
 
 import h5py
@@ -29,6 +29,9 @@ import numpy as np
 from rows_table import benchmark_arguments, run_all, run_row
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
+from fracture_paths import last_frame, series_columns  # noqa: E402
+
 DIAMETER, FT, SPEED = 0.05, 10e6, 0.025  # m, Pa, m/s per platen (verification.brazilian_strength)
 
 
@@ -66,8 +69,7 @@ def summarise(case, out, done, wall):
     row = run_row(case[0], done, wall)
     if done.returncode != 0:
         return row
-    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
-    load = [abs(float(r["reaction_top_platen_y"])) for r in rows]
+    load = [abs(v) for v in series_columns(out)("reaction_top_platen_y")]
     peak = max(load)
     row["strength_over_ft"] = round(2 * peak / (math.pi * DIAMETER) / FT, 3)
     # Split: the load falls below half its peak afterwards (verification.brazilian_strength's test); where
@@ -75,7 +77,7 @@ def summarise(case, out, done, wall):
     row["split"] = int(min(load[load.index(peak):]) < 0.5 * peak)
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
         xy, cracks = f["mesh/xy"][:], f["mesh/cracks"][:]
-        last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
+        last = last_frame(f)
         broken = last["crack_state"][:] >= 2
     a, b = xy[cracks[:, 0]], xy[cracks[:, 1]]
     mid, edge = 0.5 * (a + b), b - a

@@ -27,7 +27,6 @@ Writes benchmarks/results/free_path_kgd.csv and prints a markdown table.
     python3 benchmarks/free_path_kgd.py [build/hydrofrac] [--sizes 0.02,0.01] [--jobs 2]
 """
 import argparse
-import csv
 import math
 import os
 import subprocess
@@ -42,7 +41,7 @@ from rows_table import write_rows
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(root, "tools", "python"))
-from fracture_paths import split_figures  # noqa: E402
+from fracture_paths import last_frame, series_columns, split_figures  # noqa: E402
 
 E, NU, G = 10e9, 0.25, 2.81  # input/kgd_free.yaml's band
 e_prime = E / (1 - NU * NU)
@@ -70,7 +69,7 @@ def fracture_shape(out, notch_angle):
     broken length with the notch's 0.2 m over the span of the broken elements along their axis."""
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
         xy, cracks, pre = f["mesh/xy"][:], f["mesh/cracks"][:], f["mesh/crack_preexisting"][:]
-        last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
+        last = last_frame(f)
         broken = (last["crack_state"][:] == 2) & (pre == 0)
     a, b = xy[cracks[broken, 0]], xy[cracks[broken, 1]]
     mid, length = 0.5 * (a + b), np.hypot(*(b - a).T)
@@ -104,7 +103,7 @@ def yielded_energy(out):
     """G times the softened share of every element that yielded but did not break, at the end (J/m)."""
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
         xy, cracks = f["mesh/xy"][:], f["mesh/cracks"][:]
-        last = f[sorted(k for k in f if k.startswith("frame"))[-1]]
+        last = last_frame(f)
         yielded = last["crack_state"][:] == 1
         damage = last["crack_damage"][:][yielded]
     length = np.hypot(*(xy[cracks[yielded, 0]] - xy[cracks[yielded, 1]]).T)
@@ -130,8 +129,7 @@ def summarise(case, out, done, wall):
     if done.returncode != 0:
         row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
         return row
-    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
-    col = lambda n: np.array([float(r[n]) for r in rows])  # noqa: E731
+    col = series_columns(out)
     t, p, injected = col("time"), col("injection_pressure"), col("injected_volume")
     row.update(split_figures(col, int(np.argmax(p))))
     for when in (0.02, 0.03, 0.04):

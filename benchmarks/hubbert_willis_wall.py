@@ -10,9 +10,9 @@ Writes benchmarks/results/hubbert_willis_wall.csv and prints a markdown table.
 
     python3 benchmarks/hubbert_willis_wall.py [build/hydrofrac] [--jobs 2]
 """
-import csv
 import os
 import subprocess
+import sys
 import time
 
 import h5py
@@ -20,6 +20,9 @@ import numpy as np
 from rows_table import benchmark_arguments, run_all, run_row
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(root, "tools", "python"))
+from fracture_paths import last_frame, series_columns  # noqa: E402
+
 R, P_HW = 0.1, 10e6  # input/borehole_breakdown.yaml: 3 x 5 - 10 + 5 MPa
 
 
@@ -47,12 +50,11 @@ def summarise(case, out, done, wall):
     row = run_row(case[0], done, wall)
     if done.returncode != 0:
         return row
-    rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
-    pressure = np.array([float(r["cavity_pressure"]) for r in rows])
+    pressure = series_columns(out)("cavity_pressure")
     row["breakdown_error"] = round(float(pressure.max() / P_HW - 1), 3)
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
         cracks, xy = f["mesh/cracks"][:], f["mesh/xy"][:]
-        last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
+        last = last_frame(f)
         broken = np.where(last["crack_state"][:] == 2)[0]
         row["triangles"] = int(f["mesh/triangles"].shape[0]) if "mesh/triangles" in f else ""
     mid = 0.5 * (xy[cracks[broken, 0]] + xy[cracks[broken, 1]])

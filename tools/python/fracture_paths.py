@@ -51,12 +51,16 @@ def mts_initiation(sigma_H, sigma_h, beta_deg, half_length, k_ic):
     return pressure, mts_kink(*inclined_notch_sif(pressure, sigma_H, sigma_h, beta_deg, half_length))
 
 
+def last_frame(fields):
+    """The latest frame group of an open fields.h5."""
+    return fields[max((k for k in fields if k.startswith("frame")), key=lambda k: fields[k].attrs["time"][0])]
+
+
 def last_frame_broken(out):
     """Midpoints and lengths of the crack elements broken in the last frame that were not pre-existing."""
     with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
         xy, cracks, pre = f["mesh/xy"][:], f["mesh/cracks"][:], f["mesh/crack_preexisting"][:]
-        last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
-        broken = (last["crack_state"][:] == 2) & (pre == 0)
+        broken = (last_frame(f)["crack_state"][:] == 2) & (pre == 0)
     a, b = xy[cracks[broken, 0]], xy[cracks[broken, 1]]
     return 0.5 * (a + b), np.hypot(*(b - a).T)
 
@@ -111,6 +115,7 @@ def wing_measures(wing, kink_radius, turn_band, final_share=0.5):
 
 
 def series_columns(out):
+    """A reader of the run's series.csv: col("time") -> numpy array."""
     import csv
     rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
     return lambda name: np.array([float(r[name]) for r in rows])
