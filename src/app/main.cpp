@@ -21,7 +21,8 @@ const char kHelp[] =
     "hydrofrac: 2D plane-strain hydraulic fracturing (explicit FDEM + implicit PETSc flow).\n"
     "Usage: hydrofrac -scene input/<name>.yaml [-option value ...]\n"
     "A scene is a YAML file of PETSc options (nested keys join with '_'); the command line overrides it.\n"
-    "A scene with 'based_on: other.yaml' starts from that scene (in its folder) and overrides it.\n";
+    "A scene with 'based_on: other.yaml' starts from that scene (in its folder) and overrides it;\n"
+    "its 'unset: a,b' removes the base's options a and b (names without the dash).\n";
 
 struct CommandLine {
   std::string scene;
@@ -87,6 +88,23 @@ void resolve_scene_paths(const std::string& scene, bool absolute = false) {
   }
 }
 
+// A variant's 'unset: name,name' removes options its base sets that do not apply to it (a curve its mesh
+// lacks); a name the base does not set is a misspelling.
+void unset_base_options(const std::string& scene, const std::string& base, const std::string& names) {
+  std::stringstream list(names);
+  for (std::string name; std::getline(list, name, ',');) {
+    name.erase(0, name.find_first_not_of(" -"));
+    name.erase(name.find_last_not_of(' ') + 1);
+    if (name.empty()) continue;
+    PetscBool set = PETSC_FALSE;
+    HF_PETSC(PetscOptionsHasName(nullptr, nullptr, ("-" + name).c_str(), &set));
+    if (!set)
+      throw hydrofrac::InputError("scene " + scene + ": unset = " + name + ": its base " + base +
+                                  " does not set that option (allowed: options the base sets, without the dash)");
+    HF_PETSC(PetscOptionsClearValue(nullptr, ("-" + name).c_str()));
+  }
+}
+
 // A scene's options over those of the scene it is based on ('based_on: FILE', relative to its folder):
 // the scene, then its base, then the scene again, so that the scene wins. Options that only a base sets
 // are marked used: a variant that turns an effect off leaves the base's block for it unread, and that
@@ -94,9 +112,12 @@ void resolve_scene_paths(const std::string& scene, bool absolute = false) {
 void insert_scene(MPI_Comm comm, const std::string& scene, int depth = 0) {
   using hydrofrac::InputError;
   HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, scene.c_str(), PETSC_TRUE));
-  char base[PETSC_MAX_PATH_LEN];
-  PetscBool based = PETSC_FALSE;
+  char base[PETSC_MAX_PATH_LEN], unset[4096] = "";
+  PetscBool based = PETSC_FALSE, has_unset = PETSC_FALSE;
   HF_PETSC(PetscOptionsGetString(nullptr, nullptr, "-based_on", base, sizeof base, &based));
+  HF_PETSC(PetscOptionsGetString(nullptr, nullptr, "-unset", unset, sizeof unset, &has_unset));
+  HF_PETSC(PetscOptionsClearValue(nullptr, "-unset"));  // before the base's own is read
+  if (has_unset && !based) throw InputError("scene " + scene + ": unset = " + unset + " needs based_on (a base to unset from)");
   if (based) {
     HF_PETSC(PetscOptionsClearValue(nullptr, "-based_on"));
     std::filesystem::path path = base;
@@ -111,8 +132,10 @@ void insert_scene(MPI_Comm comm, const std::string& scene, int depth = 0) {
       PetscBool set = PETSC_FALSE;  // reading it marks it used
       HF_PETSC(PetscOptionsHasName(nullptr, nullptr, ("-" + name).c_str(), &set));
     }
+    if (has_unset) unset_base_options(scene, path.string(), unset);
     HF_PETSC(PetscOptionsInsertFileYAML(comm, nullptr, scene.c_str(), PETSC_TRUE));
     HF_PETSC(PetscOptionsClearValue(nullptr, "-based_on"));
+    HF_PETSC(PetscOptionsClearValue(nullptr, "-unset"));
   }
   resolve_scene_paths(scene, depth > 0);
 }

@@ -24,6 +24,12 @@ with open(empty_group, "w") as f:  # the scene's disc with a physical curve that
 based_on_nothing = os.path.join(work, "based.yaml")
 with open(based_on_nothing, "w") as f:
     f.write("based_on: no_such_scene.yaml\ntime:\n  end: 1\n")
+unset_typo = os.path.join(work, "unset_typo.yaml")
+with open(unset_typo, "w") as f:  # the scene's own options, one of them misspelt in 'unset'
+    f.write(f"based_on: {scene}\nunset: mech_tensile_strenght\n")
+unset_alone = os.path.join(work, "unset_alone.yaml")
+with open(unset_alone, "w") as f:
+    f.write("unset: mech_tensile_strength\ntime:\n  end: 1\n")
 truncated_checkpoint = os.path.join(work, "truncated.h5")
 with open(truncated_checkpoint, "wb") as f:
     f.write(b"\x89HDF\r\n\x1a\n" + bytes(100))  # an HDF5 signature and nothing after it
@@ -34,6 +40,9 @@ cases = [
     ("missing .geo", ["-mesh_file", os.path.join(work, "none.geo")], ["-mesh_file", "none.geo"]),
     ("malformed YAML", ["-scene", bad_yaml], ["bad.yaml", "YAML"]),
     ("missing base scene", ["-scene", based_on_nothing], ["based.yaml", "based_on = no_such_scene.yaml", "not found"]),
+    ("unset of an option the base lacks", ["-scene", unset_typo], ["unset_typo.yaml", "mech_tensile_strenght",
+                                                                    "does not set"]),
+    ("unset without a base", ["-scene", unset_alone], ["unset_alone.yaml", "needs based_on"]),
     ("negative E", ["-mech_youngs_modulus", "-3e9"], ["-mech_youngs_modulus", "-3000000000", "> 0"]),
     ("nu = 0.5", ["-mech_poisson_ratio", "0.5"], ["-mech_poisson_ratio", "0.5", "(-1, 0.5)"]),
     ("zero density", ["-mech_density", "0"], ["-mech_density", "> 0"]),
