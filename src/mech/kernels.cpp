@@ -159,9 +159,10 @@ __attribute__((always_inline)) inline bool FdemSolver::pristine_response(int c, 
   const Pair shear = penalty_tangential_ * (slide < zero ? -slide : slide);
   const Pair tension = normal > zero ? normal : zero;
   const Pair fs_length = cohesion_length + (normal < zero ? -normal : zero) * tan_internal;
-  const auto ok = (tension * inv_8ftl <= 0.25) & (shear <= 2.0 * fs_length);
+  // Shear: Y-Geo's curve to its peak slip 2 fs / kt, or (-mech_shear_plastic) linear up to fs.
+  const auto ok = (tension * inv_8ftl <= 0.25) & (shear <= pristine_shear_reach_ * fs_length);
   const Pair sigma_pair = 0.5 * normal - tension * tension * inv_8ftl;
-  const Pair magnitude = 0.5 * shear - shear * shear * (0.125 / fs_length);
+  const Pair magnitude = 0.5 * shear - shear * shear * (pristine_shear_curvature_ / fs_length);
   const Pair tau_pair = slide < zero ? -magnitude : magnitude;
   sigma[0] = sigma_pair[0], sigma[1] = sigma_pair[1], tau[0] = tau_pair[0], tau[1] = tau_pair[1];
   return ok[0] && ok[1];

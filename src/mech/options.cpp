@@ -122,8 +122,7 @@ PetscErrorCode read_material(PetscOptionItems* PetscOptionsObject, const std::st
   PetscCall(PetscOptionsReal(("-" + prefix + "poisson_ratio").c_str(), "Poisson's ratio (-), in (-1, 0.5)", "",
                              m.poisson_ratio, &m.poisson_ratio, &set));
   any_set |= set;
-  PetscCall(PetscOptionsReal(("-" + prefix + "density").c_str(), "Density (kg/m3)", "", m.density, &m.density,
-                             &set));
+  PetscCall(PetscOptionsReal(("-" + prefix + "density").c_str(), "Density (kg/m3)", "", m.density, &m.density, &set));
   any_set |= set;
   struct {
     const char* name;
@@ -334,12 +333,15 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   PetscCall(PetscOptionsReal("-max_energy_error",
                              "Stop when the energy balance error (energy the scheme created, over the energy put in) "
                              "exceeds this (-); 0 = off", "", o.max_energy_error, &o.max_energy_error, nullptr));
-  PetscCall(PetscOptionsReal("-softening_a", "Evans-Marthe softening parameter a (-)", "", o.softening.a,
-                             &o.softening.a, nullptr));
-  PetscCall(PetscOptionsReal("-softening_b", "Evans-Marthe softening parameter b (-)", "", o.softening.b,
-                             &o.softening.b, nullptr));
-  PetscCall(PetscOptionsReal("-softening_c", "Evans-Marthe softening parameter c (-)", "", o.softening.c,
-                             &o.softening.c, nullptr));
+  const std::pair<const char*, double*> letters[] = {{"a", &o.softening.a}, {"b", &o.softening.b}, {"c", &o.softening.c}};
+  for (auto [name, value] : letters)
+    PetscCall(PetscOptionsReal((std::string("-softening_") + name).c_str(),
+                               (std::string("Evans-Marthe softening parameter ") + name + " (-)").c_str(), "", *value,
+                               value, nullptr));
+  PetscBool plastic = o.softening.plastic_shear ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(PetscOptionsBool("-shear_plastic", "Crack-element shear linear to the Mohr-Coulomb envelope, plastic on it "
+                             "(energy-conserving); else Y-Geo's curve", "", plastic, &plastic, nullptr));
+  o.softening.plastic_shear = plastic;
   PetscBool joints = o.preexisting_joints ? PETSC_TRUE : PETSC_FALSE;
   PetscCall(PetscOptionsBool("-preexisting_joints", "Embedded curves start as frictional joints (else bonded)", "",
                              joints, &joints, nullptr));

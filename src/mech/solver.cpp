@@ -103,6 +103,7 @@ void FdemSolver::setup_cracks() {
   for (const Material& m : options_.materials) e_max = std::max(e_max, m.youngs_modulus);
   penalty_normal_ = options_.penalty_normal > 0 ? options_.penalty_normal : kDefaultPenaltyFactor * e_max;
   penalty_tangential_ = options_.penalty_tangential > 0 ? options_.penalty_tangential : penalty_normal_;
+  if (options_.softening.plastic_shear) pristine_shear_reach_ = 1.0, pristine_shear_curvature_ = 0.0;
   const int n = topology_.crack_count();
   crack_.length.resize(n);
   if (options_.insitu_on) {
@@ -208,7 +209,9 @@ bool FdemSolver::assign_crack_strength(int c, double scatter) {
   const double gi = factor * pick(&PairStrength::fracture_energy_mode1, &Material::fracture_energy_mode1);
   const double gii = factor * pick(&PairStrength::fracture_energy_mode2, &Material::fracture_energy_mode2);
   f.opening_softening[c] = softening_length(options_.softening, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
-  f.slip_softening[c] = softening_length(options_.softening, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
+  f.slip_softening[c] = options_.softening.plastic_shear  // the plastic slip that breaks (crack_law.cpp)
+                            ? gii / (f.cohesion[c] * options_.softening.integral)
+                            : softening_length(options_.softening, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
   if (f.opening_softening[c] > 0.0 && f.slip_softening[c] > 0.0) return weak_plane;
   const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;
   const std::string prefix = weak_plane            ? "mech_curve_" + pair->first + "_"
@@ -240,7 +243,8 @@ void FdemSolver::setup_fracture_prestress() {
     const double delta_p = 2.0 * f.tensile[c] / kn;
     f.opening0[c] = sigma < 0.0 ? sigma / kn : delta_p * (1.0 - std::sqrt(1.0 - sigma / f.tensile[c]));
     const double fs = f.cohesion[c] + std::max(0.0, -sigma) * f.tan_internal[c], slip_p = 2.0 * fs / kt;
-    f.slip0[c] = std::copysign(slip_p * (1.0 - std::sqrt(1.0 - std::abs(tau) / fs)), tau);
+    const double ygeo = std::copysign(slip_p * (1.0 - std::sqrt(1.0 - std::abs(tau) / fs)), tau);
+    f.slip0[c] = options_.softening.plastic_shear ? tau / kt : ygeo;  // plastic: linear up to fs
   }
 }
 

@@ -1,6 +1,7 @@
 // The crack-element law of Y-Geo (Munjiza 2004; Abuaisha et al. 2015, Eqs. 7.1-7.10): a pre-peak penalty branch,
-// Evans-Marthe
-// softening f(D), elliptical mixed-mode damage, and a broken element that stays as a frictional joint.
+// Evans-Marthe softening f(D), elliptical mixed-mode damage, and a broken element that stays as a frictional
+// joint. With plastic_shear (-mech_shear_plastic) the shear spring is instead linear, kt (s - s_pl), up to the
+// Mohr-Coulomb envelope and plastic on it, the plastic slip driving the damage (crack_law.cpp says why).
 // Evaluated at one point (an end of a crack element) per call; tension and opening are positive.
 #pragma once
 #include <algorithm>
@@ -11,6 +12,7 @@ namespace hydrofrac {
 struct SofteningCurve {
   double a = 0.63, b = 1.8, c = 6.0;  // Evans-Marthe parameters (Fig. 3)
   double integral = 0.0;              // int_0^1 f(D) dD, set by prepare()
+  bool plastic_shear = false;         // the shear branch: Y-Geo's curve, or elastic-plastic (crack_law.cpp)
 
   double operator()(double damage) const {
     const double ab = a + b;
@@ -34,10 +36,12 @@ struct CrackStrength {
   double tan_residual = 0.0;     // tan(phi_r), joint friction
   double residual_cohesion = 0.0;  // Pa, joint
   double opening_softening = 0.0;  // delta_c - delta_p, m
-  double slip_softening = 0.0;     // s_c - s_p, m (at zero normal stress)
+  double slip_softening = 0.0;     // s_c - s_p at zero normal stress; plastic shear: the plastic slip that
+                                   // breaks in pure shear, GII / (c int f), m
 };
 
-// History of one point: damage never heals; plastic slip of the joint once broken.
+// History of one point: damage never heals; plastic slip of the joint once broken (and of the shear spring
+// before, with plastic_shear).
 struct CrackPointState {
   double damage = 0.0;
   double plastic_slip = 0.0;

@@ -256,6 +256,8 @@ class FdemSolver {
   };
   std::unique_ptr<QuasiStatic> quasistatic_;
   double penalty_normal_ = 0.0, penalty_tangential_ = 0.0, damping_ = 0.0;
+  // The pristine loop's shear branch (kernels.cpp): reach of the peak in fs / kt, and the curvature term.
+  double pristine_shear_reach_ = 2.0, pristine_shear_curvature_ = 0.125;
   StableStep stable_;
   std::vector<double> true_mass_;  // node masses before mass scaling (for gravity), only when scaled
   double added_mass_fraction_ = 0.0;
