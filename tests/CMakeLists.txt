@@ -44,6 +44,7 @@ hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${
 hydrofrac_script_test(verification kgd_free_split 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(verification kgd_turning 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(verification kgd_crossing 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
+hydrofrac_script_test(verification shale_free 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(verification kgd_viscosity 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd_viscous.yaml)
 hydrofrac_script_test(verification shale_shadow 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/shale_multistage.yaml
                       ${HF_INPUT}/shale_multistage.geo ${HF_INPUT}/shale_multistage_tight.geo)

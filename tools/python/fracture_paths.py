@@ -2,7 +2,8 @@
 of a notch, measured against the notch tips (the kink at initiation, the direction it settles in, the
 distance it takes to turn), and the closed forms they are compared with: the stress intensity factors
 of a pressurised inclined crack under in-situ stress and the maximum-tangential-stress kink angle of
-Erdogan and Sih (1963). Used by benchmarks/turning_kgd.py and tests/verification/kgd_turning.py."""
+Erdogan and Sih (1963); and the fractures of two clusters on a wellbore, for the stress shadow. Used by
+benchmarks/turning_kgd.py, benchmarks/shale_free_shadow.py and their tests."""
 import math
 import os
 
@@ -238,3 +239,37 @@ def crossing_outcome(out, beta_deg, distance=0.25, meeting_radius=0.04, residual
         row[f"{name}_joint_open_m"] = round(m["joint_open_m"], 3)
     row["outcome"] = "crossed" if crossed_any else "arrested" if reached_any else "not reached"
     return row
+
+
+def cluster_fracture_shape(mid, length, cluster_x, away, notch):
+    """(reach past the notch m, tip x offset m, lean deg) of one fracture's broken elements (midpoints, lengths)
+    from a cluster at x = cluster_x on the wellbore y = 0; away = +1 where 'away from the other cluster' is +x,
+    -1 where it is -x."""
+    if len(mid) == 0:
+        return 0.0, 0.0, 0.0
+    tip = mid[np.argmax(mid[:, 1])]
+    centre = np.average(mid, axis=0, weights=length)
+    values, vectors = np.linalg.eigh(np.cov((mid - centre).T, aweights=length) if len(mid) > 1 else np.eye(2))
+    axis = vectors[:, np.argmax(values)] * (1 if vectors[1, np.argmax(values)] >= 0 else -1)
+    return float(tip[1] - notch), float(away * (tip[0] - cluster_x)), math.degrees(math.atan2(away * axis[0], axis[1]))
+
+
+def cluster_fractures(out, inner_x, outer_x, notch):
+    """Two clusters on the wellbore y = 0 (inner_x < outer_x), fractures growing along y from notches of
+    length notch: per frame time, {inner|outer: cluster_fracture_shape}, a broken element (not broken at
+    the start: notches, natural fractures) belonging to the cluster nearer in x."""
+    result = {}
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        xy, cracks = f["mesh/xy"][:], f["mesh/cracks"][:]
+        mid = 0.5 * (xy[cracks[:, 0]] + xy[cracks[:, 1]])
+        length = np.hypot(*(xy[cracks[:, 1]] - xy[cracks[:, 0]]).T)
+        nearer_inner = np.abs(mid[:, 0] - inner_x) < np.abs(mid[:, 0] - outer_x)
+        names = sorted(k for k in f if k.startswith("frame_"))
+        at_start = f[names[0]]["crack_state"][:] == 2  # the notches and the natural fracture
+        for name in names:
+            broken = (f[name]["crack_state"][:] == 2) & ~at_start & (mid[:, 1] > 0.5 * notch)
+            time_s = float(f[name].attrs["time"][0])
+            result[round(time_s, 3)] = {
+                "inner": cluster_fracture_shape(mid[broken & nearer_inner], length[broken & nearer_inner], inner_x, -1, notch),
+                "outer": cluster_fracture_shape(mid[broken & ~nearer_inner], length[broken & ~nearer_inner], outer_x, 1, notch)}
+    return result
