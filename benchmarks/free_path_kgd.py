@@ -22,9 +22,14 @@ With --seeds 1,2,3: instead, the Delaunay mesh with its interior nodes moved by 
 shortest edge (-mesh_jitter 0.3), one mesh per seed (-mesh_jitter_seed), into free_path_kgd_seeds.csv:
 the spread of the length over meshes of one kind.
 
+With --leakoff: instead, the scenes with Carter leak-off on the same band (input/kgd_leakoff_free.yaml,
+K~ vertex; input/kgd_leakoff_viscous_free.yaml, M~ vertex) at each size, half the extent against the
+leak-off-dominated limit l = Q0 sqrt(t) / (pi C'), C' = 2 C_L (Detournay 2016; Carter 1957) at 0.12,
+0.14, 0.16 s, as verification.kgd_leakoff_* check the path scenes, into free_path_leakoff.csv.
+
 Writes benchmarks/results/free_path_kgd.csv and prints a markdown table.
 
-    python3 benchmarks/free_path_kgd.py [build/hydrofrac] [--sizes 0.02,0.01] [--jobs 2]
+    python3 benchmarks/free_path_kgd.py [build/hydrofrac] [--sizes 0.02,0.01] [--jobs 2] [--seeds 1,2,3 | --leakoff]
 """
 import argparse
 import math
@@ -37,7 +42,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import h5py
 import numpy as np
-from rows_table import write_rows
+from rows_table import run_row, write_rows
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(root, "tools", "python"))
@@ -110,11 +115,11 @@ def yielded_energy(out):
     return G * float(np.sum(length * softening_share(damage)))
 
 
-def run(case, hydrofrac, work):
+def run(case, hydrofrac, work, scene="kgd_free.yaml"):
     name, size, extra, angle = case
-    out = os.path.join(work, name)
+    out = os.path.join(work, name.replace(" ", "_"))
     scaled_dt = 7e-7 * size / 0.01  # as kgd.yaml at 1 cm: the mass-scaled step grows with the element
-    command = [hydrofrac, "-scene", os.path.join(root, "input", "kgd_free.yaml"), "-mesh_refine_size", str(size),
+    command = [hydrofrac, "-scene", os.path.join(root, "input", scene), "-mesh_refine_size", str(size),
                "-mech_mass_scaling_dt", f"{scaled_dt:.3g}", "-output_dir", out, "-output_progress_interval", "0",
                "-output_plots", "0", "-output_fields_interval", "0.01", *extra]
     start = time.time()
@@ -125,9 +130,8 @@ def run(case, hydrofrac, work):
 
 def summarise(case, out, done, wall):
     name, size, extra, angle = case
-    row = {"case": name, "h_m": size, "exit": done.returncode, "wall_s": round(wall, 1)}
+    row = run_row(name, done, wall, h_m=size)
     if done.returncode != 0:
-        row["note"] = done.stderr.strip().splitlines()[-1] if done.stderr.strip() else ""
         return row
     col = series_columns(out)
     t, p, injected = col("time"), col("injection_pressure"), col("injected_volume")
@@ -151,11 +155,36 @@ def summarise(case, out, done, wall):
     return row
 
 
+LEAKOFF = {"kgd_leakoff_free.yaml": (1e-3, 2.1e-4), "kgd_leakoff_viscous_free.yaml": (0.02, 5.3e-3)}  # Q0, C_L
+
+
+def leakoff_summary(case, out, done, wall):
+    """Half the extent against Q0 sqrt(t) / (pi C') at 0.12, 0.14, 0.16 s; the share still stored; the shape."""
+    name, size, scene, angle = case
+    row = run_row(name, done, wall, h_m=size)
+    if done.returncode != 0:
+        return row
+    q0, c_l = LEAKOFF[scene]
+    col = series_columns(out)
+    t = col("time")
+    row.update(split_figures(col, int(np.argmax(col("injection_pressure")))))
+    for when in (0.12, 0.14, 0.16):
+        k = int(np.argmin(np.abs(t - when)))
+        exact = q0 * math.sqrt(t[k]) / (math.pi * 2 * c_l)
+        row[f"l_err_{when:g}_pct"] = round(100 * (0.5 * col("fracture_extent")[k] / exact - 1), 1)
+    row["stored_share_end"] = round(float(col("fracture_volume")[-1] / col("injected_volume")[-1]), 3)
+    direction, offset, tortuosity = fracture_shape(out, angle)
+    row.update(direction_deg=round(direction, 1), offset_m=round(offset, 3), tortuosity=round(tortuosity, 3))
+    return row
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("hydrofrac", nargs="?", default=os.path.join(root, "build", "hydrofrac"))
     parser.add_argument("--sizes", default="0.02,0.01")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--leakoff", action="store_true", help="instead: the Carter leak-off scenes on the band, "
+                        "into free_path_leakoff.csv")
     parser.add_argument("--seeds", default="", help="instead: the Delaunay mesh jittered by 0.3 (-mesh_jitter), "
                         "one run per seed, into free_path_kgd_seeds.csv")
     args = parser.parse_args()
@@ -163,6 +192,16 @@ def main():
     rotated = rotated_geometry(30, work)
     free = os.path.join(root, "input", "kgd_free.geo")
     cases = []
+    if args.leakoff:
+        cases = [(f"{scene[:-5]} h={float(size):g}", float(size), scene, 0.0) for size in args.sizes.split(",")
+                 for scene in LEAKOFF]
+        def run_leakoff(case):
+            name, size, scene, angle = case
+            return (case,) + run((name, size, [], angle), args.hydrofrac, work, scene)[1:]
+        with ThreadPoolExecutor(args.jobs) as pool:
+            results = [leakoff_summary(*r) for r in pool.map(run_leakoff, cases)]
+        write_rows(os.path.join(root, "benchmarks", "results", "free_path_leakoff.csv"), results)
+        return
     if args.seeds:
         for size in (float(s) for s in args.sizes.split(",")):
             for seed in args.seeds.split(","):
