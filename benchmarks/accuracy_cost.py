@@ -148,7 +148,10 @@ def kgd_options(work):
     return ["-scene", os.path.join(INPUT, "kgd.yaml")]
 
 
-def kgd_error(out):
+def kgd_error(out, length="fracture_length"):
+    """Worst of l and w0 against the K vertex at 0.03, 0.035, 0.04 s; on a free path (length =
+    "fracture_extent") the half-length is half the tip-to-tip extent: a free fracture zig-zags and its
+    wings may differ, the K vertex sets the total."""
     rows = list(csv.DictReader(open(os.path.join(out, "series.csv"))))
     e_prime = K_E / (1 - K_NU ** 2)
     k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * K_G)
@@ -156,9 +159,13 @@ def kgd_error(out):
     for t in (0.03, 0.035, 0.04):
         r = min(rows, key=lambda r: abs(float(r["time"]) - t))
         v = float(r["injected_volume"])
-        worst = max(worst, abs(0.5 * float(r["fracture_length"]) / (0.9324 * (e_prime * v / k_prime) ** (2 / 3)) - 1),
+        worst = max(worst, abs(0.5 * float(r[length]) / (0.9324 * (e_prime * v / k_prime) ** (2 / 3)) - 1),
                     abs(float(r["well_opening"]) / (0.6828 * (k_prime ** 2 * v / e_prime ** 2) ** (1 / 3)) - 1))
     return worst
+
+
+def kgd_free_options(work):
+    return ["-scene", os.path.join(INPUT, "kgd_free.yaml")]
 
 
 # ---------------------------------------------------------------- KGD, viscosity-dominated
@@ -263,6 +270,16 @@ PROBLEMS = {
                          ("pn = 1000 E", ["-mech_penalty_normal", "1e13"])]),  # 30 E: the rock's G is too small
         ],
     },
+    "kgd_free": {
+        "title": "KGD, toughness-dominated, free path (kgd_free scene, Delaunay); error: worst of half the extent "
+                 "and w0 at t = 0.03, 0.035, 0.04 s",
+        "options": kgd_free_options, "error": lambda out: kgd_error(out, "fracture_extent"), "quick": False,
+        "knobs": [
+            ("mesh size (band h)", [("h = 2 cm", ["-mesh_refine_size", "0.02", "-mech_mass_scaling_dt", "1.4e-6"]),
+                                    ("h = 1 cm", []),
+                                    ("h = 5 mm", ["-mesh_refine_size", "0.005", "-mech_mass_scaling_dt", "3.5e-7"])]),
+        ],
+    },
     "kgd_viscous": {
         "title": "KGD, viscosity-dominated (kgd_viscous scene); error: worst of l and w0 at t = 0.03, 0.035, 0.04 s",
         "options": kgd_viscous_options, "error": kgd_viscous_error, "quick": False,
@@ -305,7 +322,7 @@ def run_rung(hydrofrac, problem, options, work, cache):
     out = tempfile.mkdtemp(prefix="rung_", dir=work)
     command = [hydrofrac] + problem["options"](work) + resolve(options, work) + [
         "-output_dir", out, "-output_progress_interval", "0", "-output_plots", "0"]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=1800)
+    done = subprocess.run(command, capture_output=True, text=True, timeout=7200)  # the 5 mm free path: about 50 min
     if done.returncode == 2:  # bad input: the ladder itself is wrong
         raise RuntimeError(f"{' '.join(command)}\nexited 2: {done.stderr.strip()[-500:]}")
     if done.returncode != 0:  # a guard stopped the run: a result of the study, recorded as such
@@ -459,6 +476,10 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="hydrofrac_accuracy_") as work:
         results = study(args.hydrofrac, names, args.quick, work)
+    kept = {}  # a study of some problems keeps the others' rows from the last full one
+    if args.problems and os.path.exists(os.path.join(args.out, "accuracy_cost.csv")):
+        kept = {n: v for n, v in from_csv(os.path.join(args.out, "accuracy_cost.csv")).items() if n not in results}
+    results = {n: (kept.get(n) or results.get(n)) for n in PROBLEMS if n in kept or n in results}
     with open(os.path.join(args.out, "accuracy_cost.csv"), "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=["problem", "knob", "rung", "wall_s", "error", "limiting", "note"])
         writer.writeheader()
