@@ -134,18 +134,19 @@ CohesiveResponse plastic_point(const SofteningCurve& curve, const CrackStrength&
   const Shear shear = shear_strength(s, compressive);
   const double delta_p = 2.0 * s.tensile / kn;
   const double excess_n = std::max(0.0, opening - delta_p) / s.opening_softening;
-  const double released_from = stored_plastic(curve, s, kn, kt, opening, slip, state.damage, state.plastic_slip);
-  auto envelope = [&](double damage) { return shear.residual + curve(damage) * (shear.strength - shear.residual); };
+  auto envelope = [&](double f) { return shear.residual + f * (shear.strength - shear.residual); };
   auto mixed = [&](double plastic) {
     return std::min(1.0, std::hypot(excess_n, std::abs(plastic) / s.slip_softening));
   };
   const double damage_before = state.damage, plastic_before = state.plastic_slip;
-  double damage = std::max(state.damage, mixed(state.plastic_slip));
-  const double trial = kt * (slip - state.plastic_slip);
-  if (std::abs(trial) > envelope(damage)) {  // return to the envelope; the plastic slip softens it
-    const double plastic = slip - std::copysign(envelope(damage), trial) / kt;
-    damage = std::max(damage, mixed(plastic));
-    state.plastic_slip = slip - std::copysign(std::min(std::abs(trial), envelope(damage)), trial) / kt;
+  const double f_before = curve(damage_before);  // the one evaluation of f an elastic step needs
+  double damage = std::max(damage_before, mixed(plastic_before));
+  double f_now = damage > damage_before ? curve(damage) : f_before;
+  const double trial = kt * (slip - plastic_before);
+  if (std::abs(trial) > envelope(f_now)) {  // return to the envelope; the plastic slip softens it
+    const double plastic = slip - std::copysign(envelope(f_now), trial) / kt;
+    if (mixed(plastic) > damage) damage = mixed(plastic), f_now = curve(damage);
+    state.plastic_slip = slip - std::copysign(std::min(std::abs(trial), envelope(f_now)), trial) / kt;
   }
   CohesiveResponse r;
   if (damage >= 1.0) {
@@ -154,16 +155,19 @@ CohesiveResponse plastic_point(const SofteningCurve& curve, const CrackStrength&
     const double plastic = std::abs(state.plastic_slip) / s.slip_softening;
     const double tensile_share = excess_n * excess_n / std::max(excess_n * excess_n + plastic * plastic, 1e-300);
     r = joint(s, kn, kt, opening, slip, state);
-    r.dissipated += released_from - joint_energy(kn, kt, opening, slip, state);
+    r.dissipated += stored_plastic(curve, s, kn, kt, opening, slip, damage_before, plastic_before) -
+                    joint_energy(kn, kt, opening, slip, state);
     r.broke = tensile_share > 0.9 ? BreakMode::Tensile : tensile_share < 0.1 ? BreakMode::Shear : BreakMode::Mixed;
     return r;
   }
   state.damage = damage;
   // Released: the normal spring's loss at this opening, and the plastic slip at the envelope's mean over
   // the step (the trapezoid, as the work is integrated; the stored drop at fixed slip would overcount by
-  // kt ds / 2 per unit of plastic slip).
-  r.dissipated = normal_stored(curve, s, kn, opening, damage_before) - normal_stored(curve, s, kn, opening, damage) +
-                 0.5 * (envelope(damage_before) + envelope(damage)) * std::abs(state.plastic_slip - plastic_before);
+  // kt ds / 2 per unit of plastic slip). An elastic step releases nothing.
+  if (damage > damage_before)
+    r.dissipated = normal_stored(curve, s, kn, opening, damage_before) - normal_stored(curve, s, kn, opening, damage);
+  if (state.plastic_slip != plastic_before)
+    r.dissipated += 0.5 * (envelope(f_before) + envelope(f_now)) * std::abs(state.plastic_slip - plastic_before);
   const double elastic_slip = slip - state.plastic_slip;
   r.tau = kt * elastic_slip;
   if (state.damage == 0.0) {
@@ -172,7 +176,7 @@ CohesiveResponse plastic_point(const SofteningCurve& curve, const CrackStrength&
     return r;
   }
   const double delta_d = delta_p + state.damage * s.opening_softening;
-  r.sigma = opening < 0.0 ? kn * opening : curve(state.damage) * s.tensile * std::min(1.0, opening / delta_d);
+  r.sigma = opening < 0.0 ? kn * opening : f_now * s.tensile * std::min(1.0, opening / delta_d);
   return r;
 }
 

@@ -209,8 +209,8 @@ bool FdemSolver::assign_crack_strength(int c, double scatter) {
   const double gi = factor * pick(&PairStrength::fracture_energy_mode1, &Material::fracture_energy_mode1);
   const double gii = factor * pick(&PairStrength::fracture_energy_mode2, &Material::fracture_energy_mode2);
   f.opening_softening[c] = softening_length(options_.softening, gi, f.tensile[c], 2.0 * f.tensile[c] / kn);
-  f.slip_softening[c] = options_.softening.plastic_shear  // the plastic slip that breaks (crack_law.cpp)
-                            ? gii / (f.cohesion[c] * options_.softening.integral)
+  f.slip_softening[c] = options_.softening.plastic_shear
+                            ? plastic_slip_softening(options_.softening, gii, f.cohesion[c])
                             : softening_length(options_.softening, gii, f.cohesion[c], 2.0 * f.cohesion[c] / kt);
   if (f.opening_softening[c] > 0.0 && f.slip_softening[c] > 0.0) return weak_plane;
   const Material& weak = ma.tensile_strength <= mb.tensile_strength ? ma : mb;

@@ -25,7 +25,7 @@ struct LawSetup {
     strength.tan_internal = std::tan(30 * M_PI / 180);
     strength.tan_residual = std::tan(25 * M_PI / 180);
     strength.opening_softening = softening_length(curve, kGI, kFt, 2 * kFt / kStiffness);
-    strength.slip_softening = plastic_shear ? kGII / (kCohesion * curve.integral)  // as FdemSolver::assign_crack_strength
+    strength.slip_softening = plastic_shear ? plastic_slip_softening(curve, kGII, kCohesion)
                                             : softening_length(curve, kGII, kCohesion, 2 * kCohesion / kStiffness);
   }
 };

@@ -72,4 +72,10 @@ inline double softening_length(const SofteningCurve& curve, double fracture_ener
   return (fracture_energy / strength - 2.0 / 3.0 * peak_displacement) / curve.integral;
 }
 
+// The plastic shear branch's s_soft: the plastic slip over which its envelope softens, so that the plastic
+// work to break in pure shear is G.
+inline double plastic_slip_softening(const SofteningCurve& curve, double fracture_energy, double cohesion) {
+  return fracture_energy / (cohesion * curve.integral);
+}
+
 }  // namespace hydrofrac
