@@ -67,6 +67,7 @@ hydrofrac_script_test(verification parameter_study 600 ${PROJECT_SOURCE_DIR}/too
 hydrofrac_script_test(verification installed_tree 300 ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR})
 hydrofrac_script_test(verification leakoff_scene 300 $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
 hydrofrac_script_test(verification granite_disc 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc.yaml)
+hydrofrac_script_test(verification granite_grains 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/granite_disc_grains.yaml)
 hydrofrac_script_test(verification granite_lubrication 600 $<TARGET_FILE:hydrofrac>
                       ${HF_INPUT}/granite_disc_lubrication.yaml)
 hydrofrac_script_test(verification effects_cost 300 $<TARGET_FILE:hydrofrac> ${HF_SCENE} ${HF_INPUT}/kgd.yaml)

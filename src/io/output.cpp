@@ -71,7 +71,8 @@ FieldWriter::FieldWriter(const std::string& dir, const OutputMesh& mesh, StateAr
     : dir_(dir),
       node_count_(static_cast<int>(mesh.node_xy.size() / 2)),
       triangle_count_(static_cast<int>(mesh.triangle_nodes.size() / 3)),
-      crack_count_(static_cast<int>(mesh.crack_nodes.size() / 2)) {
+      crack_count_(static_cast<int>(mesh.crack_nodes.size() / 2)),
+      has_grains_(!mesh.triangle_grain.empty()) {
   if (restart) {
     archive(*restart);
     if (reopen()) {
@@ -94,6 +95,7 @@ void FieldWriter::create(const OutputMesh& mesh) {
   write_dataset(group, "cracks", mesh.crack_nodes, crack_count_, 2);
   write_dataset(group, "region", mesh.triangle_region, triangle_count_, 1);
   write_dataset(group, "material", mesh.triangle_material, triangle_count_, 1);
+  if (!mesh.triangle_grain.empty()) write_dataset(group, "grain", mesh.triangle_grain, triangle_count_, 1);
   write_dataset(group, "crack_preexisting", mesh.crack_preexisting, crack_count_, 1);
   H5Gclose(group);
   check_h5(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush fields.h5");
@@ -235,7 +237,8 @@ void FieldWriter::write_xdmf() const {
       const FieldFrame& layout = layouts_[i];
       attributes(layout.node_fields, static_cast<int>(i), "Node", node_count_);
       if (grid == 0) {
-        for (const char* cell_field : {"region", "material"}) {
+        for (const char* cell_field : {"region", "material", "grain"}) {
+          if (!has_grains_ && std::string(cell_field) == "grain") continue;
           x << "      <Attribute Name=\"" << cell_field << "\" AttributeType=\"Scalar\" Center=\"Cell\">";
           item(std::string("/mesh/") + cell_field, triangle_count_, 1, true);
           x << "</Attribute>\n";

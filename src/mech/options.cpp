@@ -1,11 +1,14 @@
 #include "hydrofrac/mech/options.hpp"
 
+#include "hydrofrac/mech/heterogeneity.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
+#include "hydrofrac/mech/heterogeneity.hpp"
 
 namespace hydrofrac {
 
@@ -368,41 +371,6 @@ PetscErrorCode read_options_block(MPI_Comm comm, MechOptions& o,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-void validate_heterogeneity(const MechOptions& o) {
-  const GrainOptions& g = o.grains;
-  if (g.count < 0) throw InputError("option -mech_grains = " + std::to_string(g.count) + " must be >= 0");
-  if (g.count > 0) {
-    if (g.minerals.empty()) throw InputError("option -mech_grains needs -mech_grain_minerals (a comma list)");
-    if (g.fractions.size() != g.minerals.size())
-      throw InputError("option -mech_grain_fractions: give one area fraction per mineral (" +
-                       std::to_string(g.minerals.size()) + "), got " + std::to_string(g.fractions.size()));
-    double sum = 0;
-    for (double f : g.fractions) {
-      require_range("mech_grain_fractions", f, 0.0, 1.0, true, true, "");
-      sum += f;
-    }
-    if (std::abs(sum - 1.0) > 1e-6)
-      throw InputError("option -mech_grain_fractions: the fractions sum to " + format_number(sum) + ", not 1");
-  }
-  if (o.weibull_modulus != 0.0) require_range("mech_weibull_modulus", o.weibull_modulus, 1.0, 100.0, true, true, "");
-  require_range("mech_bedding_strength_ratio", o.bedding_ratio, 0.0, 1.0, false, true, "");
-  std::vector<std::pair<std::string, const PairStrength*>> interfaces;
-  for (const PairStrength& p : o.pairs) interfaces.emplace_back("mech_pair_" + p.first + "_" + p.second + "_", &p);
-  for (const PairStrength& c : o.curve_strengths) interfaces.emplace_back("mech_curve_" + c.first + "_", &c);
-  for (const auto& [prefix, pointer] : interfaces) {
-    const PairStrength& p = *pointer;
-    for (auto [name, value] : {std::pair{"tensile_strength", p.tensile_strength}, {"cohesion", p.cohesion},
-                               {"fracture_energy_mode1", p.fracture_energy_mode1},
-                               {"fracture_energy_mode2", p.fracture_energy_mode2}})
-      if (!std::isnan(value)) require_positive((prefix + name).c_str(), value, "SI");
-    for (auto [name, value] : {std::pair{"friction_angle", p.friction_angle},
-                               {"residual_friction_angle", p.residual_friction_angle}})
-      if (!std::isnan(value)) require_range((prefix + name).c_str(), value, 0.0, 90.0, true, false, "degrees");
-    if (!std::isnan(p.residual_cohesion))
-      require_nonnegative((prefix + "residual_cohesion").c_str(), p.residual_cohesion, "Pa");
-  }
-}
-
 void validate_material(const Material& m, bool fracturing) {
   std::string p = m.region.empty() ? "mech_" : "mech_region_" + m.region + "_";
   require_positive((p + "youngs_modulus").c_str(), m.youngs_modulus, "Pa");
@@ -480,6 +448,7 @@ MechOptions read_mech_options(MPI_Comm comm, bool fracturing, bool contact_full)
 
 void resolve_mech_options(MechOptions& options, const ContinuumMesh& mesh) {
   const auto& minerals = options.grains.minerals;
+  check_grain_source(options, mesh);
   for (size_t k = 1; k < options.materials.size(); ++k) {
     if (std::find(minerals.begin(), minerals.end(), options.materials[k].region) != minerals.end()) continue;
     const std::string option = "mech_region_" + options.materials[k].region + "_...";

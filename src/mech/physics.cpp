@@ -37,6 +37,7 @@ bool MechanicsPhysics::output_mesh(OutputMesh& out, OutputLayout& layout) const 
     out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
   out.triangle_region = mesh_.triangle_region;
   for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
+  out.triangle_grain = solver_->triangle_grain();
   out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
   layout.fdem = true;
   layout.node_vertex = topology_.node_vertex;

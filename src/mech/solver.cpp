@@ -83,13 +83,15 @@ void FdemSolver::setup_triangles() {
     double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
     for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / node_mass;
   }
-  if (options_.grains.count > 0) {
+  if (options_.grains.count > 0 || mesh_.grain_count > 0) {
     GrainSample grains = make_grains(mesh_, options_);
-    tri_.material = std::move(grains.triangle_material);
     for (int t = 0; t < n_tri; ++t) {
+      if (grains.triangle_material[t] < 0) continue;  // outside the grains' surface: its region's material
+      tri_.material[t] = grains.triangle_material[t];
       const double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
       for (int k = 0; k < 3; ++k) nodes_.inv_mass[3 * t + k] = 1.0 / node_mass;
     }
+    triangle_grain_ = std::move(grains.triangle_grain);
   }
   if (options_.insitu_on) {
     tri_.s0xx.assign(n_tri, options_.insitu_stress[0]);
@@ -171,14 +173,19 @@ void FdemSolver::setup_fracture() {
 
 // The strength of crack element c: an embedded curve's own (a weak plane when it sets an intact
 // property: returns true; a joint of its own friction when it sets only residual ones), else its
-// material pair's, else the weaker side's; times the scatter and bedding factors.
+// material pair's (with conforming grains only between two grains: inside one it is the mineral's
+// own), else the weaker side's; times the scatter and bedding factors.
 bool FdemSolver::assign_crack_strength(int c, double scatter) {
   Fracture& f = fracture_;
-  const Material& ma = options_.materials[tri_.material[topology_.crack_a0[c] / 3]];
-  const Material& mb = options_.materials[tri_.material[topology_.crack_b0[c] / 3]];
+  const int ta = topology_.crack_a0[c] / 3, tb = topology_.crack_b0[c] / 3;
+  const Material& ma = options_.materials[tri_.material[ta]];
+  const Material& mb = options_.materials[tri_.material[tb]];
+  const bool intragranular = mesh_.grain_count > 0 && triangle_grain_[ta] >= 0 && triangle_grain_[ta] == triangle_grain_[tb];
   const PairStrength* pair = nullptr;
   for (const PairStrength& p : options_.pairs)
-    if ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)) pair = &p;
+    if (!intragranular &&
+        ((p.first == ma.region && p.second == mb.region) || (p.first == mb.region && p.second == ma.region)))
+      pair = &p;
   bool weak_plane = false, own_curve = false;
   if (topology_.crack_preexisting[c]) {
     const int group = mesh_.edge_curve_group[topology_.crack_edge[c]];

@@ -12,6 +12,8 @@
 #include "hydrofrac/core/log.hpp"
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
+#include "gmsh_grains.hpp"
+#include "gmsh_model.hpp"
 #include "jitter.hpp"
 
 namespace hydrofrac {
@@ -22,8 +24,8 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
   char* groups[64] = {nullptr};
   PetscInt group_count = 64;
   PetscBool have_groups = PETSC_FALSE;
-  char surface[256] = "", name[256] = "dfn";
-  PetscInt seed = static_cast<PetscInt>(o.dfn.seed);
+  char surface[256] = "", name[256] = "dfn", grain_surface[256] = "";
+  PetscInt seed = static_cast<PetscInt>(o.dfn.seed), grain_seed = static_cast<PetscInt>(o.grains.seed);
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, "mesh_", "Mesh (gmsh) options", "mesh");
   PetscCall(PetscOptionsString("-file", "Geometry .geo (meshed with gmsh) or mesh .msh (format 4.1)", "", file, file,
@@ -63,7 +65,20 @@ PetscErrorCode read_options_block(MPI_Comm comm, MeshOptions& o) {
   PetscCall(PetscOptionsReal("-dfn_orientation_std", "Standard deviation of the orientation, normal (degrees)", "",
                              o.dfn.orientation_std, &o.dfn.orientation_std, nullptr));
   PetscCall(PetscOptionsInt("-dfn_seed", "Seed of the DFN generator (-)", "", seed, &seed, nullptr));
+  PetscCall(PetscOptionsInt("-grains",
+                            "Conforming Voronoi grains cut into the surface: straight grain edges the mesh "
+                            "follows (OpenCASCADE .geo); 0 = none (-)",
+                            "", o.grains.count, &o.grains.count, nullptr));
+  PetscCall(PetscOptionsString("-grain_surface", "Physical surface the grains fill (default: the first)", "",
+                               grain_surface, grain_surface, sizeof grain_surface, nullptr));
+  PetscCall(PetscOptionsInt("-grain_seed", "Seed of the grain generator (-)", "", grain_seed, &grain_seed, nullptr));
+  PetscCall(PetscOptionsReal("-grain_elements_across",
+                             "Elements across the narrowest grain: the element size inside the grains is the "
+                             "seed spacing (0.7 of the mean) over this (-)",
+                             "", o.grains.elements_across, &o.grains.elements_across, nullptr));
   PetscOptionsEnd();
+  o.grains.surface = grain_surface;
+  o.grains.seed = grain_seed;
   o.dfn.surface = surface;
   o.dfn.name = name;
   o.dfn.seed = seed;
@@ -135,6 +150,13 @@ MeshOptions read_mesh_options(MPI_Comm comm) {
     require_nonnegative("mesh_dfn_orientation_std", o.dfn.orientation_std, "degrees");
     o.dfn.clearance = 0.5 * o.size;
   }
+  if (o.grains.count < 0)
+    throw InputError("option -mesh_grains = " + std::to_string(o.grains.count) + " must be >= 0");
+  if (o.grains.count > 0 && !ends_with(o.file, ".geo"))
+    throw InputError("option -mesh_grains: grains are cut into a .geo geometry, not into a .msh mesh");
+  if (!(o.grains.elements_across >= 1.0))
+    throw InputError("option -mesh_grain_elements_across = " + format_number(o.grains.elements_across) +
+                     " is out of range: at least 1 element across a grain");
   if (!(o.jitter >= 0.0 && o.jitter <= 0.4))
     throw InputError("option -mesh_jitter = " + format_number(o.jitter) +
                      " is out of range: a fraction of the shortest edge at a node, from 0 to 0.4");
@@ -159,28 +181,30 @@ std::vector<double> curves_of(const std::vector<double>& surfaces) {
   return curves;
 }
 
-// The refined size all through the surfaces (and on their boundaries), the smaller of it and `outside`.
-int refine_inside(const std::vector<double>& surfaces, const std::vector<double>& their_curves, double size,
-                  int outside) {
+// A size all through the surfaces (and on their boundaries); nothing set elsewhere.
+int restricted_size(const std::vector<double>& surfaces, const std::vector<double>& their_curves, double size) {
   int inside = gmsh::model::mesh::field::add("MathEval");
   gmsh::model::mesh::field::setString(inside, "F", format_number(size));
   int restrict = gmsh::model::mesh::field::add("Restrict");
   gmsh::model::mesh::field::setNumber(restrict, "InField", inside);
   gmsh::model::mesh::field::setNumbers(restrict, "SurfacesList", surfaces);
   gmsh::model::mesh::field::setNumbers(restrict, "CurvesList", their_curves);
+  return restrict;
+}
+
+// The refined size all through the surfaces, the smaller of it and `outside`.
+int refine_inside(const std::vector<double>& surfaces, const std::vector<double>& their_curves, double size,
+                  int outside) {
   int smallest = gmsh::model::mesh::field::add("Min");
-  gmsh::model::mesh::field::setNumbers(smallest, "FieldsList", {static_cast<double>(outside), static_cast<double>(restrict)});
+  gmsh::model::mesh::field::setNumbers(
+      smallest, "FieldsList",
+      {static_cast<double>(outside), static_cast<double>(restricted_size(surfaces, their_curves, size))});
   return smallest;
 }
 
-void set_size_fields(const MeshOptions& o, const std::string& source) {
-  gmsh::option::setNumber("Mesh.MeshSizeMax", o.size);
-  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
-  gmsh::option::setNumber("Mesh.Algorithm", o.algorithm);
-  if (o.refine_groups.empty()) return;
+// The -mesh_refine field, or -1 when nothing is refined.
+int refine_field(const MeshOptions& o, const std::string& source) {
+  if (o.refine_groups.empty()) return -1;
   std::vector<double> curves, points, surfaces;
   gmsh::vectorpair groups;
   gmsh::model::getPhysicalGroups(groups);
@@ -212,55 +236,33 @@ void set_size_fields(const MeshOptions& o, const std::string& source) {
   gmsh::model::mesh::field::setNumber(threshold, "SizeMax", o.size);
   gmsh::model::mesh::field::setNumber(threshold, "DistMin", 0.0);
   gmsh::model::mesh::field::setNumber(threshold, "DistMax", o.refine_distance);
-  gmsh::model::mesh::field::setAsBackgroundMesh(
-      surfaces.empty() ? threshold : refine_inside(surfaces, surface_curves, o.refine_size, threshold));
+  return surfaces.empty() ? threshold : refine_inside(surfaces, surface_curves, o.refine_size, threshold);
+}
+
+// The grains take their element size all through (when finer than -mesh_size).
+void set_size_fields(const MeshOptions& o, const std::string& source, const GrainPieces& grains) {
+  gmsh::option::setNumber("Mesh.MeshSizeMax", o.size);
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.Algorithm", o.algorithm);
+  int field = refine_field(o, source);
+  if (!grains.surfaces.empty() && grains.element_size < o.size) {
+    const std::vector<double> surfaces(grains.surfaces.begin(), grains.surfaces.end());
+    field = field < 0 ? restricted_size(surfaces, curves_of(surfaces), grains.element_size)
+                      : refine_inside(surfaces, curves_of(surfaces), grains.element_size, field);
+  }
+  if (field >= 0) gmsh::model::mesh::field::setAsBackgroundMesh(field);
 }
 
 // Places the DFN inside its surface and embeds it, split where segments cross (built-in kernel).
 void add_dfn(const MeshOptions& o) {
-  int surface = -1;
-  gmsh::vectorpair groups;
-  gmsh::model::getPhysicalGroups(groups, 2);
-  for (auto [dim, tag] : groups) {
-    std::string name;
-    gmsh::model::getPhysicalName(dim, tag, name);
-    if (!o.dfn.surface.empty() && name != o.dfn.surface) continue;
-    std::vector<int> entities;
-    gmsh::model::getEntitiesForPhysicalGroup(dim, tag, entities);
-    if (!entities.empty()) surface = entities.front();
-    break;
-  }
-  if (surface < 0) {
-    gmsh::vectorpair surfaces;
-    gmsh::model::getEntities(surfaces, 2);
-    if (!o.dfn.surface.empty() || surfaces.empty())
-      throw InputError("option -mesh_dfn_surface = " + o.dfn.surface + ": no such physical surface in " + o.file);
-    surface = surfaces.front().second;
-  }
+  const int surface = model_surface(o.dfn.surface, "mesh_dfn_surface", o.file);
   double x0, y0, z0, x1, y1, z1;
   gmsh::model::getBoundingBox(2, surface, x0, y0, z0, x1, y1, z1);
-  // Even-odd test against the surface's boundary curves sampled finely (holes included).
-  std::vector<std::pair<double, double>> edges;  // polyline vertices, two per sampled edge
-  gmsh::vectorpair boundary;
-  gmsh::model::getBoundary({{2, surface}}, boundary, false, false, false);
-  for (auto [dim, curve] : boundary) {
-    std::vector<double> low, high, coord;
-    gmsh::model::getParametrizationBounds(1, std::abs(curve), low, high);
-    std::vector<double> params;
-    for (int k = 0; k <= 128; ++k) params.push_back(low[0] + (high[0] - low[0]) * k / 128.0);
-    gmsh::model::getValue(1, std::abs(curve), params, coord);
-    for (int k = 0; k < 128; ++k)
-      edges.insert(edges.end(), {{coord[3 * k], coord[3 * k + 1]}, {coord[3 * k + 3], coord[3 * k + 4]}});
-  }
-  auto inside = [&edges](double x, double y) {
-    bool in = false;
-    for (size_t k = 0; k < edges.size(); k += 2) {
-      const auto [ax, ay] = edges[k];
-      const auto [bx, by] = edges[k + 1];
-      if ((ay > y) != (by > y) && x < ax + (y - ay) * (bx - ax) / (by - ay)) in = !in;
-    }
-    return in;
-  };
+  const BoundaryPolyline boundary = sample_boundary(surface);
+  auto inside = [&boundary](double x, double y) { return boundary.inside(x, y); };
   const std::vector<double> pieces = split_at_crossings(sample_dfn(o.dfn, x0, y0, x1, y1, inside));
   std::map<std::pair<double, double>, int> points;
   auto point = [&points](double x, double y) {
@@ -284,6 +286,8 @@ std::string group_name(int dim, int tag) {
 }
 
 // Vertex index for a gmsh node tag, creating it on first use.
+constexpr int kNoGrains = -2;  // the model has no grains: no triangle_grain at all
+
 struct VertexMap {
   std::unordered_map<std::size_t, std::pair<double, double>> coordinates;
   std::unordered_map<std::size_t, int> index;
@@ -298,7 +302,7 @@ struct VertexMap {
   }
 };
 
-void extract_surface(int entity, int region, ContinuumMesh& mesh, VertexMap& vertices) {
+void extract_surface(int entity, int region, int grain, ContinuumMesh& mesh, VertexMap& vertices) {
   std::vector<int> types;
   gmsh::model::mesh::getElementTypes(types, 2, entity);
   for (int type : types)
@@ -316,6 +320,7 @@ void extract_surface(int entity, int region, ContinuumMesh& mesh, VertexMap& ver
     negative += twice_area < 0;
     mesh.triangle_vertices.insert(mesh.triangle_vertices.end(), {v[0], v[1], v[2]});
     mesh.triangle_region.push_back(region);
+    if (grain != kNoGrains) mesh.triangle_grain.push_back(grain);
   }
   // A surface meshed clockwise is a convention, not an error: flip it whole.
   // Mixed orientation inside one surface is an inverted triangle; finish_mesh reports it.
@@ -324,7 +329,7 @@ void extract_surface(int entity, int region, ContinuumMesh& mesh, VertexMap& ver
       std::swap(mesh.triangle_vertices[3 * t + 1], mesh.triangle_vertices[3 * t + 2]);
 }
 
-void extract_mesh(ContinuumMesh& mesh) {
+void extract_mesh(ContinuumMesh& mesh, const GrainPieces& grains) {
   VertexMap vertices;
   {
     std::vector<std::size_t> tags;
@@ -353,7 +358,13 @@ void extract_mesh(ContinuumMesh& mesh) {
   }
   std::vector<std::pair<int, int>> ordered(surface_region.begin(), surface_region.end());
   std::sort(ordered.begin(), ordered.end());
-  for (auto [entity, region] : ordered) extract_surface(entity, region, mesh, vertices);
+  for (auto [entity, region] : ordered) {
+    const auto grain = grains.grain_of_surface.find(entity);
+    extract_surface(entity, region,
+                    grains.count == 0 ? kNoGrains : grain == grains.grain_of_surface.end() ? -1 : grain->second, mesh,
+                    vertices);
+  }
+  mesh.grain_count = grains.count;
 
   for (auto [dim, tag] : groups) {
     if (dim == 1) {
@@ -387,6 +398,7 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
   if (!std::ifstream(options.file).good())
     throw InputError("mesh " + options.file + ": file not found or not readable");
   std::unique_ptr<GmshSession> session;
+  GrainPieces grains;
   try {
     session = std::make_unique<GmshSession>(options.verbosity);
     {
@@ -394,7 +406,8 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
       gmsh::open(options.file);
       if (ends_with(options.file, ".geo")) {
         if (options.dfn.count > 0) add_dfn(options);
-        set_size_fields(options, options.file);
+        if (options.grains.count > 0) grains = add_grains(options.grains, options.file);
+        set_size_fields(options, options.file, grains);
         gmsh::model::mesh::generate(2);
       }
       if (options.jitter > 0.0) jitter_surface_nodes(options.jitter, options.jitter_seed);
@@ -404,7 +417,7 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
       }
     }
     LogEventScope scope(events.mesh_extract);
-    extract_mesh(mesh);
+    extract_mesh(mesh, grains);
     session->print_warnings();
   } catch (const Error&) {
     throw;
@@ -415,6 +428,12 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
                      " (run with -mesh_verbosity 2 to see its log)");
   }
   finish_mesh(mesh);
+  if (grains.count > 0)
+    PetscPrintf(PETSC_COMM_WORLD,
+                "mesh: %d conforming grains in %zu pieces (%d cut off by the boundary joined a neighbour); seed "
+                "spacing %.3g m, elements %.3g m inside them\n",
+                grains.count, grains.surfaces.size(), grains.joined, grains.spacing,
+                std::min(grains.element_size, options.size));
   return mesh;
 }
 

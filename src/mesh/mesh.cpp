@@ -86,12 +86,13 @@ void reorder_for_locality(ContinuumMesh& mesh) {
                 t};
   }
   std::sort(keyed.begin(), keyed.end());
-  std::vector<int> new_vertex(n_vertex, -1), triangles(3 * n_tri), regions(n_tri);
+  std::vector<int> new_vertex(n_vertex, -1), triangles(3 * n_tri), regions(n_tri), grains(mesh.triangle_grain.size());
   std::vector<double> x(n_vertex), y(n_vertex);
   int next = 0;
   for (int t = 0; t < n_tri; ++t) {
     const int old = keyed[t].second;
     regions[t] = mesh.triangle_region[old];
+    if (!grains.empty()) grains[t] = mesh.triangle_grain[old];
     for (int k = 0; k < 3; ++k) {
       int& v = new_vertex[mesh.triangle_vertices[3 * old + k]];
       if (v < 0) v = next++, x[v] = mesh.vertex_x[mesh.triangle_vertices[3 * old + k]],
@@ -103,6 +104,7 @@ void reorder_for_locality(ContinuumMesh& mesh) {
     throw InputError("mesh " + mesh.source + ": " + std::to_string(n_vertex - next) + " vertices belong to no triangle (a physical point or curve not embedded in a surface?)");
   mesh.vertex_x = std::move(x), mesh.vertex_y = std::move(y);
   mesh.triangle_vertices = std::move(triangles), mesh.triangle_region = std::move(regions);
+  mesh.triangle_grain = std::move(grains);
   for (CurveGroup& g : mesh.curve_groups)
     for (int& v : g.segment_vertices) v = new_vertex[v];
   for (PointGroup& g : mesh.point_groups)

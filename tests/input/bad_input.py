@@ -30,6 +30,7 @@ with open(unset_typo, "w") as f:  # the scene's own options, one of them misspel
 unset_alone = os.path.join(work, "unset_alone.yaml")
 with open(unset_alone, "w") as f:
     f.write("unset: mech_tensile_strength\ntime:\n  end: 1\n")
+grain_geo = os.path.join(os.path.dirname(scene), "granite_disc_grains.geo")  # OpenCASCADE, for -mesh_grains
 truncated_checkpoint = os.path.join(work, "truncated.h5")
 with open(truncated_checkpoint, "wb") as f:
     f.write(b"\x89HDF\r\n\x1a\n" + bytes(100))  # an HDF5 signature and nothing after it
@@ -73,6 +74,13 @@ cases = [
     ("empty physical group", ["-mesh_file", empty_group, "-mech_bc_empty", "fixed"], ["-mech_bc_empty", "'empty'", "rim"]),
     ("DFN segments cannot fit", ["-mesh_dfn_count", "3", "-mesh_dfn_length_mean", "0.2"],
      ["-mesh_dfn_count", "only 0 segments fit"]),
+    ("grains in a built-in geometry", ["-mesh_grains", "50"], ["-mesh_grains", "OpenCASCADE"]),
+    ("grains without minerals", ["-mesh_file", grain_geo, "-mesh_grains", "20"], ["-mesh_grains", "-mech_grain_minerals"]),
+    ("grains from mesh and mech", ["-mesh_file", grain_geo, "-mesh_grains", "20", "-mech_grains", "10",
+                                   "-mech_grain_minerals", "quartz", "-mech_grain_fractions", "1",
+                                   "-mech_region_quartz_youngs_modulus", "5e10"], ["-mech_grains = 10", "-mesh_grains"]),
+    ("under one element a grain", ["-mesh_file", grain_geo, "-mesh_grains", "20", "-mesh_grain_elements_across", "0.5"],
+     ["-mesh_grain_elements_across", "0.5", "at least 1"]),
     ("truncated checkpoint", ["-restart", truncated_checkpoint], ["-restart", "truncated.h5", "truncated or corrupt"]),
     ("missing checkpoint", ["-restart", os.path.join(work, "none.h5")], ["-restart", "none.h5", "not found"]),
     ("negative checkpoint interval", ["-checkpoint_interval", "-1"], ["-checkpoint_interval", "-1"]),

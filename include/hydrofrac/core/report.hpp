@@ -27,6 +27,7 @@ struct OutputMesh {
   std::vector<int> crack_nodes;        // 2 per crack (the A-side nodes of a crack element, or an edge's ends)
   std::vector<int> triangle_region;
   std::vector<int> triangle_material;  // material (region override or grain mineral) index
+  std::vector<int> triangle_grain;     // grain, -1 outside the grains; empty = no grains (not written)
   std::vector<int> crack_preexisting;
 };
 

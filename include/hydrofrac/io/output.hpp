@@ -40,6 +40,7 @@ class FieldWriter {
   std::string dir_;
   hid_t file_ = -1;
   int node_count_, triangle_count_, crack_count_;
+  bool has_grains_;  // /mesh/grain written
   std::vector<double> times_;
   std::vector<FieldFrame> layouts_;  // names/components of each frame (values dropped)
 };

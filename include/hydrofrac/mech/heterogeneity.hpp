@@ -10,15 +10,24 @@
 namespace hydrofrac {
 
 struct GrainSample {
-  std::vector<int> triangle_grain;     // Voronoi grain of each triangle
+  std::vector<int> triangle_grain;     // Voronoi grain of each triangle, -1 outside the grains
   std::vector<int> triangle_material;  // index into MechOptions::materials
   std::vector<double> mineral_area;    // area per mineral, m2
 };
 
-// Seeds `count` grains uniformly in the mesh's bounding box, gives each triangle the grain whose
-// seed is nearest its centroid, then assigns minerals to grains (in a seeded random order, each to
-// the mineral furthest below its target area) so the area fractions come out right.
+// The grains: the mesh's conforming ones when it has them (-mesh_grains; -1 outside their surface),
+// else `count` seeds uniform in the mesh's bounding box, each triangle the grain whose seed is nearest
+// its centroid. Then minerals go to grains (in a seeded random order, each to the mineral furthest
+// below its target area) so the area fractions come out right; triangle_material is -1 outside.
 GrainSample make_grains(const ContinuumMesh& mesh, const MechOptions& options);
+
+// The -mech_grains, -mech_grain_*, Weibull, bedding and interface-strength options: InputError naming
+// the option when out of range.
+void validate_heterogeneity(const MechOptions& options);
+
+// Grains come from -mech_grains (nearest seed per triangle) or the mesh's conforming ones
+// (-mesh_grains), not both; the mesh's need their minerals.
+void check_grain_source(const MechOptions& options, const ContinuumMesh& mesh);
 
 // Per-crack-element strength factors, mean 1: Weibull with modulus m (seeded).
 std::vector<double> weibull_factors(int count, double modulus, unsigned long seed);

@@ -107,6 +107,7 @@ class FdemSolver {
   // Checkpoints: stores (or restores) everything the steps change; the setup rebuilds the rest.
   void archive(StateArchive& a);
   int triangle_material(int t) const { return tri_.material[t]; }
+  const std::vector<int>& triangle_grain() const { return triangle_grain_; }  // empty without grains
   const MechOptions& options() const { return options_; }
   const FdemTopology& topology() const { return topology_; }
 
@@ -226,6 +227,7 @@ class FdemSolver {
   LogEvents events_;
   NodeState nodes_;
   Triangles tri_;
+  std::vector<int> triangle_grain_;  // grain of each triangle (-mech_grains or -mesh_grains), -1 outside; empty = none
   Cracks crack_;
   Fracture fracture_;
   std::unique_ptr<Contact> contact_;  // only with -effects_contact full

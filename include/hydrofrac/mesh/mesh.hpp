@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "hydrofrac/mesh/dfn.hpp"
+#include "hydrofrac/mesh/grains.hpp"
 
 namespace hydrofrac {
 
@@ -36,6 +37,8 @@ struct ContinuumMesh {
   std::vector<int> edge_curve_group;       // index into curve_groups, or -1
   std::vector<CurveGroup> curve_groups;
   std::vector<PointGroup> point_groups;
+  std::vector<int> triangle_grain;         // conforming grain of each triangle (-mesh_grains), -1 outside; empty = none
+  int grain_count = 0;
 
   int vertex_count() const { return static_cast<int>(vertex_x.size()); }
   int triangle_count() const { return static_cast<int>(triangle_region.size()); }
@@ -64,6 +67,7 @@ struct MeshOptions {
   double jitter = 0.0;               // -mesh_jitter: interior nodes moved up to this fraction of their shortest edge
   int jitter_seed = 1;               // -mesh_jitter_seed
   DfnOptions dfn;                    // -mesh_dfn_*: a generated fracture network (.geo only)
+  GrainTessellationOptions grains;   // -mesh_grain*: conforming Voronoi grains (.geo, OpenCASCADE only)
 };
 
 // Reads the mesh_ options (one PetscOptionsBegin block) and validates them.
