@@ -46,6 +46,20 @@ across, straight, boundaries = result["across"], result["straight"], result["bou
 check(across.min() >= 5.0, f"elements across a grain: at least {across.min():.2f}, median {np.median(across):.2f} "
       f"over {len(across)} grains (required >= 5)")
 check(straight == boundaries, f"{straight} of {boundaries} boundaries between two grains are one straight line")
+# No slivers where the edges are cut by the boundary or meet at a short edge: every angle at least 20
+# degrees (a usual quality bound; the explicit step scales with the smallest altitude) and no edge under
+# a quarter of the grains' element size (an edge cut near the hole's own end point once left 2.4 um
+# against 207 um elements; the crossings near a corner now pass through it).
+tri, points = result["mesh"]["triangles"], result["mesh"]["xy"]
+sides_of = np.stack([np.linalg.norm(points[tri[:, (k + 1) % 3]] - points[tri[:, k]], axis=1) for k in range(3)], 1)
+a, b, c = sides_of.T
+cosines = np.stack([(b * b + c * c - a * a) / (2 * b * c), (a * a + c * c - b * b) / (2 * a * c),
+                    (a * a + b * b - c * c) / (2 * a * b)], 1)
+smallest_angle = float(np.degrees(np.arccos(np.clip(cosines, -1, 1))).min())
+ELEMENT = 0.7 * np.sqrt(np.pi * (0.0375 ** 2 - HOLE ** 2) / 60) / 5  # src/mesh/grains.cpp: the spacing over 5
+check(smallest_angle >= 20.0 and sides_of.min() >= 0.25 * ELEMENT,
+      f"no slivers: smallest angle {smallest_angle:.1f} deg (required >= 20), shortest edge {1e3 * sides_of.min():.3f} mm "
+      f"= {sides_of.min() / ELEMENT:.2f} of the grains' element size (required >= 0.25)")
 shares = result["shares"]
 check(all(abs(shares[m] - f) < 0.03 for m, f in zip(MINERALS, FRACTIONS)),
       "mineral area shares " + ", ".join(f"{m} {shares[m]:.3f}" for m in MINERALS) + " (targets 0.10 / 0.35 / 0.55, "
