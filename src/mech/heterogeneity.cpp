@@ -53,9 +53,7 @@ std::vector<int> nearest_seed(const std::vector<double>& px, const std::vector<d
   }
   return nearest;
 }
-}  // namespace
 
-namespace {
 // -mech_grains: the seed nearest each triangle's centroid, the seeds uniform in the bounding box.
 std::vector<int> nearest_seed_grains(const ContinuumMesh& mesh, const GrainOptions& g, const std::vector<double>& cx,
                                      const std::vector<double>& cy, std::mt19937_64& random) {
