@@ -13,7 +13,9 @@ kind of loop and state:
 - kgd_leakoff: Carter leak-off, its clocks and the sinks held at the formation pressure;
 - granite_disc_lubrication: a borehole well (the hole's volume, its wall's load) and the network of
   grain contacts, broken through;
-- shale_multistage: perforation friction (the linearised entry law of each perforation), breakdown.
+- shale_multistage: perforation friction (the linearised entry law of each perforation), breakdown;
+- granite_disc_grains: conforming grains (-mesh_grains), the OpenCASCADE cut regenerated on restart
+  must give the same mesh and grains.
 
 A stopped run must leave valid output (summary status, readable fields.h5 and series.csv), exit
 130 + 13 for SIGTERM. Checkpoints from another mesh, scene or rank count, truncated or incomplete
@@ -124,6 +126,9 @@ stop_and_restart("carter", ["-scene", scene("kgd_leakoff"), "-time_end", "0.02",
 stop_and_restart("borehole_well", ["-scene", scene("granite_disc_lubrication"), "-mesh_size", "0.003",
                                    "-mech_grains", "100", "-mech_mass_scaling_dt", "4e-8", "-time_end", "0.0016",
                                    "-output_fields_interval", "4e-4"], 900)
+stop_and_restart("conforming_grains", ["-scene", scene("granite_disc_grains"), "-mesh_grains", "30", "-mesh_size",
+                                       "0.002", "-time_end", "1.4e-3", "-mech_mass_scaling_dt", "4e-8",
+                                       "-output_fields_interval", "7e-4"], 20000)
 stop_and_restart("perforation_friction", ["-scene", scene("shale_multistage"), "-time_end", "5",
                                           "-output_fields_interval", "1"], 80)
 
