@@ -285,9 +285,9 @@ std::string group_name(int dim, int tag) {
   return name.empty() ? (dim == 2 ? "region" : dim == 1 ? "curve" : "point") + std::to_string(tag) : name;
 }
 
-// Vertex index for a gmsh node tag, creating it on first use.
 constexpr int kNoGrains = -2;  // the model has no grains: no triangle_grain at all
 
+// Vertex index for a gmsh node tag, creating it on first use.
 struct VertexMap {
   std::unordered_map<std::size_t, std::pair<double, double>> coordinates;
   std::unordered_map<std::size_t, int> index;

@@ -8,7 +8,6 @@ times their share of all crack-element length. Two variants, as a user runs them
 crack at the hole (granite_disc_precrack.geo) must lower the breakdown pressure below 0.6 of the
 intact disc's; a weak layer through the hole (granite_disc_layer.geo, ft 2 MPa, G 2 J/m2) must carry
 more than half of the broken length and lower it too."""
-import collections
 import csv
 import math
 import os
@@ -19,8 +18,11 @@ import tempfile
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "support"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools", "python"))
 from checks import check, failures  # noqa: E402
+import grain_cracks  # noqa: E402
 
 hydrofrac, scene = sys.argv[1], sys.argv[2]
 HOLE, H = 0.003, 0.0015
@@ -51,14 +53,7 @@ with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
     cracks = f["mesh/cracks"][:]
     frames = sorted(k for k in f if k.startswith("frame"))
     states = [f[k]["crack_state"][:] for k in frames]
-# The two triangles on each crack element, matched by the coordinates of its ends.
-key = lambda p: (round(p[0] * 1e8), round(p[1] * 1e8))
-edge_triangles = collections.defaultdict(list)
-for t, corners in enumerate(triangles):
-    for a, b in ((0, 1), (1, 2), (2, 0)):
-        edge_triangles[frozenset((key(xy[corners[a]]), key(xy[corners[b]])))].append(t)
-sides = [edge_triangles[frozenset((key(xy[a]), key(xy[b])))] for a, b in cracks]
-assert all(len(s) == 2 for s in sides), "every crack element has two triangles"
+sides = grain_cracks.crack_sides(triangles, xy, cracks)  # the two triangles on each crack element
 length = np.linalg.norm(xy[cracks[:, 1]] - xy[cracks[:, 0]], axis=1)
 middle = 0.5 * (xy[cracks[:, 0]] + xy[cracks[:, 1]])
 radius = np.hypot(middle[:, 0], middle[:, 1])
@@ -69,9 +64,7 @@ check(first_radius < HOLE + 2 * H, f"the first broken elements ({np.sum(states[f
       f"{frames[first]}) start {1e3 * (first_radius - HOLE):.2f} mm from the hole wall (within 2 h = 3 mm)")
 
 # Biotite is the mineral with the smallest area (10 % against 35 % and 55 %).
-corner = xy[triangles]
-area = 0.5 * np.abs((corner[:, 1, 0] - corner[:, 0, 0]) * (corner[:, 2, 1] - corner[:, 0, 1]) -
-                    (corner[:, 2, 0] - corner[:, 0, 0]) * (corner[:, 1, 1] - corner[:, 0, 1]))
+area = grain_cracks.triangle_areas(triangles, xy)
 shares = {m: float(np.sum(area[material == m]) / np.sum(area)) for m in np.unique(material)}
 biotite = min(shares, key=shares.get)
 check(abs(shares[biotite] - 0.10) < 0.03, f"the grains: mineral area shares {', '.join(f'{v:.3f}' for v in shares.values())}"
