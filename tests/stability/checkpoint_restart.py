@@ -95,12 +95,15 @@ def compare(name, reference, restarted):
 
 def stop_and_restart(name, args, stop_steps, ranks=1):
     reference, restarted = os.path.join(work, name + "_A"), os.path.join(work, name + "_B")
+    start = time.time()
     code, lines = run(args, reference, ranks)
+    uninterrupted = time.time() - start
     check(code == 0, f"{name}: the uninterrupted run completes (exit {code})")
     code, lines = run(args + ["-time_max_steps", str(stop_steps)], restarted, ranks)
     checkpoint = os.path.join(restarted, "checkpoint.h5")
     check(code == 0 and os.path.exists(checkpoint), f"{name}: the run stopped at step {stop_steps} wrote a checkpoint")
     code, lines = run(args + ["-restart", checkpoint], restarted, ranks)
+    print(f"   {name}: {uninterrupted:.1f} s uninterrupted, {time.time() - start - uninterrupted:.1f} s stopped and restarted")
     check(code == 0, f"{name}: the restarted run completes (exit {code}{': ' + lines[-1] if lines else ''})")
     if code == 0:
         compare(name, reference, restarted)
