@@ -2,9 +2,13 @@
 """Hubbert-Willis breakdown on a wall refined all round (issue 17, item 4): verification.hubbert_willis
 refines its wall to 1.5 mm only where the cracks are expected (on the x axis, along sigma_H) and to 6 mm
 elsewhere, which tells the rock where to break. Here the same scene and loading (G = 4 J/m2, R / l_ch =
-19.5, mass scaled to 2e-7 s) run on tests/verification/hubbert_willis.geo with the whole wall at 1.5 mm,
-beside the test's own mesh: the breakdown pressure against p_b = 3 sigma_h - sigma_H + T = 10 MPa
-(Hubbert and Willis 1957), and the angles from sigma_H of the broken elements at the wall.
+19.5, mass scaled to 2e-7 s) run on benchmarks/hubbert_willis_axis.geo with the whole wall at 1.5 mm,
+beside the test's earlier mesh and its present one (tests/verification/hubbert_willis_polar.geo: a ring of
+radial edges at every 0.86 deg all round the wall): the breakdown pressure against p_b = 3 sigma_h -
+sigma_H + T = 10 MPa (Hubbert and Willis 1957), the angles from sigma_H of the broken elements at the
+wall, and what the mesh alone predicts: the pressure at which its best-placed wall edge opens in the
+Kirsch field (fracture_paths.wall_edge_breakdown: an edge theta off the radial opens late under the
+wall's radial compression), with that edge's theta.
 
 Writes benchmarks/results/hubbert_willis_wall.csv and prints a markdown table.
 
@@ -21,14 +25,14 @@ from rows_table import benchmark_arguments, run_all, run_row
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(root, "tools", "python"))
-from fracture_paths import last_frame, series_columns  # noqa: E402
+from fracture_paths import last_frame, series_columns, wall_edge_breakdown  # noqa: E402
 
-R, P_HW = 0.1, 10e6  # input/borehole_breakdown.yaml: 3 x 5 - 10 + 5 MPa
+R, P_HW, T, SIGMA_H, SIGMA_h = 0.1, 10e6, 5e6, 10e6, 5e6  # input/borehole_breakdown.yaml: 3 x 5 - 10 + 5 MPa
 
 
 def uniform_wall(folder):
     """The test's mesh with the whole wall at its finest size (hw = hf)."""
-    text = open(os.path.join(root, "tests", "verification", "hubbert_willis.geo")).read()
+    text = open(os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")).read()
     assert "hw = 0.006;" in text
     path = os.path.join(folder, "hubbert_willis_uniform.geo")
     open(path, "w").write(text.replace("hw = 0.006;", "hw = hf;"))
@@ -57,6 +61,9 @@ def summarise(case, out, done, wall):
         last = last_frame(f)
         broken = np.where(last["crack_state"][:] == 2)[0]
         row["triangles"] = int(f["mesh/triangles"].shape[0]) if "mesh/triangles" in f else ""
+    predicted, theta, _ = wall_edge_breakdown(xy, cracks, R, T, SIGMA_H, SIGMA_h)
+    row["best_wall_edge_opens_error"] = round(predicted / P_HW - 1, 3)
+    row["best_wall_edge_theta_deg"] = round(theta, 1)
     mid = 0.5 * (xy[cracks[broken, 0]] + xy[cracks[broken, 1]])
     at_wall = np.hypot(mid[:, 0], mid[:, 1]) < R + 0.003
     angle = np.degrees(np.arctan2(np.abs(mid[at_wall, 1]), np.abs(mid[at_wall, 0])))
@@ -68,8 +75,10 @@ def summarise(case, out, done, wall):
 
 def main():
     args, work = benchmark_arguments(root, "hydrofrac_hw_wall_")
-    cases = [("refined on sigma_H (the test's mesh)", os.path.join(root, "tests", "verification", "hubbert_willis.geo")),
-             ("refined all round", uniform_wall(work))]
+    tests = os.path.join(root, "tests", "verification")
+    cases = [("refined on sigma_H (the test's earlier mesh)", os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")),
+             ("refined all round", uniform_wall(work)),
+             ("radial edges all round (the test's mesh)", os.path.join(tests, "hubbert_willis_polar.geo"))]
     run_all(cases, lambda c: run(c, args.hydrofrac, work), summarise, args.jobs,
             os.path.join(root, "benchmarks", "results", "hubbert_willis_wall.csv"))
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Wall time and error of verification cases at the test resolution and at a finer one: the KGD
 toughness-dominated run (kgd scene) with and without selective mass scaling, and the path refined; the
-Hubbert-Willis breakdown of the borehole scene (tests/verification/hubbert_willis.py) with and without.
+Hubbert-Willis breakdown of the borehole scene (tests/verification/hubbert_willis.py) on the test's
+earlier mesh (benchmarks/hubbert_willis_axis.geo) with and without.
 Writes benchmarks/results/verification_cases.csv and prints a markdown table.
 
     python3 benchmarks/verification_cases.py [build/hydrofrac]
@@ -21,7 +22,7 @@ e_prime = E / (1 - NU * NU)
 k_prime = 4 * math.sqrt(2 / math.pi) * math.sqrt(e_prime * G)
 
 P_HW = 3 * 5e6 - 10e6 + 5e6  # input/borehole_breakdown.yaml: 3 sigma_h - sigma_H + T
-hw_geo = os.path.join(root, "tests", "verification", "hubbert_willis.geo")
+hw_geo = os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")
 hw_base = ["-mesh_file", hw_geo, "-mech_fracture_energy_mode1", "4", "-time_end", "0.02"]
 
 

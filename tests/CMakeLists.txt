@@ -109,14 +109,14 @@ hydrofrac_expect(input region_property_suffix 0 "results in .*summary.json"
 # A fresh clone has no CTestCostData.txt, so ctest -j starts tests in the order above and can leave a
 # long one for last; COST (seconds in one run on a slow machine, 2026-12-21) starts the longest first.
 set(HF_TEST_COSTS
-    verification.kgd_crossing=248 stability.checkpoint_restart=234 verification.kgd_turning=206
-    verification.hubbert_willis=203 verification.kgd_leakoff_toughness=176
-    verification.kgd_leakoff_viscosity=170 verification.shale_free=146 verification.shale_shadow=145
-    verification.brazilian_strength=132 verification.granite_disc=131 stability.hard_cases=130
-    verification.granite_lubrication=112 verification.granite_grains=86 verification.kgd_free_split=81
-    verification.kgd_toughness=53 verification.test_sneddon=46 verification.kgd_viscosity=40
-    verification.parameter_study=40 input.bad_input=38 verification.accuracy_cost_quick=31
-    verification.test_borehole_well=20 verification.test_joint_gap=20 verification.ghassemi_poroelastic=20)
+    verification.hubbert_willis=370 verification.kgd_crossing=248 stability.checkpoint_restart=234
+    verification.kgd_turning=206 verification.kgd_leakoff_toughness=176 verification.kgd_leakoff_viscosity=170
+    verification.shale_free=146 verification.shale_shadow=145 verification.brazilian_strength=132
+    verification.granite_disc=131 stability.hard_cases=130 verification.granite_lubrication=112
+    verification.granite_grains=86 verification.kgd_free_split=81 verification.kgd_toughness=53
+    verification.test_sneddon=46 verification.kgd_viscosity=40 verification.parameter_study=40
+    input.bad_input=38 verification.accuracy_cost_quick=31 verification.test_borehole_well=20
+    verification.test_joint_gap=20 verification.ghassemi_poroelastic=20)
 foreach(entry ${HF_TEST_COSTS})
   string(REPLACE "=" ";" name_cost ${entry})
   list(GET name_cost 0 name)

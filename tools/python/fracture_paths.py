@@ -61,6 +61,30 @@ def renshaw_pollard_friction(sigma_H, sigma_h, t0):
     return 0.35 / excess if excess > 0 else math.inf
 
 
+def wall_edge_breakdown(xy, cracks, radius, tensile_strength, sigma_x, sigma_y):
+    """The cavity pressure at which the best-placed crack element at a borehole wall opens, in the Kirsch
+    field (compressions as magnitudes, sigma_x along x): a wall edge at azimuth phi whose direction is
+    theta off the radial carries, at pressure p, the hoop stress p - A cos^2 theta less the radial
+    compression p sin^2 theta, A = sigma_x + sigma_y - 2 (sigma_x - sigma_y) cos 2 phi, so it reaches
+    the tensile strength at p = (T + A cos^2 theta) / cos 2 theta: 3 sigma_y - sigma_x + T (Hubbert and
+    Willis 1957) for a radial edge on the x axis, more for any other. Returns that pressure with the
+    edge's theta and phi (degrees)."""
+    a, b = xy[cracks[:, 0]], xy[cracks[:, 1]]
+    ra, rb = np.hypot(*a.T), np.hypot(*b.T)
+    on_wall = 1e-6 * radius
+    wall = (np.minimum(ra, rb) < radius + on_wall) & (np.maximum(ra, rb) > radius + on_wall)
+    edge, mid = (b - a)[wall], 0.5 * (a + b)[wall]
+    radial = mid / np.hypot(*mid.T)[:, None]
+    theta = np.arccos(np.clip(np.abs(np.sum(edge * radial, axis=1)) / np.hypot(*edge.T), 0.0, 1.0))
+    phi = np.arctan2(mid[:, 1], mid[:, 0])
+    hoop_compression = sigma_x + sigma_y - 2 * (sigma_x - sigma_y) * np.cos(2 * phi)
+    opens = np.cos(2 * theta) > 0  # steeper edges stay under compression
+    pressure = np.full(theta.shape, np.inf)
+    pressure[opens] = (tensile_strength + hoop_compression[opens] * np.cos(theta[opens]) ** 2) / np.cos(2 * theta[opens])
+    best = int(np.argmin(pressure))
+    return float(pressure[best]), math.degrees(theta[best]), math.degrees(phi[best])
+
+
 def last_frame(fields):
     """The latest frame group of an open fields.h5."""
     return fields[max((k for k in fields if k.startswith("frame")), key=lambda k: fields[k].attrs["time"][0])]

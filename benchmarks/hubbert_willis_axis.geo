@@ -1,4 +1,5 @@
-// The borehole_breakdown block for the Hubbert-Willis check: h = 1.5 mm only where the cracks start
+// The borehole_breakdown block as verification.hubbert_willis meshed it before its wall had radial edges all
+// round (benchmarks/hubbert_willis_wall.py, verification_cases.py): h = 1.5 mm only where the cracks start
 // (the wall on the x axis, along sigma_H), 6 mm on the rest of the wall, 8 cm far away.
 W = 1; R = 0.1; hf = 0.0015; hw = 0.006; hc = 0.08;
 Point(1) = {-W, -W, 0}; Point(2) = {W, -W, 0}; Point(3) = {W, W, 0}; Point(4) = {-W, W, 0};
