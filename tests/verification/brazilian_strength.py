@@ -41,6 +41,11 @@ check(abs(sigma / ft - 1) < 0.10,
 # it is read on the drop the split causes, the lowest load after the peak, not on the last sample: the two
 # halves are pressed by the platens again afterwards and the load climbs back (0.47 at 2.39 ms, 0.51 at
 # 2.6 ms at 4dc8069).
+# Energy: the fracturing runs' tolerance (5e-2). Y-Geo's shear branch, the default, is not conservative
+# under changing compression (unit.test_crack_law): on this mesh it makes about 1e-2 of the work before
+# the peak, where -mech_shear_plastic holds 2e-5 (benchmarks/README.md).
+energy = max(abs(float(r["energy_balance_error"])) for r in rows)
+check(energy < 5e-2, f"energy balance worst {energy:.2e} (tolerance 5e-2)")
 at_peak = load.index(peak)
 lowest = min(load[at_peak:])
 times = [float(r["time"]) for r in rows]
