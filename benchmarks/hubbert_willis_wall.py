@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Hubbert-Willis breakdown on a wall refined all round (issue 17, item 4): verification.hubbert_willis
-refines its wall to 1.5 mm only where the cracks are expected (on the x axis, along sigma_H) and to 6 mm
+refined its wall to 1.5 mm only where the cracks are expected (on the x axis, along sigma_H) and to 6 mm
 elsewhere, which tells the rock where to break. Here the same scene and loading (G = 4 J/m2, R / l_ch =
 19.5, mass scaled to 2e-7 s) run on benchmarks/hubbert_willis_axis.geo with the whole wall at 1.5 mm,
 beside the test's earlier mesh and its present one (tests/verification/hubbert_willis_polar.geo: a ring of
@@ -31,7 +31,7 @@ R, P_HW, T, SIGMA_H, SIGMA_h = 0.1, 10e6, 5e6, 10e6, 5e6  # input/borehole_break
 
 
 def uniform_wall(folder):
-    """The test's mesh with the whole wall at its finest size (hw = hf)."""
+    """The test's earlier mesh with the whole wall at its finest size (hw = hf)."""
     text = open(os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")).read()
     assert "hw = 0.006;" in text
     path = os.path.join(folder, "hubbert_willis_uniform.geo")

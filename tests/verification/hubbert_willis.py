@@ -14,7 +14,7 @@ so that only R / l_ch changes). Radial edges because a wall crack must open an e
 wall's radial compression (the cavity pressure) an edge theta off the radial opens only at
 (T + A cos^2 theta) / cos 2 theta (fracture_paths.wall_edge_breakdown): +25 % at the 18.5 deg that the
 best wall edge of an unstructured 1.5 mm wall offers (benchmarks/hubbert_willis_wall.py). Selective mass
-scaling to a 2e-7 s step keeps a run near 2 min; on the earlier mesh (1.5 mm only on the x axis) it
+scaling to a 2e-7 s step keeps the runs to about 3 and 1.5 min (22 k and 8.5 k triangles); on the earlier mesh (1.5 mm only on the x axis) it
 kept the peak within 0.1 % of the unscaled run's (a 5e-7 s step lowered it by 2.7 %:
 benchmarks/verification_cases.py)."""
 import csv
