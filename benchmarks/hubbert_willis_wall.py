@@ -76,7 +76,8 @@ def summarise(case, out, done, wall):
 def main():
     args, work = benchmark_arguments(root, "hydrofrac_hw_wall_")
     tests = os.path.join(root, "tests", "verification")
-    cases = [("refined on sigma_H (the test's earlier mesh)", os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")),
+    axis = os.path.join(root, "benchmarks", "hubbert_willis_axis.geo")
+    cases = [("refined on sigma_H (the test's earlier mesh)", axis),
              ("refined all round", uniform_wall(work)),
              ("radial edges all round (the test's mesh)", os.path.join(tests, "hubbert_willis_polar.geo"))]
     run_all(cases, lambda c: run(c, args.hydrofrac, work), summarise, args.jobs,

@@ -14,9 +14,9 @@ so that only R / l_ch changes). Radial edges because a wall crack must open an e
 wall's radial compression (the cavity pressure) an edge theta off the radial opens only at
 (T + A cos^2 theta) / cos 2 theta (fracture_paths.wall_edge_breakdown): +25 % at the 18.5 deg that the
 best wall edge of an unstructured 1.5 mm wall offers (benchmarks/hubbert_willis_wall.py). Selective mass
-scaling to a 2e-7 s step keeps the runs to about 3 and 1.5 min (22 k and 8.5 k triangles); on the earlier mesh (1.5 mm only on the x axis) it
-kept the peak within 0.1 % of the unscaled run's (a 5e-7 s step lowered it by 2.7 %:
-benchmarks/verification_cases.py)."""
+scaling to a 2e-7 s step keeps the runs to about 3 and 1.5 min (22 k and 8.5 k triangles); on the
+earlier mesh (1.5 mm only on the x axis) it kept the peak within 0.1 % of the unscaled run's (a 5e-7 s
+step lowered it by 2.7 %: benchmarks/verification_cases.py)."""
 import csv
 import math
 import os
@@ -99,8 +99,8 @@ for energy in (4.0, 8.0):
     check(np.all(np.isfinite(s["cavity_pressure"])) and np.max(np.abs(s["energy_balance_error"])) < 0.05,
           f"G = {energy}: no NaN, energy balance error {np.max(np.abs(s['energy_balance_error'])):.2e} (tolerance 5e-2)")
     angle, finite, (edge_opens, edge_theta, edge_phi) = crack_start_angles(out)
-    check(abs(edge_opens / P_HW - 1) < 1e-3, f"G = {energy}: the mesh's best-placed wall edge ({edge_theta:.2f} deg off "
-          f"the radial at {edge_phi:.1f} deg) opens in the Kirsch field at {edge_opens / P_HW - 1:+.2e} of p_b "
+    check(abs(edge_opens / P_HW - 1) < 1e-3,
+          f"G = {energy}: the mesh's best-placed wall edge ({edge_theta:.2f} deg off the radial at {edge_phi:.1f} deg) opens in the Kirsch field at {edge_opens / P_HW - 1:+.2e} of p_b "
           "(the ring's radial edges: 1e-3)")
     check(finite and angle.size >= 2 and np.max(angle) < 15.0,
           f"G = {energy}: {angle.size} broken elements at the wall, all within {np.max(angle):.1f} deg of "

@@ -80,7 +80,8 @@ def wall_edge_breakdown(xy, cracks, radius, tensile_strength, sigma_x, sigma_y):
     hoop_compression = sigma_x + sigma_y - 2 * (sigma_x - sigma_y) * np.cos(2 * phi)
     opens = np.cos(2 * theta) > 0  # steeper edges stay under compression
     pressure = np.full(theta.shape, np.inf)
-    pressure[opens] = (tensile_strength + hoop_compression[opens] * np.cos(theta[opens]) ** 2) / np.cos(2 * theta[opens])
+    cos_theta, cos_2theta = np.cos(theta[opens]), np.cos(2 * theta[opens])
+    pressure[opens] = (tensile_strength + hoop_compression[opens] * cos_theta ** 2) / cos_2theta
     best = int(np.argmin(pressure))
     return float(pressure[best]), math.degrees(theta[best]), math.degrees(phi[best])
 
