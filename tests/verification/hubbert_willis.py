@@ -100,8 +100,8 @@ for energy in (4.0, 8.0):
           f"G = {energy}: no NaN, energy balance error {np.max(np.abs(s['energy_balance_error'])):.2e} (tolerance 5e-2)")
     angle, finite, (edge_opens, edge_theta, edge_phi) = crack_start_angles(out)
     check(abs(edge_opens / P_HW - 1) < 1e-3,
-          f"G = {energy}: the mesh's best-placed wall edge ({edge_theta:.2f} deg off the radial at {edge_phi:.1f} deg) opens in the Kirsch field at {edge_opens / P_HW - 1:+.2e} of p_b "
-          "(the ring's radial edges: 1e-3)")
+          f"G = {energy}: the mesh's best-placed wall edge ({edge_theta:.2f} deg off the radial at {edge_phi:.1f} deg) "
+          f"opens in the Kirsch field at {edge_opens / P_HW - 1:+.2e} of p_b (the ring's radial edges: 1e-3)")
     check(finite and angle.size >= 2 and np.max(angle) < 15.0,
           f"G = {energy}: {angle.size} broken elements at the wall, all within {np.max(angle):.1f} deg of "
           f"sigma_H (tolerance 15 deg)")
