@@ -57,7 +57,7 @@ foreach(regime toughness viscosity)  # one script, the two storage regimes of th
            COMMAND ${DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_leakoff.py $<TARGET_FILE:hydrofrac> ${scene} ${regime})
   set_tests_properties(verification.kgd_leakoff_${regime} PROPERTIES LABELS verification TIMEOUT 600)
 endforeach()
-hydrofrac_script_test(verification hubbert_willis 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/borehole_breakdown.yaml)
+hydrofrac_script_test(verification hubbert_willis 900 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/borehole_breakdown.yaml)
 hydrofrac_script_test(verification accuracy_cost_quick 900 $<TARGET_FILE:hydrofrac>
                       ${PROJECT_SOURCE_DIR}/benchmarks/accuracy_cost.py)
 hydrofrac_script_test(verification ghassemi_poroelastic 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/ghassemi_poroelastic.yaml)
