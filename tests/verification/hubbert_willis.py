@@ -17,8 +17,8 @@ best wall edge of an unstructured 1.5 mm wall offers (benchmarks/hubbert_willis_
 scaling to a 2e-7 s step keeps the runs to about 3 and 1.5 min (22 k and 8.5 k triangles). On the
 earlier mesh (1.5 mm only on the x axis) it kept the peak within 0.1 % of the unscaled run's (a 5e-7 s
 step lowered it by 2.7 %: benchmarks/verification_cases.py); on the ring it does not: unscaled, G = 4
-breaks down at +15.4 % (18.4 ms, 988 k steps, 34 min) against the scaled +12.7 %, so the 15 % holds
-here for the scaled run only (issue 17's notes)."""
+breaks down at +15.4 % (at 18.4 ms; stopped at 18.5 ms with the pressure falling) against the scaled
++12.7 %, so the 15 % holds here for the scaled run only (issue 17's notes)."""
 import csv
 import math
 import os
