@@ -64,7 +64,7 @@ def renshaw_pollard_friction(sigma_H, sigma_h, t0):
 def wall_edge_breakdown(xy, cracks, radius, tensile_strength, sigma_x, sigma_y):
     """The cavity pressure at which the best-placed crack element at a borehole wall opens, in the Kirsch
     field (compressions as magnitudes, sigma_x along x): a wall edge at azimuth phi whose direction is
-    theta off the radial carries, at pressure p, the hoop stress p - A cos^2 theta less the radial
+    theta off the radial carries, at pressure p, the hoop tension (p - A) cos^2 theta less the radial
     compression p sin^2 theta, A = sigma_x + sigma_y - 2 (sigma_x - sigma_y) cos 2 phi, so it reaches
     the tensile strength at p = (T + A cos^2 theta) / cos 2 theta: 3 sigma_y - sigma_x + T (Hubbert and
     Willis 1957) for a radial edge on the x axis, more for any other. Returns that pressure with the
