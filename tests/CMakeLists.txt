@@ -74,6 +74,8 @@ hydrofrac_script_test(verification heat_conduction 300 $<TARGET_FILE:hydrofrac>
                       ${CMAKE_CURRENT_SOURCE_DIR}/verification/heat_strip.geo)
 hydrofrac_script_test(verification thermal_stress 300 $<TARGET_FILE:hydrofrac>
                       ${CMAKE_CURRENT_SOURCE_DIR}/verification/thermal_block.geo)
+hydrofrac_script_test(verification thermal_pressurisation 300 $<TARGET_FILE:hydrofrac>
+                      ${CMAKE_CURRENT_SOURCE_DIR}/verification/heat_strip.geo)
 hydrofrac_script_test(verification lauwerier 300 $<TARGET_FILE:hydrofrac>
                       ${CMAKE_CURRENT_SOURCE_DIR}/verification/lauwerier.geo)
 hydrofrac_script_test(verification thermal_borehole 600 $<TARGET_FILE:hydrofrac>

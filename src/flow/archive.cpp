@@ -40,6 +40,7 @@ void FlowSolver::archive(StateArchive& a) {
   a.item("flow.moved", volumes_.moved);
   a.item("flow.expanded", volumes_.expanded);
   a.item("flow.expansion", expansion_);  // empty until the first heat step
+  a.item("flow.matrix_expansion", matrix_expansion_);
   a.item("flow.steps", steps_);
   a.item("flow.linear_iterations", linear_iterations_);
   a.item("flow.preconditioner_setups", pc_setups_);

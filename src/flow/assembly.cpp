@@ -130,6 +130,14 @@ void FlowSolver::set_fracture_expansion(std::vector<double> rate) {
   expansion_ = std::move(rate);
 }
 
+void FlowSolver::set_matrix_expansion(const std::vector<double>& vertex_rate) {
+  if (!vertex_rate.empty() && vertex_rate.size() != static_cast<size_t>(mesh_.vertex_count()))
+    throw Error("set_matrix_expansion: one value per vertex is needed");
+  matrix_expansion_.assign(vertex_rate.empty() ? 0 : dof_count_, 0.0);
+  for (size_t v = 0; v < vertex_rate.size(); ++v)
+    if (dof_of_vertex_[v] >= 0) matrix_expansion_[dof_of_vertex_[v]] += vertex_rate[v];
+}
+
 bool FlowSolver::operator_moved() const {
   for (const FlowFeature* feature : features_)
     if (feature->operator_moved()) return true;

@@ -28,6 +28,7 @@ void FlowSolver::account_step(double t0, double t1) {
   for (int e = 0; e < edges_.count(); ++e)
     v.fracture += edges_.length[e] * (aperture_[e] - aperture_old_[e] - anticipated_[e]);
   for (double rate : expansion_) v.expanded += dt * rate;
+  for (double rate : matrix_expansion_) v.expanded += dt * rate;
   for (FlowFeature* feature : features_) feature->account(t0, t1, v);
   account_storage(v);
   account_outflow(dt, v);

@@ -13,8 +13,8 @@ double FlowSolver::dirichlet_value(int dof, double t) const {
   return value(mesh_.vertex_x[v], mesh_.vertex_y[v], t);
 }
 
-// Step averages over [t0, t1] of the wells, the features, flux conditions, strain, opening rate and
-// gravity, per unknown.
+// Step averages over [t0, t1] of the wells, the features, flux conditions, strain, thermal expansion,
+// opening rate and gravity, per unknown.
 void FlowSolver::compute_sources(double t0, double t1) {
   std::copy(gravity_source_.begin(), gravity_source_.end(), sources_.begin());
   for (size_t w = 0; w < options_.wells.size(); ++w) {
@@ -30,6 +30,7 @@ void FlowSolver::compute_sources(double t0, double t1) {
         options_.boundaries[flux_condition_[k]].value(mesh_.vertex_x[v], mesh_.vertex_y[v], t1) * flux_weight_[k];
   }
   for (size_t d = 0; d < strain_rate_.size(); ++d) sources_[d] -= strain_rate_[d];
+  for (size_t d = 0; d < matrix_expansion_.size(); ++d) sources_[d] += matrix_expansion_[d];
   add_fracture_sources(t0, t1);
 }
 

@@ -24,7 +24,7 @@ namespace {
 const char* kBoundaryGrammar =
     "allowed: 'insulated', 'temperature EXPR' (K) or 'flux EXPR' (W/m2 into the domain); EXPR is a formula of "
     "x, y, t (m, s)";
-const char* kProperties[] = {"_conductivity", "_heat_capacity", "_thermal_expansion"};
+const char* kProperties[] = {"_conductivity", "_heat_capacity", "_thermal_expansion", "_porosity"};
 
 HeatBoundary parse_boundary(const std::string& curve, const std::string& text) {
   const std::string option = "heat_bc_" + curve;
@@ -66,6 +66,10 @@ PetscErrorCode read_properties(PetscOptionItems* PetscOptionsObject, const std::
                              "Cubical thermal expansion alpha_s of the rock, 3 x the linear (1/K); with mechanics, "
                              "the strain (alpha_s / 3) (T - T0) I", "", p.thermal_expansion, &p.thermal_expansion,
                              nullptr));
+  PetscCall(PetscOptionsReal(("-" + prefix + "porosity").c_str(),
+                             "Porosity phi of the rock (-): with matrix flow, the pore fluid makes phi (beta_f - alpha_s) "
+                             "dT of fluid per volume as it warms (thermal pressurisation); 0 = none", "", p.porosity,
+                             &p.porosity, nullptr));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -98,9 +102,10 @@ PetscErrorCode read_block(MPI_Comm comm, HeatOptions& o, std::string& initial, s
                              &o.vogel_c, nullptr));
   PetscCall(PetscOptionsReal("-fluid_heat_capacity", "Volumetric heat capacity of the fluid, rho_f c_f (J/(m3 K))",
                              "", o.fluid_heat_capacity, &o.fluid_heat_capacity, nullptr));
-  PetscCall(PetscOptionsReal("-fluid_thermal_expansion", "Volumetric thermal expansion of the fracture fluid, "
-                             "beta = -(1/rho) drho/dT (1/K), constant: rho = rho0 exp(-beta (T - T0)); the fluid swells as "
-                             "it warms (water: 2e-4 at 20 C, 1e-3 at 180 C); 0 = constant density", "", o.fluid_thermal_expansion,
+  PetscCall(PetscOptionsReal("-fluid_thermal_expansion", "Volumetric thermal expansion of the fluid, beta = "
+                             "-(1/rho) drho/dT (1/K), constant: rho = rho0 exp(-beta (T - T0)); the fluid swells as it "
+                             "warms (water: 2e-4 at 20 C, 1e-3 at 180 C), in the fractures and in the matrix pores "
+                             "(-heat_porosity); 0 = constant density", "", o.fluid_thermal_expansion,
                              &o.fluid_thermal_expansion, nullptr));
   for (const std::string& name : all_option_names()) {
     if (name.rfind("heat_bc_", 0) != 0 || name.size() == 8) continue;
@@ -126,6 +131,7 @@ void check_properties(const std::string& prefix, const ThermalProperties& p) {
   require_positive(("heat_" + prefix + "conductivity").c_str(), p.conductivity, "W/(m K)");
   require_positive(("heat_" + prefix + "heat_capacity").c_str(), p.heat_capacity, "J/(m3 K)");
   require_nonnegative(("heat_" + prefix + "thermal_expansion").c_str(), p.thermal_expansion, "1/K");
+  require_range(("heat_" + prefix + "porosity").c_str(), p.porosity, 0.0, 1.0, true, false, "-");
 }
 }  // namespace
 

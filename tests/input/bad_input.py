@@ -85,6 +85,8 @@ cases = [
     ("Vogel's C", ["-effects_thermal", "on", "-heat_vogel_c", "-5"], ["-heat_vogel_c", ">= 0"]),
     ("fluid thermal expansion", ["-effects_thermal", "on", "-heat_fluid_thermal_expansion", "0.5"],
      ["-heat_fluid_thermal_expansion", "0.5", "[0, 0.01)"]),
+    ("porosity of one", ["-effects_thermal", "on", "-heat_region_rock_porosity", "1"],
+     ["-heat_region_rock_porosity", "[0, 1)"]),
     ("bad heat condition", ["-effects_thermal", "on", "-heat_bc_rim", "cold"], ["-heat_bc_rim", "cold", "allowed"]),
     ("unknown heat curve", ["-effects_thermal", "on", "-heat_bc_lft", "insulated"], ["-heat_bc_lft", "'lft'", "rim"]),
     ("heat scheme", ["-effects_thermal", "on", "-heat_ts_type", "bdf"], ["-heat_ts_type", "bdf", "beuler", "cn"]),

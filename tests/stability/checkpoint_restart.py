@@ -18,7 +18,8 @@ kind of loop and state:
   must give the same mesh and grains;
 - kgd with -effects_thermal on and cold fluid at the well: the temperature, its balance, the fluid's
   advection, the thermal stress (renewed from the restored temperature), Vogel's viscosity and the fluid's
-  thermal expansion (its sources restored, not made again).
+  thermal expansion (its sources restored, not made again);
+- a heated strip with matrix flow and a porosity: the matrix pore fluid's thermal expansion.
 
 A stopped run must leave valid output (summary status, readable fields.h5 and series.csv), exit
 130 + 13 for SIGTERM. Checkpoints from another mesh, scene or rank count, truncated or incomplete
@@ -138,6 +139,13 @@ stop_and_restart("conforming_grains", ["-scene", scene("granite_disc_grains"), "
 stop_and_restart("thermal", KGD + ["-effects_thermal", "on", "-heat_initial_temperature", "400",
                                   "-heat_well_well", "temperature 320", "-heat_viscosity_vogel",
                                   "-heat_fluid_thermal_expansion", "5e-4"], 25)
+STRIP = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "verification", "heat_strip.geo")
+stop_and_restart("thermal_matrix", ["-mesh_file", STRIP, "-mesh_size", "1", "-effects_mechanics", "none",
+                                    "-effects_fluid", "lubrication", "-effects_leakoff", "darcy", "-effects_thermal",
+                                    "on", "-heat_initial_temperature", "400", "-heat_bc_left", "temperature 410",
+                                    "-flow_bc_left", "pressure 0", "-flow_permeability", "2.5e-19", "-flow_storage",
+                                    "1e-9", "-heat_porosity", "0.1", "-heat_fluid_thermal_expansion", "5e-4",
+                                    "-flow_dt", "25", "-time_end", "5000", "-output_fields_interval", "1000"], 75)
 stop_and_restart("perforation_friction", ["-scene", scene("shale_multistage"), "-time_end", "5",
                                           "-output_fields_interval", "1"], 80)
 

@@ -14,11 +14,12 @@ block's slowest mode is its own contraction, ten times the element's period).
     unstretched): the in-plane stress vanishes (1e-3 of 38.4 MPa) and the block shrinks by
     (1 + nu) (alpha_s / 3) theta in x and y (1e-3 of it): the strain, not only its stress;
   - quasi-static, with Biot poroelasticity (alpha = 1, M = 1/S = 1e10 Pa, no flow out: undrained), the
-    constrained block heated by +80 K: the grains swell into the pores the fixed frame holds, the fluid
-    expanding as the rock does, so that the fluid content alpha (eps_v - alpha_s theta) + p / M = 0 gives
-    p = M alpha alpha_s theta (19.2 MPa) and the effective stress stays -E alpha_s theta / (3 (1 - 2 nu))
-    (-38.4 MPa; Coussy 2004: the ideal porous material with the fluid's expansion equal to the
-    solid's), both within 1e-3 at 1e4 E; the mass balance closes to 1e-9 though its two parts cancel."""
+    constrained block heated by +80 K: the grains swell into the pores the fixed frame holds, and the pore
+    fluid (porosity phi = 0.2, beta_f = 2.4e-4 1/K) swells beyond the pore space by phi (beta_f - alpha_s)
+    theta, so that the fluid content alpha (eps_v - alpha_s theta) + p / M - phi (beta_f - alpha_s) theta = 0
+    gives p = M (alpha alpha_s + phi (beta_f - alpha_s)) theta (53.8 MPa; McTigue 1986, Coussy 2004: the
+    ideal porous material) and the effective stress stays -E alpha_s theta / (3 (1 - 2 nu)) (-38.4 MPa),
+    both within 1e-3 at 1e4 E; the mass balance closes to 1e-9 though its parts cancel."""
 import csv
 import math
 import os
@@ -82,7 +83,7 @@ for axis, name in ((0, "x"), (1, "y")):
 # Thermo-poroelastic, quasi-static: the constrained block heated from 320 K to 400 K, undrained.
 out = os.path.join(work, "poroelastic")
 held = [a for side in SIDES for a in (f"-heat_bc_{side}", "temperature 400")]
-M, BIOT = 1e10, 1.0
+M, BIOT, POROSITY, BETA_F = 1e10, 1.0, 0.2, 2.4e-4
 done = subprocess.run([hydrofrac, "-mesh_file", block, "-mesh_size", "0.01", "-effects_mechanics", "fdem",
                        "-effects_fluid", "lubrication", "-effects_leakoff", "darcy", "-effects_poroelastic", "on",
                        "-effects_thermal", "on", "-mech_youngs_modulus", str(E), "-mech_poisson_ratio", str(NU),
@@ -92,6 +93,7 @@ done = subprocess.run([hydrofrac, "-mesh_file", block, "-mesh_size", "0.01", "-e
                        "-flow_storage", str(1 / M), "-flow_viscosity", "1e-3", "-couple_mode", "quasistatic",
                        "-couple_dt", "1", "-couple_iterations", "30", "-couple_tolerance", "1e-10",
                        "-couple_biot_coefficient", str(BIOT), "-heat_thermal_expansion", str(ALPHA),
+                       "-heat_porosity", str(POROSITY), "-heat_fluid_thermal_expansion", str(BETA_F),
                        "-heat_initial_temperature", "320", *held, "-heat_conductivity", "1e9", "-heat_heat_capacity",
                        "1", "-time_end", "3", "-output_dir", out, "-output_progress_interval", "0",
                        "-output_plots", "0"],
@@ -100,12 +102,13 @@ assert done.returncode == 0, done.stderr[-2000:]
 with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
     last = f[max((k for k in f if k.startswith("frame")), key=lambda k: f[k].attrs["time"][0])]
     pressure, stress = last["pressure"][:], last["stress"][:]
-pore, effective = M * BIOT * ALPHA * 80.0, -E * ALPHA * 80.0 / (3 * (1 - 2 * NU))
+pore = M * (BIOT * ALPHA + POROSITY * (BETA_F - ALPHA)) * 80.0
+effective = -E * ALPHA * 80.0 / (3 * (1 - 2 * NU))
 p_error = float(np.max(np.abs(pressure / pore - 1)))
 s_error = max(float(np.max(np.abs(stress[:, j] / effective - 1))) for j in range(3))
 balance = max(float(r["mass_balance_error"]) for r in csv.DictReader(open(os.path.join(out, "series.csv"))))
-check(p_error <= 1e-3, f"thermo-poroelastic: pore pressure {np.mean(pressure) / 1e6:.4f} MPa against M alpha alpha_s "
-      f"theta = {pore / 1e6:.4f} MPa, worst vertex {p_error:.2e} (1e-3)")
+check(p_error <= 1e-3, f"thermo-poroelastic: pore pressure {np.mean(pressure) / 1e6:.4f} MPa against M (alpha alpha_s "
+      f"+ phi (beta_f - alpha_s)) theta = {pore / 1e6:.4f} MPa, worst vertex {p_error:.2e} (1e-3)")
 check(s_error <= 1e-3, f"thermo-poroelastic: effective stress {np.mean(stress[:, 0]) / 1e6:.4f} MPa against "
       f"{effective / 1e6:.4f} MPa, worst of xx, yy, zz {s_error:.2e} (1e-3)")
 check(balance <= 1e-9, f"thermo-poroelastic: mass balance {balance:.2e} (1e-9)")

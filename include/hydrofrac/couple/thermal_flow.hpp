@@ -1,7 +1,8 @@
 // The fluid carries heat: the flow's cubic-law fluxes along the fracture edges, the fracture fluid's
 // content and the matrix Darcy flux, handed to the heat before each of its steps; and, with Vogel's
 // law, the fractures' viscosity of the temperature, handed to the flow before each of its steps; with
-// -heat_fluid_thermal_expansion, the volume the fracture fluid makes as it warms (or loses as it cools).
+// -heat_fluid_thermal_expansion, the volume the fracture fluid makes as it warms (or loses as it cools),
+// and with a porosity the matrix pore fluid's: phi (beta_f - alpha_s) dT/dt + beta_f q . grad T per volume.
 #pragma once
 #include "hydrofrac/core/physics.hpp"
 #include "hydrofrac/flow/solver.hpp"
@@ -22,6 +23,9 @@ class ThermalFlowPhysics : public Physics, public AdvectionSource {
  private:
   void pass_viscosity();
   void pass_expansion();
+  std::vector<double> fracture_expansion(const std::vector<double>& now, double dt) const;
+  std::vector<double> matrix_expansion(const std::vector<double>& now, double dt) const;
+  bool expands() const { return heat_.options().fluid_thermal_expansion > 0.0 || !pore_expansion_.empty(); }
 
   FlowSolver& flow_;
   const HeatSolver& heat_;
@@ -29,6 +33,8 @@ class ThermalFlowPhysics : public Physics, public AdvectionSource {
   long heat_steps_seen_ = -1;      // the viscosity follows every heat step (and is made again on restart)
   long expansion_steps_seen_ = 0;  // the expansion follows each heat step after the first state
   std::vector<double> before_heat_step_;  // per vertex: the temperature before the heat's last step (K)
+  // Per vertex: the lumped phi (beta_f - alpha_s) area of its triangles (m2/K); empty: no matrix pore term.
+  std::vector<double> pore_expansion_;
 };
 
 }  // namespace hydrofrac

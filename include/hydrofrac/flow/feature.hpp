@@ -22,7 +22,7 @@ struct FlowVolumes {
   double leaked = 0.0;    // uniform/carter: removed by the sink; darcy: passed from fractures into the matrix
   double outflow = 0.0;   // out through pressure conditions and pressure wells
   double vapour = 0.0;    // void in the fractures that the fluid has not filled (cavitation), held at the end
-  double expanded = 0.0;  // made by the fracture fluid's thermal expansion (-heat_fluid_thermal_expansion)
+  double expanded = 0.0;  // made by the fluid's thermal expansion (-heat_fluid_thermal_expansion, -heat_porosity)
   // poroelastic: the sum of |alpha eps_v| and |S dp| changes, the balance's measure where the two cancel
   // (undrained: the strain's fluid content is the pressure's)
   double moved = 0.0;

@@ -44,6 +44,8 @@ class FlowSolver : private StepRedo {
   // Per fracture edge: the volume its fluid makes by expanding with the temperature (m2/s, negative as it
   // contracts), a source at its two ends until replaced; empty: none.
   void set_fracture_expansion(std::vector<double> rate);
+  // Per vertex: the volume the matrix pore fluid makes by expanding (m2/s), a source until replaced; empty: none.
+  void set_matrix_expansion(const std::vector<double>& vertex_rate);
   bool poroelastic() const { return !strain_given_.empty(); }
   const FlowView& view() const { return view_; }
   // Throws InputError when fluid is injected into a part with no storage and no pressure condition
@@ -181,6 +183,7 @@ class FlowSolver : private StepRedo {
   std::vector<double> fracture_conductance_;  // per fracture edge, as assembled, m2/(Pa s)
   std::vector<double> edge_viscosity_;        // per fracture edge (Pa s); empty: options_.viscosity
   std::vector<double> expansion_;             // per fracture edge (m2/s); empty: none
+  std::vector<double> matrix_expansion_;      // per dof (m2/s); empty: none
   double edge_viscosity(int e) const { return edge_viscosity_.empty() ? options_.viscosity : edge_viscosity_[e]; }
   double dt_pc_ = -1.0;  // time step when the preconditioner was last built
   // What the preconditioner in use was built from (the Jacobian's inputs at that step), so that a

@@ -16,6 +16,9 @@ struct ThermalProperties {
   double conductivity = 2.5;     // W/(m K)
   double heat_capacity = 2.5e6;  // volumetric, rho c (J/(m3 K))
   double thermal_expansion = 2.4e-5;  // cubical alpha_s (1/K), three times the linear (granite: 8e-6)
+  // phi: with matrix flow, the pore fluid's share of the volume, whose thermal expansion beyond the pores'
+  // own (beta_f - alpha_s) makes fluid in the matrix (thermal pressurisation); 0: none.
+  double porosity = 0.0;
 };
 
 // A condition on a named curve (-heat_bc_<curve>), or a well's injection temperature on a named point
@@ -41,8 +44,8 @@ struct HeatOptions {
   std::vector<HeatBoundary> boundaries;
   double dt = 0.0;  // s; 0: the coupling step, a flow clock's first step, or the end time / 100
   double fluid_heat_capacity = 4.18e6;  // rho_f c_f of the fluid (J/(m3 K)): what the flow carries
-  // beta_f = -(1/rho) drho/dT of the fracture fluid (1/K): a parcel that warms by dT swells by beta_f dT of
-  // its volume; 0: constant density.
+  // beta_f = -(1/rho) drho/dT of the fluid (1/K): a parcel that warms by dT swells by beta_f dT of its
+  // volume, in the fractures and (with a porosity) in the matrix pores; 0: constant density.
   double fluid_thermal_expansion = 0.0;
   // The fluid's viscosity of temperature in the fractures: off (the flow's constant) or Vogel's law
   // mu = A 10^(B / (T - C)) (water: A = 2.414e-5 Pa s, B = 247.8 K, C = 140 K).
