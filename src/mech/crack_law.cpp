@@ -189,6 +189,19 @@ CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength
                              : ygeo_point(curve, s, kn, kt, opening, slip, state);
 }
 
+CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                                double opening, double slip, CrackPointState state) {
+  return cohesive_point(curve, s, kn, kt, opening, slip, state);
+}
+
+double step_dissipation(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                        const PointStep& step, const CrackPointState& before, const CrackPointState& after,
+                        double friction) {
+  const double stored_old = cohesive_energy(curve, s, kn, kt, step.opening_old, step.slip_old, before);
+  const double stored_new = cohesive_energy(curve, s, kn, kt, step.opening_new, step.slip_new, after);
+  return step.traction_work - (stored_new - stored_old) - friction;
+}
+
 double cohesive_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt, double opening,
                        double slip, const CrackPointState& state) {
   if (state.broken) return joint_energy(kn, kt, opening, slip, state);

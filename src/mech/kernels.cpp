@@ -33,6 +33,7 @@ namespace {
 struct CrackKinematics {
   double nx, ny, tx, ty;
   double opening[2], slip[2];
+  double gap_x[2], gap_y[2];  // x_b - x_a at each end
 };
 
 __attribute__((always_inline)) inline CrackKinematics crack_kinematics(const double* __restrict x,
@@ -44,6 +45,7 @@ __attribute__((always_inline)) inline CrackKinematics crack_kinematics(const dou
   k.tx = tx * inv_len, k.ty = ty * inv_len, k.nx = k.ty, k.ny = -k.tx;
   for (int end = 0; end < 2; ++end) {
     const double gx = x[b[end]] - x[a[end]], gy = y[b[end]] - y[a[end]];
+    k.gap_x[end] = gx, k.gap_y[end] = gy;
     k.opening[end] = gx * k.nx + gy * k.ny;
     k.slip[end] = gx * k.tx + gy * k.ty;
   }
@@ -193,6 +195,50 @@ __attribute__((always_inline)) inline bool FdemSolver::pristine_response(int c, 
 }
 
 
+namespace {
+// An element at x_(n-1): its frame, the law's opening and slip, the gap vectors.
+struct PreviousStep {
+  bool known = false;
+  double nx = 0.0, ny = 0.0, tx = 0.0, ty = 0.0;
+  double opening[2] = {0.0, 0.0}, slip[2] = {0.0, 0.0}, gap_x[2] = {0.0, 0.0}, gap_y[2] = {0.0, 0.0};
+};
+
+// An element's kinematics at x_(n-1) = x_n - dt v_(n-1/2) (central differences: exact to the rounding).
+PreviousStep previous_step(const double* x, const double* y, const double* vx, const double* vy, double dt,
+                           const int a[2], const int b[2], double opening0, double slip0) {
+  const int node[4] = {a[0], a[1], b[0], b[1]};
+  double px[4], py[4];
+  for (int j = 0; j < 4; ++j) px[j] = x[node[j]] - dt * vx[node[j]], py[j] = y[node[j]] - dt * vy[node[j]];
+  const int pa[2] = {0, 1}, pb[2] = {2, 3};
+  PreviousStep previous;
+  const CrackKinematics k = crack_kinematics(px, py, pa, pb);
+  previous.known = true;
+  previous.nx = k.nx, previous.ny = k.ny, previous.tx = k.tx, previous.ty = k.ty;
+  for (int end = 0; end < 2; ++end) {
+    previous.opening[end] = k.opening[end] + opening0, previous.slip[end] = k.slip[end] + slip0;
+    previous.gap_x[end] = px[2 + end] - px[end], previous.gap_y[end] = py[2 + end] - py[end];
+  }
+  return previous;
+}
+
+// The energy a point whose state moved took over the step x_(n-1) -> x_n: the trapezoid of its traction
+// vectors over the change of its gap vector, less what its store and the joint's friction took
+// (step_dissipation, crack_law.hpp), J/m2.
+double booked_dissipation(const SofteningCurve& curve, const CrackStrength& strength, double kn, double kt,
+                          const CrackKinematics& now, const PreviousStep& previous, int end,
+                          const CrackPointState& before, const CrackPointState& after,
+                          const CohesiveResponse& response) {
+  const CohesiveResponse old =
+      point_traction(curve, strength, kn, kt, previous.opening[end], previous.slip[end], before);
+  const double gap_x = now.gap_x[end] - previous.gap_x[end], gap_y = now.gap_y[end] - previous.gap_y[end];
+  const double tx = old.sigma * previous.nx + old.tau * previous.tx + response.sigma * now.nx + response.tau * now.tx;
+  const double ty = old.sigma * previous.ny + old.tau * previous.ty + response.sigma * now.ny + response.tau * now.ty;
+  const PointStep step{previous.opening[end], previous.slip[end], now.opening[end], now.slip[end],
+                       0.5 * (tx * gap_x + ty * gap_y)};
+  return step_dissipation(curve, strength, kn, kt, step, before, after, response.friction);
+}
+}  // namespace
+
 // Crack elements with the Y-Geo law at both ends (crack_law.hpp): damage, breakage, joints.
 // Two passes: a tight loop over the pristine elements (pre-peak branches, no history), and the
 // full law over the active list (elements that ever left those branches). A pristine element that
@@ -241,10 +287,18 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
                  kt = penalty_tangential_ * f.inv_length[c];
     const CrackStrength strength = crack_strength(c);
     double sigma[2], tau[2];
+    PreviousStep previous;
     for (int end = 0; end < 2; ++end) {
       const int p = 2 * c + end;
-      CrackPointState point{f.damage[p], f.plastic_slip[p], f.broken[p] != 0};
-      const CohesiveResponse r = cohesive_point(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
+      const CrackPointState before{f.damage[p], f.plastic_slip[p], f.broken[p] != 0};
+      CrackPointState point = before;
+      CohesiveResponse r = cohesive_point(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
+      if (!before.broken && (point.broken || point.damage != before.damage || point.plastic_slip != before.plastic_slip)) {
+        if (!previous.known)
+          previous = previous_step(x, y, nodes_.vx.data(), nodes_.vy.data(), dt_, a, b, offset ? f.opening0[c] : 0.0,
+                                   offset ? f.slip0[c] : 0.0);
+        r.dissipated = booked_dissipation(curve, strength, kn, kt, k, previous, end, before, point, r);
+      }
       f.damage[p] = point.damage;
       f.plastic_slip[p] = point.plastic_slip;
       f.broken[p] = point.broken;

@@ -14,7 +14,9 @@ naming the step, the quantity and a hint, with the output it wrote still finite:
 - a 200 K thermal shock at t = 0: a hot granite block whose sides are held 200 K colder from the first
   heat step, the heat step a million times shorter than one element's diffusion time (the shock is not
   resolved), elastic (the explicit mechanics takes the thermal stress at once) and breakable (it cracks);
-- thermal + fracturing + flow under the guards: the EGS scene with water 200 K colder than the rock."""
+- thermal + fracturing + flow under the guards: the EGS scene with water 200 K colder than the rock;
+- a block torn apart at 2 m/s on two sides at the default step: elements snap from their peak past
+  the softening curve within one step, and the energy balance holds."""
 import csv
 import math
 import os
@@ -209,8 +211,8 @@ check(code == 0 and finite and balance < 1e-8 and energy < 2e-2 and wet >= FILLE
 # spalls into fragments: each turns freely (the thermal forces are taken on the current geometry: on
 # the reference one they spun the fragments up, 617 m/s and the guard's stop at 0.12 ms), and the run must
 # end without the guard; its energy balance is printed, not asserted: shattering within a step is the
-# crack law's step error (0.24 at the default step, 0.084 at half of it; a non-thermal block torn apart
-# at 2 m/s on each side: 0.12 / 0.032 / 0.019 at 0.9 / 0.45 / 0.225 of the stable step).
+# crack law's step error with Y-Geo's shear law (0.21 at the default step, 0.072 at half of it; 1.6e-2
+# with the plastic shear branch, which breaks 1 element here against Y-Geo's 102 and 42).
 SHOCK, T_ROCK, E_ROCK, NU_ROCK, RHO = 200.0, 473.15, 30e9, 0.25, 2700.0
 lam, mu = E_ROCK * NU_ROCK / ((1 + NU_ROCK) * (1 - 2 * NU_ROCK)), E_ROCK / (2 * (1 + NU_ROCK))
 SPEED_LIMIT = 2 * E_ROCK / (3 * (1 - 2 * NU_ROCK)) * 2.4e-5 * SHOCK / (RHO * math.sqrt((lam + 2 * mu) / RHO))
@@ -259,4 +261,27 @@ if code == 0:
           f"{column(rows, 'broken_count')[-1]:.0f} broken")
 else:
     stopped_with_diagnostic("EGS scene, 200 K colder water", code, lines, out)
+
+# A block torn apart (the 0.1 m granite block, h = 5 mm, its left and right sides pulled at 2 m/s, 0.2 ms,
+# the default step): 43 elements break within a few steps, most from their peak past the whole softening
+# curve in one. Each step of a point whose state moves books what the central differences made it take,
+# the trapezoid of its traction vectors over its gap's change less what it stores (crack_law.hpp,
+# step_dissipation); booked as the stored drop at the new opening, the balance read 8.9e-2 here (twice the
+# work for a snap). With the plastic shear branch it must hold the fracturing runs' 5e-2; the balance falls
+# with the step as central differences do (3.0e-3 / 7.3e-4 at 0.45 / 0.225 of it). With Y-Geo's shear law
+# (its strength moves with the compression, with no energy behind it) the balance is printed, not asserted.
+for law, extra in (("plastic shear", ["-mech_shear_plastic"]), ("Y-Geo shear", [])):
+    code, lines, out = run(f"torn_{law.split()[0]}", "-mesh_file", block, "-mesh_size", "0.005",
+                           "-effects_mechanics", "fdem", "-mech_youngs_modulus", str(E_ROCK),
+                           "-mech_poisson_ratio", str(NU_ROCK), "-mech_density", str(RHO), "-mech_tensile_strength",
+                           "5e6", "-mech_cohesion", "30e6", "-mech_fracture_energy_mode1", "40",
+                           "-mech_fracture_energy_mode2", "400", "-mech_bc_left", "velocity_x -2", "-mech_bc_right",
+                           "velocity_x 2", "-time_end", "2e-4", "-output_fields_interval", "1e-4", *extra)
+    rows, finite = outcome(code, out)
+    energy = worst(rows, "energy_balance_error")
+    broken = column(rows, "broken_count")[-1] if rows else 0
+    asserted = law == "plastic shear"
+    check(code == 0 and finite and broken > 0 and (energy < 5e-2 or not asserted),
+          f"block torn apart at 2 m/s, {law}: exit {code}, finite {finite}, {broken:.0f} elements broken, energy "
+          f"balance {energy:.1e} ({'5e-2' if asserted else 'reported'})")
 sys.exit(1 if failures else 0)

@@ -61,6 +61,23 @@ struct CohesiveResponse {
 CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
                                 double opening, double slip, CrackPointState& state);
 
+// One explicit step of a point whose state moved (damage, plastic slip or breakage) from `before` to
+// `after`: the energy it took, J/m2, as the central-difference integration books the work of its
+// tractions, the trapezoid 1/2 (T_old + T_new) . (g_new - g_old) of the traction vectors T = sigma n + tau t
+// and the gap vectors g, less the change of what it stores and the joint's friction. At fixed
+// opening the drop of the stored energy books an element that snaps from its peak past the softening
+// curve within one step as if it had held the peak force over the whole jump: twice the work it took.
+// The tractions (sigma, tau) the law gives at this opening and slip in this state, leaving it as it is.
+CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                                double opening, double slip, CrackPointState state);
+struct PointStep {
+  double opening_old, slip_old, opening_new, slip_new;  // the law's arguments at the two ends of the step
+  double traction_work;                                 // 1/2 (T_old + T_new) . (g_new - g_old), J/m2
+};
+double step_dissipation(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                        const PointStep& step, const CrackPointState& before, const CrackPointState& after,
+                        double friction);
+
 // Recoverable energy per unit length stored at the point (for the energy balance), J/m2.
 double cohesive_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt, double opening,
                        double slip, const CrackPointState& state);
