@@ -10,17 +10,20 @@ Y-Geo's published law, whose shear strength moves with the compression without a
 cycling compression of a cooling skin returns more work than it takes, and every run of this study was
 stopped by the energy guard (0.5 of the energy put in) between 0.5 and 3.2 ms.
 
-The study's figures are those at half the explicit step (--dt_safety 0.45): at the default one the
-softening elements snap through within a step and the energy balance ends at 0.07-0.32 (1.4e-3 to
-3e-3 at half of it). Measured for theta = 25, 50, 100, 200, 300 K: the cracks crossing the lines 5 mm and 2 cm below the face
-(clusters of broken crack elements cut by the line), their spacing (width over count), the deepest broken
-element. No closed form: quench experiments on ceramics (Jiang et al. 2012) and the
+The slab is damped lightly, 1e-3 of element-critical (--damping; as the kgd scenes' path runs): undamped,
+a parasitic high-frequency motion of the process zones grows at the default explicit step and the cracks
+dissipate what it makes (theta = 100 K: energy balance 0.24 and 134 J/m of fracture energy at 4 ms, against
+3.0e-3 and 36 J/m at half the step, which holds it undamped); with the damping the default step balances to
+2e-4 (100 K, 2 ms). --dt_safety 0.45 --damping 0 is the undamped half-step study. Measured for
+theta = 25, 50, 100, 200, 300 K: the cracks crossing the lines 5 mm and 2 cm below the face (clusters of
+broken crack elements cut by the line), their spacing (width over count), the deepest broken element. No closed form: quench experiments on ceramics (Jiang et al. 2012) and the
 phase-field study of Bourdin et al. (2014) find a periodic array whose spacing shrinks as the shock grows,
 and that coarsens with depth as only every other crack goes on (Bahr et al. 1986; Bazant et al. 1979).
 Writes benchmarks/results/thermal_cracking.csv and prints a markdown table (5 runs, two at a time).
 
-    python3 benchmarks/thermal_cracking.py [build/hydrofrac] [--jobs 2] [--dt_safety 0.45] [--thetas 100,200]
-(with --dt_safety the CSV is thermal_cracking_dt_safety_<value>.csv)"""
+    python3 benchmarks/thermal_cracking.py [build/hydrofrac] [--jobs 2] [--dt_safety 0.45] [--damping 0]
+                                           [--thetas 100,200]
+(with --dt_safety or another --damping the CSV is thermal_cracking_dt_safety_<value>_damping_<value>.csv)"""
 import csv
 import os
 import subprocess
@@ -34,7 +37,8 @@ from rows_table import benchmark_arguments, run_all, run_row
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 args, work = benchmark_arguments(root, "hydrofrac_thermal_cracking_", lambda p: (
     p.add_argument("--dt_safety", type=float, default=0.0, help="-mech_dt_safety (default: the program's)"),
-    p.add_argument("--thetas", default="25,50,100,200,300", help="the coolings, K")))
+    p.add_argument("--thetas", default="25,50,100,200,300", help="the coolings, K"),
+    p.add_argument("--damping", type=float, default=1e-3, help="-mech_damping_critical (the slab's: 1e-3)")))
 WIDTH, DEPTH, T0 = 0.4, 0.15, 473.15
 GEO = f"""W = {WIDTH}; D = {DEPTH}; h_top = 0.0025; h_far = 0.01; skin = 0.05;
 Point(1) = {{0, -D, 0, h_far}}; Point(2) = {{W, -D, 0, h_far}}; Point(3) = {{W, 0, 0, h_top}};
@@ -59,7 +63,7 @@ def run(theta):
                "-effects_thermal", "on", "-mech_youngs_modulus", "30e9", "-mech_poisson_ratio", "0.25",
                "-mech_density", "2700", "-mech_tensile_strength", "5e6", "-mech_cohesion", "30e6",
                "-mech_friction_angle", "30", "-mech_fracture_energy_mode1", "40", "-mech_fracture_energy_mode2",
-               "400", "-mech_shear_plastic", "-mech_bc_left", "fixed_x", "-mech_bc_right", "fixed_x", "-mech_bc_bottom", "fixed_y",
+               "400", "-mech_shear_plastic", "-mech_damping_critical", str(args.damping), "-mech_bc_left", "fixed_x", "-mech_bc_right", "fixed_x", "-mech_bc_bottom", "fixed_y",
                "-heat_conductivity", "3", "-heat_heat_capacity", "13.3", "-heat_thermal_expansion", "2.4e-5",
                "-heat_initial_temperature", str(T0), "-heat_bc_top", f"temperature {T0 - theta}",
                "-heat_dt", "2e-5", "-time_end", "4e-3", "-output_fields_interval", "1e-3", "-output_dir", out,
@@ -103,5 +107,6 @@ def summarise(theta, out, done, wall):
     return row
 
 
-name = "thermal_cracking.csv" if not args.dt_safety else f"thermal_cracking_dt_safety_{args.dt_safety:g}.csv"
+name = "thermal_cracking" + (f"_dt_safety_{args.dt_safety:g}" if args.dt_safety else "") + \
+    (f"_damping_{args.damping:g}" if args.damping != 1e-3 else "") + ".csv"
 run_all(cases, run, summarise, args.jobs, os.path.join(root, "benchmarks", "results", name))

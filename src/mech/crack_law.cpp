@@ -194,12 +194,31 @@ CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength
   return cohesive_point(curve, s, kn, kt, opening, slip, state);
 }
 
+namespace {
+// The normal spring's energy at a point, broken or not.
+double normal_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double opening,
+                     const CrackPointState& state) {
+  if (state.broken) return opening < 0.0 ? 0.5 * kn * opening * opening : 0.0;
+  return normal_stored(curve, s, kn, opening, state.damage);
+}
+}  // namespace
+
 double step_dissipation(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
                         const PointStep& step, const CrackPointState& before, const CrackPointState& after,
                         double friction) {
-  const double stored_old = cohesive_energy(curve, s, kn, kt, step.opening_old, step.slip_old, before);
-  const double stored_new = cohesive_energy(curve, s, kn, kt, step.opening_new, step.slip_new, after);
-  return step.traction_work - (stored_new - stored_old) - friction;
+  // Y-Geo's shear energy is a state function while the point is not compressed (fs = c).
+  if (curve.plastic_shear || (step.opening_old >= 0.0 && step.opening_new >= 0.0)) {
+    const double stored_old = cohesive_energy(curve, s, kn, kt, step.opening_old, step.slip_old, before);
+    const double stored_new = cohesive_energy(curve, s, kn, kt, step.opening_new, step.slip_new, after);
+    return step.traction_work - (stored_new - stored_old) - friction;
+  }
+  const double normal = step.normal_work - (normal_energy(curve, s, kn, step.opening_new, after) -
+                                            normal_energy(curve, s, kn, step.opening_old, before));
+  auto shear_energy = [&](const CrackPointState& state) {
+    return cohesive_energy(curve, s, kn, kt, step.opening_new, step.slip_new, state) -
+           normal_energy(curve, s, kn, step.opening_new, state);
+  };
+  return normal + shear_energy(before) - shear_energy(after);
 }
 
 double cohesive_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt, double opening,

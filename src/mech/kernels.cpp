@@ -234,7 +234,8 @@ double booked_dissipation(const SofteningCurve& curve, const CrackStrength& stre
   const double tx = old.sigma * previous.nx + old.tau * previous.tx + response.sigma * now.nx + response.tau * now.tx;
   const double ty = old.sigma * previous.ny + old.tau * previous.ty + response.sigma * now.ny + response.tau * now.ty;
   const PointStep step{previous.opening[end], previous.slip[end], now.opening[end], now.slip[end],
-                       0.5 * (tx * gap_x + ty * gap_y)};
+                       0.5 * (tx * gap_x + ty * gap_y),
+                       0.5 * (old.sigma + response.sigma) * (now.opening[end] - previous.opening[end])};
   return step_dissipation(curve, strength, kn, kt, step, before, after, response.friction);
 }
 }  // namespace

@@ -2,6 +2,7 @@
 """Bad input: every case exits with code 2 (the README: 2 for input, 3 for an instability, 4 otherwise)
 and one clear line on stderr, never crashes, and never leaves an output folder whose summary.json
 claims a complete run."""
+import concurrent.futures
 import json
 import os
 import subprocess
@@ -143,8 +144,11 @@ coupled_cases = [
 cases = ([(n, e, w, scene) for n, e, w in cases] + [(n, e, w, flow_scene) for n, e, w in flow_cases] +
          [(n, e, w, coupled_scene) for n, e, w in coupled_cases])
 
-failures = 0
-for name, extra, words, case_scene in cases:
+
+
+def run_case(case):
+    """One case: its report lines and whether it failed."""
+    name, extra, words, case_scene = case
     out = os.path.join(work, name.replace(" ", "_"))
     args = [hydrofrac, "-scene", case_scene, "-output_dir", out, "-output_progress_interval", "0"] + extra
     run = subprocess.run(args, capture_output=True, text=True, timeout=120)
@@ -161,10 +165,16 @@ for name, extra, words, case_scene in cases:
     summary = os.path.join(out, "summary.json")
     if os.path.exists(summary) and json.load(open(summary)).get("status") == "complete":
         problems.append("summary.json claims a complete run")
-    print(f"{name:26s} exit {run.returncode}: {lines[0] if lines else '(no message)'}")
-    for p in problems:
-        print(f"    FAIL: {p}")
-    failures += bool(problems)
+    report = [f"{name:26s} exit {run.returncode}: {lines[0] if lines else '(no message)'}"]
+    return report + [f"    FAIL: {p}" for p in problems], bool(problems)
+
+
+# Each case is a short start-up that mostly waits (MPI and the options): three at a time, reported in order.
+failures = 0
+with concurrent.futures.ThreadPoolExecutor(max_workers=3) as pool:
+    for report, failed in pool.map(run_case, cases):
+        print("\n".join(report))
+        failures += failed
 
 print(f"{len(cases) - failures} of {len(cases)} bad-input cases exit 2 with one clear line (required: all)")
 sys.exit(1 if failures else 0)

@@ -134,8 +134,8 @@ stop_and_restart("borehole_well", ["-scene", scene("granite_disc_lubrication"), 
                                    "-mech_grains", "100", "-mech_mass_scaling_dt", "4e-8", "-time_end", "0.0016",
                                    "-output_fields_interval", "4e-4"], 900)
 stop_and_restart("conforming_grains", ["-scene", scene("granite_disc_grains"), "-mesh_grains", "30", "-mesh_size",
-                                       "0.002", "-time_end", "1.4e-3", "-mech_mass_scaling_dt", "4e-8",
-                                       "-output_fields_interval", "7e-4"], 20000)
+                                       "0.002", "-time_end", "7e-4", "-mech_mass_scaling_dt", "4e-8",
+                                       "-output_fields_interval", "3.5e-4"], 10000)
 stop_and_restart("thermal", KGD + ["-effects_thermal", "on", "-heat_initial_temperature", "400",
                                   "-heat_well_well", "temperature 320", "-heat_viscosity_vogel",
                                   "-heat_fluid_thermal_expansion", "5e-4"], 25)

@@ -63,17 +63,22 @@ CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength
 
 // One explicit step of a point whose state moved (damage, plastic slip or breakage) from `before` to
 // `after`: the energy it took, J/m2, as the central-difference integration books the work of its
-// tractions, the trapezoid 1/2 (T_old + T_new) . (g_new - g_old) of the traction vectors T = sigma n + tau t
-// and the gap vectors g, less the change of what it stores and the joint's friction. At fixed
-// opening the drop of the stored energy books an element that snaps from its peak past the softening
-// curve within one step as if it had held the peak force over the whole jump: twice the work it took.
-// The tractions (sigma, tau) the law gives at this opening and slip in this state, leaving it as it is.
-CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
-                                double opening, double slip, CrackPointState state);
+// tractions: the trapezoid 1/2 (T_old + T_new) . (g_new - g_old) of the traction vectors T = sigma n + tau t
+// over the gap vector g, less the change of what it stores and the joint's friction. Booked as the drop
+// of the stored energy at the new opening, an element that snaps from its peak past the softening curve
+// within one step counts as if it had held the peak force over the whole jump: twice the work it took.
+// With Y-Geo's shear law the shear energy is no state function (fs moves with the compression: a step's
+// change of it is not the work the shear traction did), so in a step that is compressed at either end
+// only the normal part is the trapezoid, 1/2 (sigma_old + sigma_new) (opening_new - opening_old), and the
+// shear part the drop at the new slip.
 struct PointStep {
   double opening_old, slip_old, opening_new, slip_new;  // the law's arguments at the two ends of the step
   double traction_work;                                 // 1/2 (T_old + T_new) . (g_new - g_old), J/m2
+  double normal_work;                                   // 1/2 (sigma_old + sigma_new) (opening change), J/m2
 };
+// The tractions (sigma, tau) the law gives at this opening and slip in this state, leaving it as it is.
+CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
+                                double opening, double slip, CrackPointState state);
 double step_dissipation(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
                         const PointStep& step, const CrackPointState& before, const CrackPointState& after,
                         double friction);
