@@ -16,9 +16,10 @@ dissipate what it makes (theta = 100 K: energy balance 0.24 and 134 J/m of fract
 3.0e-3 and 36 J/m at half the step, which holds it undamped); with the damping the default step balances to
 2e-4 (100 K, 2 ms). --dt_safety 0.45 --damping 0 is the undamped half-step study. Measured for
 theta = 25, 50, 100, 200, 300 K: the cracks crossing the lines 5 mm and 2 cm below the face (clusters of
-broken crack elements cut by the line), their spacing (width over count), the deepest broken element. No closed form: quench experiments on ceramics (Jiang et al. 2012) and the
-phase-field study of Bourdin et al. (2014) find a periodic array whose spacing shrinks as the shock grows,
-and that coarsens with depth as only every other crack goes on (Bahr et al. 1986; Bazant et al. 1979).
+broken crack elements cut by the line), their spacing (width over count), the deepest broken element.
+No closed form: quench experiments on ceramics (Jiang et al. 2012) and the phase-field study of Bourdin
+et al. (2014) find a periodic array whose spacing shrinks as the shock grows, and that coarsens with depth
+as only every other crack goes on (Bahr et al. 1986; Bazant et al. 1979).
 Writes benchmarks/results/thermal_cracking.csv and prints a markdown table (5 runs, two at a time).
 
     python3 benchmarks/thermal_cracking.py [build/hydrofrac] [--jobs 2] [--dt_safety 0.45] [--damping 0]
@@ -63,7 +64,8 @@ def run(theta):
                "-effects_thermal", "on", "-mech_youngs_modulus", "30e9", "-mech_poisson_ratio", "0.25",
                "-mech_density", "2700", "-mech_tensile_strength", "5e6", "-mech_cohesion", "30e6",
                "-mech_friction_angle", "30", "-mech_fracture_energy_mode1", "40", "-mech_fracture_energy_mode2",
-               "400", "-mech_shear_plastic", "-mech_damping_critical", str(args.damping), "-mech_bc_left", "fixed_x", "-mech_bc_right", "fixed_x", "-mech_bc_bottom", "fixed_y",
+               "400", "-mech_shear_plastic", "-mech_damping_critical", str(args.damping), "-mech_bc_left", "fixed_x",
+               "-mech_bc_right", "fixed_x", "-mech_bc_bottom", "fixed_y",
                "-heat_conductivity", "3", "-heat_heat_capacity", "13.3", "-heat_thermal_expansion", "2.4e-5",
                "-heat_initial_temperature", str(T0), "-heat_bc_top", f"temperature {T0 - theta}",
                "-heat_dt", "2e-5", "-time_end", "4e-3", "-output_fields_interval", "1e-3", "-output_dir", out,

@@ -67,9 +67,9 @@ PetscErrorCode read_properties(PetscOptionItems* PetscOptionsObject, const std::
                              "the strain (alpha_s / 3) (T - T0) I", "", p.thermal_expansion, &p.thermal_expansion,
                              nullptr));
   PetscCall(PetscOptionsReal(("-" + prefix + "porosity").c_str(),
-                             "Porosity phi of the rock (-): with matrix flow, the pore fluid makes phi (beta_f - alpha_s) "
-                             "dT of fluid per volume as it warms (thermal pressurisation); 0 = none", "", p.porosity,
-                             &p.porosity, nullptr));
+                             "Porosity phi of the rock (-): with matrix flow, the pore fluid makes "
+                             "phi (beta_f - alpha_s) dT of fluid per volume as it warms (thermal pressurisation); "
+                             "0 = none", "", p.porosity, &p.porosity, nullptr));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

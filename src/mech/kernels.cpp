@@ -294,7 +294,8 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
       const CrackPointState before{f.damage[p], f.plastic_slip[p], f.broken[p] != 0};
       CrackPointState point = before;
       CohesiveResponse r = cohesive_point(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
-      if (!before.broken && (point.broken || point.damage != before.damage || point.plastic_slip != before.plastic_slip)) {
+      const bool moved = point.broken || point.damage != before.damage || point.plastic_slip != before.plastic_slip;
+      if (!before.broken && moved) {
         if (!previous.known)
           previous = previous_step(x, y, nodes_.vx.data(), nodes_.vy.data(), dt_, a, b, offset ? f.opening0[c] : 0.0,
                                    offset ? f.slip0[c] : 0.0);
