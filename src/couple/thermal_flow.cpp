@@ -151,6 +151,10 @@ void ThermalFlowPhysics::start_lines(const Stepper& /*clock*/, Lines& lines) con
                               o.fluid_thermal_expansion));
   else if (o.fluid_thermal_expansion > 0.0 && flow_.has_matrix_flow())
     lines.push_back("matrix pore fluid: no thermal expansion (-heat_porosity 0)");
+  bool porous = o.rock.porosity > 0.0;
+  for (const auto& region : o.region_rock) porous = porous || region.second.porosity > 0.0;
+  if (porous && !flow_.has_matrix_flow())
+    lines.push_back("-heat_porosity has no pore fluid to expand without matrix flow (-effects_leakoff darcy)");
 }
 
 }  // namespace hydrofrac
