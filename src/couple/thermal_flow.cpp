@@ -10,11 +10,9 @@ namespace hydrofrac {
 ThermalFlowPhysics::ThermalFlowPhysics(FlowSolver& flow, HeatSolver& heat)
     : flow_(flow), heat_(heat), fluid_capacity_(heat.options().fluid_heat_capacity) {
   heat.set_advection_source(this);
-  const ContinuumMesh& mesh = flow.view().mesh;
-  before_heat_step_.resize(mesh.vertex_count());
-  for (int v = 0; v < mesh.vertex_count(); ++v)
-    before_heat_step_[v] = heat.options().initial_temperature(mesh.vertex_x[v], mesh.vertex_y[v], 0.0);
+  before_heat_step_ = heat.initial_temperature();
   if (!flow.has_matrix_flow()) return;
+  const ContinuumMesh& mesh = flow.view().mesh;
   const double beta = heat.options().fluid_thermal_expansion;
   std::vector<double> lumped(mesh.vertex_count(), 0.0);
   bool any = false;

@@ -189,11 +189,6 @@ CohesiveResponse cohesive_point(const SofteningCurve& curve, const CrackStrength
                              : ygeo_point(curve, s, kn, kt, opening, slip, state);
 }
 
-CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
-                                double opening, double slip, CrackPointState state) {
-  return cohesive_point(curve, s, kn, kt, opening, slip, state);
-}
-
 namespace {
 // The normal spring's energy at a point, broken or not.
 double normal_energy(const SofteningCurve& curve, const CrackStrength& s, double kn, double opening,

@@ -216,7 +216,7 @@ PreviousStep previous_step(const double* x, const double* y, const double* vx, c
   previous.nx = k.nx, previous.ny = k.ny, previous.tx = k.tx, previous.ty = k.ty;
   for (int end = 0; end < 2; ++end) {
     previous.opening[end] = k.opening[end] + opening0, previous.slip[end] = k.slip[end] + slip0;
-    previous.gap_x[end] = px[2 + end] - px[end], previous.gap_y[end] = py[2 + end] - py[end];
+    previous.gap_x[end] = k.gap_x[end], previous.gap_y[end] = k.gap_y[end];
   }
   return previous;
 }
@@ -228,8 +228,9 @@ double booked_dissipation(const SofteningCurve& curve, const CrackStrength& stre
                           const CrackKinematics& now, const PreviousStep& previous, int end,
                           const CrackPointState& before, const CrackPointState& after,
                           const CohesiveResponse& response) {
+  CrackPointState unchanged = before;  // the law at x_(n-1) in the state it left there: no change
   const CohesiveResponse old =
-      point_traction(curve, strength, kn, kt, previous.opening[end], previous.slip[end], before);
+      cohesive_point(curve, strength, kn, kt, previous.opening[end], previous.slip[end], unchanged);
   const double gap_x = now.gap_x[end] - previous.gap_x[end], gap_y = now.gap_y[end] - previous.gap_y[end];
   const double tx = old.sigma * previous.nx + old.tau * previous.tx + response.sigma * now.nx + response.tau * now.tx;
   const double ty = old.sigma * previous.ny + old.tau * previous.ty + response.sigma * now.ny + response.tau * now.ty;

@@ -76,9 +76,6 @@ struct PointStep {
   double traction_work;                                 // 1/2 (T_old + T_new) . (g_new - g_old), J/m2
   double normal_work;                                   // 1/2 (sigma_old + sigma_new) (opening change), J/m2
 };
-// The tractions (sigma, tau) the law gives at this opening and slip in this state, leaving it as it is.
-CohesiveResponse point_traction(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
-                                double opening, double slip, CrackPointState state);
 double step_dissipation(const SofteningCurve& curve, const CrackStrength& s, double kn, double kt,
                         const PointStep& step, const CrackPointState& before, const CrackPointState& after,
                         double friction);
