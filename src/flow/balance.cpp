@@ -35,10 +35,14 @@ void FlowSolver::account_step(double t0, double t1) {
   if (options_.leakoff == Leakoff::Darcy && edges_.count() > 0) account_matrix_leakoff(dt, v);
   const double sink = options_.leakoff == Leakoff::Darcy ? 0.0 : v.leaked;
   const double residual = v.injected + v.vapour + v.expanded - v.fracture - v.matrix - sink - v.outflow;
-  const double scale = std::max({std::abs(v.injected) + std::abs(v.vapour) + std::abs(v.expanded),
-                                 std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) + std::abs(v.outflow),
-                                 v.moved, 1e-300});
-  v.balance_error = std::abs(residual) / scale;
+  v.balance_error = std::abs(residual) / std::max(balance_scale(v), 1e-300);
+}
+
+// The balance's measure: the larger side, or what poroelastic storage moved where the two cancel.
+double FlowSolver::balance_scale(const FlowVolumes& v) const {
+  const double sink = options_.leakoff == Leakoff::Darcy ? 0.0 : v.leaked;
+  return std::max({std::abs(v.injected) + std::abs(v.vapour) + std::abs(v.expanded),
+                   std::abs(v.fracture) + std::abs(v.matrix) + std::abs(sink) + std::abs(v.outflow), v.moved});
 }
 
 void FlowSolver::account_storage(FlowVolumes& v) {

@@ -36,6 +36,8 @@ PetscErrorCode FlowSolver::destroy_petsc_objects() {
   PetscCall(VecDestroy(&solution_));
   PetscCall(VecDestroy(&storage_));
   PetscCall(VecDestroy(&work_));
+  PetscCall(VecDestroy(&residual_work_[0]));
+  PetscCall(VecDestroy(&residual_work_[1]));
   PetscCall(VecDestroy(&pressure_all_));
   PetscCall(VecScatterDestroy(&to_all_));
   for (Checkpoint& c : saved_) PetscCall(VecDestroy(&c.solution));
@@ -65,6 +67,8 @@ void FlowSolver::create_petsc_objects() {
   create_operator();
   HF_PETSC(MatCreateVecs(operator_, &solution_, &storage_));
   HF_PETSC(VecDuplicate(solution_, &work_));
+  HF_PETSC(VecDuplicate(solution_, &residual_work_[0]));
+  HF_PETSC(VecDuplicate(solution_, &residual_work_[1]));
   HF_PETSC(VecScatterCreateToAll(solution_, &to_all_, &pressure_all_));
   events_ = log_events();
   first_dt_ = options_.dt > 0.0 ? options_.dt : t_end_ / 100.0;
@@ -167,8 +171,8 @@ void FlowSolver::configure_linear_solver() {
   // rtol is relative to the step's first residual, which a coupling step where a broken element joins
   // the fracture makes 1e4 times the injection rate or more: at 1e-10 one such step of the shale scene
   // left 6.5e-8 m2 (2e-7 of the volume pumped) unbalanced, at 1e-12 still 9e-10 m2. So the test also
-  // asks for what the mass balance can afford (flow_ksp_converged).
-  HF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-50, PETSC_DEFAULT, 1000));
+  // asks for what the mass balance can afford (flow_ksp_converged); rtol is left to the pressure.
+  HF_PETSC(KSPSetTolerances(ksp, 1e-10, 1e-50, PETSC_DEFAULT, 1000));
   double rate = 0.0;  // the largest total rate the wells pump, m2/s
   for (const FlowWell& well : options_.wells)
     if (well.kind == FlowWell::Kind::Rate) {
@@ -176,11 +180,12 @@ void FlowSolver::configure_linear_solver() {
       for (double q : well.schedule_rate) largest = std::max(largest, std::abs(q));
       rate += largest;
     }
-  mass_residual_ = kMassShare * rate / std::sqrt(std::max(dof_count_, 1));
+  pumped_rate_ = rate;
+  mass_residual_ = kMassShare * rate;
   HF_PETSC(KSPConvergedDefaultCreate(&default_convergence_));
   HF_PETSC(KSPSetConvergenceTest(ksp, flow_ksp_converged, this, nullptr));
   HF_PETSC(KSPGetPC(ksp, &pc));
-  set_default_amg(pc);
+  set_default_amg(pc, has_matrix_flow() ? AmgOperator::Continuum : AmgOperator::FractureNetwork);
 }
 
 // The system is linear, but one solve from the step's start leaves eps |J| |dp| in the residual, and a
@@ -203,30 +208,64 @@ void FlowSolver::configure_refinement() {
 // After a pass the step is done unless its linear solve stopped at the round-off of a large first residual
 // short of the mass-balance target (flow_ksp_converged), and another pass still gains (no gain: the
 // rounding of the pressures themselves).
-PetscErrorCode flow_snes_converged(SNES, PetscInt pass, PetscReal, PetscReal, PetscReal residual,
+PetscErrorCode flow_snes_converged(SNES snes, PetscInt pass, PetscReal, PetscReal, PetscReal residual,
                                    SNESConvergedReason* reason, void* context) {
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
   *reason = SNES_CONVERGED_ITERATING;
-  const bool refine = flow->short_of_target_ && residual > flow->mass_residual_ &&
-                      residual < 0.5 * flow->pass_residual_ && pass < FlowSolver::kRefinementPasses;
+  bool refine = pass > 0 && flow->short_of_target_ && residual < 0.5 * flow->pass_residual_ &&
+                pass < FlowSolver::kRefinementPasses;
+  if (refine) {  // the new step's F itself
+    Vec function;
+    PetscCall(SNESGetFunction(snes, &function, nullptr, nullptr));
+    PetscCall(flow->unbalanced_rate(function, refine));
+  }
   if (pass > 0 ? !refine : residual == 0.0) *reason = SNES_CONVERGED_FNORM_ABS;
   flow->pass_residual_ = residual;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-// PETSc's test (rtol of the first residual), and then a residual small enough for the mass balance:
-// sqrt(n) |r| dt, which bounds what the step leaves unbalanced, below kMassShare of what the wells pump
-// in the step. Below 1e-15 of the first residual the solve stops in any case (round-off).
+// Where no well pumps at a given rate (pressure conditions and wells only), the balance's own measure
+// sets the target: what the run has moved so far, per second. A step then leaves below kMassShare of
+// its share of the balance unbalanced. The first step, with nothing moved, goes to round-off.
+void FlowSolver::update_mass_target() {
+  if (pumped_rate_ > 0.0 || time_ <= 0.0) return;
+  mass_residual_ = kMassShare * balance_scale(volumes_) / time_;
+}
+
+// PETSc's test (rtol of the first residual), and then what the step leaves unbalanced, dt |sum r| over
+// the rows no condition holds (the linear residual r is minus the new step's F, a volume rate per
+// unknown), below kMassShare of what the wells pump in the step. Below 1e-15 of the first residual
+// the solve stops in any case (round-off).
 PetscErrorCode flow_ksp_converged(KSP ksp, PetscInt iteration, PetscReal norm, KSPConvergedReason* reason,
                                   void* context) {
   auto* flow = static_cast<FlowSolver*>(context);
   PetscFunctionBeginUser;
   PetscCall(KSPConvergedDefault(ksp, iteration, norm, reason, flow->default_convergence_));
   if (iteration == 0) flow->first_residual_ = norm;
-  if (*reason > 0 && norm > flow->mass_residual_ && norm > 1e-15 * flow->first_residual_)
-    *reason = KSP_CONVERGED_ITERATING;
-  if (*reason > 0) flow->short_of_target_ = flow->mass_residual_ > 0.0 && norm > flow->mass_residual_;
+  if (*reason <= 0) PetscFunctionReturn(PETSC_SUCCESS);
+  bool short_of_target = flow->mass_residual_ <= 0.0;  // nothing to measure by: round-off
+  if (!short_of_target) {
+    Vec residual;
+    PetscCall(KSPBuildResidual(ksp, flow->residual_work_[0], flow->residual_work_[1], &residual));
+    PetscCall(flow->unbalanced_rate(residual, short_of_target));
+  }
+  if (short_of_target && norm > 1e-15 * flow->first_residual_) *reason = KSP_CONVERGED_ITERATING;
+  else flow->short_of_target_ = short_of_target && flow->mass_residual_ > 0.0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+// Whether |sum| of a residual's free rows (m2/s) exceeds the mass-balance target.
+PetscErrorCode FlowSolver::unbalanced_rate(Vec residual, bool& above_target) const {
+  PetscFunctionBeginUser;
+  const PetscScalar* r = nullptr;
+  double sum = 0.0;
+  PetscCall(VecGetArrayRead(residual, &r));
+  for (int d = first_; d < last_; ++d)
+    if (dirichlet_source_[d] == -1) sum += r[d - first_];
+  PetscCall(VecRestoreArrayRead(residual, &r));
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, comm_));
+  above_target = std::abs(sum) > mass_residual_;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -372,6 +411,7 @@ void FlowSolver::begin_and_solve() {
   const double limit = stop_time_ > time_ * (1.0 + 1e-12) ? std::min(stop_time_, t_end_) : t_end_;
   if (time_ + dt > limit * (1.0 - 1e-12)) HF_PETSC(TSSetTimeStep(ts_, limit - time_));
   step_start_ = time_;
+  update_mass_target();
   for (FlowFeature* feature : features_) feature->begin_solve();
   pressure_old_ = pressure_;
   std::copy(aperture_.begin(), aperture_.end(), aperture_old_.begin());

@@ -73,7 +73,7 @@ void HeatSolver::create_time_stepper() {
   HF_PETSC(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
   HF_PETSC(KSPSetTolerances(ksp, 1e-12, 1e-50, PETSC_DEFAULT, 1000));
   HF_PETSC(KSPGetPC(ksp, &pc));
-  set_default_amg(pc);
+  set_default_amg(pc, AmgOperator::Continuum);
   TSAdapt adapt;  // the step is the caller's
   HF_PETSC(TSGetAdapt(ts_, &adapt));
   HF_PETSC(TSAdaptSetType(adapt, TSADAPTNONE));

@@ -84,15 +84,21 @@ double strip_mode_error(const ContinuumMesh& mesh, double dt, double t_end, cons
   }
   return std::abs(amplitude - reference_amplitude) / norm;
 }
-}  // namespace
 
-TEST(Diffusion, TerzaghiConsolidationSeries) {
-  ContinuumMesh mesh = unit_square(40, 0.1, 1.0);
+// Terzaghi's column: drained at the top (y = 1), p0 = 1 at t = 0, 1 ms steps.
+FlowOptions terzaghi_options(const ContinuumMesh& mesh) {
   FlowOptions o = darcy_options();
   add_pressure_bc(o, "top", "0");
   o.initial_pressure = Expression::parse("1", "-flow_initial_pressure");
   o.dt = 1e-3;
   resolve_flow_options(o, mesh);
+  return o;
+}
+}  // namespace
+
+TEST(Diffusion, TerzaghiConsolidationSeries) {
+  ContinuumMesh mesh = unit_square(40, 0.1, 1.0);
+  FlowOptions o = terzaghi_options(mesh);
   ScopedOption ts("-flow_ts_type", "bdf");
   FlowSolver flow(PETSC_COMM_WORLD, mesh, o, 1.0);
   const struct {
@@ -107,6 +113,26 @@ TEST(Diffusion, TerzaghiConsolidationSeries) {
                 flow.volumes().balance_error);
     EXPECT_LT(error, 1e-2);
   }
+}
+
+// No well pumps at a given rate here, so the linear solves stop where they leave less than 1e-12 of what
+// the run has moved per second unbalanced (FlowSolver::update_mass_target): the balance must still close
+// to the suite's 1e-9 over a run of many steps as the diffusion slows, and the pressure stay accurate.
+TEST(Diffusion, BalanceClosesWithoutWells) {
+  ContinuumMesh mesh = unit_square(40, 0.1, 1.0);
+  FlowOptions o = terzaghi_options(mesh);
+  FlowSolver flow(PETSC_COMM_WORLD, mesh, o, 1.0);
+  double worst = 0.0;
+  while (!flow.finished()) {
+    flow.step();
+    worst = std::max(worst, flow.volumes().balance_error);
+  }
+  const double base = test::probe_pressure(mesh, flow, 0.05, 0.0);
+  std::printf("no well, %ld steps: worst mass balance %.1e (tolerance 1e-9), %.1f CG iterations a step; "
+              "p(0)/p0 at T = 1 %.6f (series 0.107977, tolerance 1e-2)\n", flow.step_count(), worst,
+              double(flow.linear_iterations()) / flow.step_count(), base);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(base, 0.107977, 1e-2);
 }
 
 TEST(Diffusion, TimeOrderOfBeulerBdf2AndCrankNicolson) {

@@ -158,6 +158,9 @@ class FlowSolver : private StepRedo {
   void solve_again() override;  // StepRedo: the step from its saved start
   void gather_pressure();
   void account_step(double t_old, double t_new);
+  double balance_scale(const FlowVolumes& v) const;  // m2: what the balance error is relative to
+  void update_mass_target();                         // mass_residual_ where no well has a given rate
+  PetscErrorCode unbalanced_rate(Vec residual, bool& above_target) const;
   void account_storage(FlowVolumes& v);
   void account_outflow(double dt, FlowVolumes& v);
   void account_matrix_leakoff(double dt, FlowVolumes& v);
@@ -252,9 +255,11 @@ class FlowSolver : private StepRedo {
   double time_ = 0.0, last_dt_ = 0.0, step_start_ = 0.0, stop_time_ = 0.0;
   double theta_ = 1.0;      // flux_weight() of the TS, once it is set up
   double mass_residual_ = 0.0, first_residual_ = 0.0;  // m2/s: the KSP's mass-balance target; its first residual
+  Vec residual_work_[2] = {nullptr, nullptr};           // KSPBuildResidual's work and result
+  double pumped_rate_ = 0.0;  // m2/s: the largest total rate the wells pump (0: none at a given rate)
   void* default_convergence_ = nullptr;                // PETSc's default test, which flow_ksp_converged extends
   double pass_residual_ = 0.0;  // |F| after the step's previous Newton pass, m2/s
-  bool short_of_target_ = false;  // the last linear solve stopped at round-off above mass_residual_
+  bool short_of_target_ = false;  // the last linear solve stopped at round-off, its |sum r| above mass_residual_
   bool one_step_ = true;    // one_step_scheme() of the TS, once it is set up
   long steps_ = 0, linear_iterations_ = 0, pc_setups_ = 0;
   bool operator_dirty_ = true;
