@@ -29,6 +29,8 @@ const char kHelp[] =
     "  -repeats R           timed repeats per size; the fastest is reported (default 3)\n"
     "  -warmup N            untimed steps before timing (default 20)\n"
     "  -output FILE         CSV file (default benchmarks/results/explicit_throughput.csv)\n"
+    "  -mesh_file FILE      run on this .msh (or .geo) instead of the meshed square: one size\n"
+    "  -fixed_curve NAME    the mesh's physical curve held fixed (default left)\n"
     "  -fracturing          evaluate the Y-Geo crack law on every crack element (none breaks)\n"
     "  -contact             contact between non-neighbours on (-effects_contact full)\n";
 
@@ -45,6 +47,8 @@ struct BenchOptions {
   std::string output = "benchmarks/results/explicit_throughput.csv";
   bool fracturing = false;  // -fracturing: the Y-Geo crack law on every element (strong enough not to break)
   bool contact = false;     // -contact: contact between non-neighbours on (broad phase every step)
+  std::string mesh_file;    // -mesh_file: a mesh of the user's instead of the square
+  std::string fixed_curve = "left";
 };
 
 struct Result {
@@ -52,6 +56,7 @@ struct Result {
   long steps = 0, repeats = 0;
   double seconds = 0.0, mesh_seconds = 0.0, setup_seconds = 0.0;
   std::size_t state_bytes = 0;
+  std::size_t resident_after_mesh = 0, peak_resident = 0;  // bytes of this process (VmRSS, VmHWM)
   double final_kinetic = 0.0;  // J/m: proof that something moved
   double triangle_steps_per_second() const { return triangles * static_cast<double>(steps) / seconds; }
   double crack_steps_per_second() const { return cracks * static_cast<double>(steps) / seconds; }
@@ -78,6 +83,14 @@ PetscErrorCode read_options(BenchOptions& o) {
   PetscBool contact = PETSC_FALSE;
   PetscCall(PetscOptionsGetBool(nullptr, nullptr, "-contact", &contact, nullptr));
   o.contact = contact;
+  char mesh_file[PETSC_MAX_PATH_LEN] = "";
+  PetscBool have_mesh = PETSC_FALSE;
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-mesh_file", mesh_file, sizeof mesh_file, &have_mesh));
+  if (have_mesh) o.mesh_file = mesh_file, o.target_triangles = {0.0};  // the file's own count
+  char fixed_curve[256] = "";
+  PetscBool have_fixed = PETSC_FALSE;
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, "-fixed_curve", fixed_curve, sizeof fixed_curve, &have_fixed));
+  if (have_fixed) o.fixed_curve = fixed_curve;
   if (have_sizes) o.target_triangles.assign(sizes, sizes + size_count);
   if (have_steps) o.steps = steps;
   if (have_output) o.output = output;
@@ -88,8 +101,11 @@ PetscErrorCode read_options(BenchOptions& o) {
 
 void validate(const BenchOptions& o) {
   if (o.target_triangles.empty()) throw hydrofrac::InputError("option -sizes: give at least one triangle count");
+  if (!o.mesh_file.empty() && o.target_triangles.size() != 1)
+    throw hydrofrac::InputError("option -mesh_file: the file sets the size; give no -sizes list with it");
   for (double n : o.target_triangles)
-    if (!(n >= 10)) throw hydrofrac::InputError("option -sizes: every triangle count must be at least 10");
+    if (o.mesh_file.empty() && !(n >= 10))
+      throw hydrofrac::InputError("option -sizes: every triangle count must be at least 10");
   if (o.steps < 0 || o.warmup_steps < 0) throw hydrofrac::InputError("options -steps and -warmup must be >= 0");
   if (o.repeats < 1) throw hydrofrac::InputError("option -repeats must be at least 1");
   if (!(o.target_seconds > 0)) throw hydrofrac::InputError("option -seconds must be positive");
@@ -134,6 +150,26 @@ struct TempFolder {
 };
 
 // The library meshes from a file, so the .geo goes into a temporary folder.
+// A line of /proc/self/status ("VmRSS:", "VmHWM:") in bytes; 0 where the system has none.
+std::size_t status_bytes(const char* key) {
+  std::ifstream status("/proc/self/status");
+  std::string word;
+  while (status >> word)
+    if (word == key) {
+      std::size_t kilobytes = 0;
+      status >> kilobytes;
+      return kilobytes * 1024;
+    }
+  return 0;
+}
+
+hydrofrac::ContinuumMesh mesh_file(const std::string& path) {
+  hydrofrac::MeshOptions options;
+  options.file = path;
+  options.verbosity = 0;
+  return hydrofrac::load_mesh(options);
+}
+
 hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
   const TempFolder folder;
   const std::filesystem::path geo = folder.path / "unit_square.geo";
@@ -145,7 +181,7 @@ hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
   return hydrofrac::load_mesh(options);
 }
 
-hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, bool fracturing, bool contact) {
+hydrofrac::MechOptions elastic_fixed(const hydrofrac::ContinuumMesh& mesh, const BenchOptions& bench) {
   hydrofrac::MechOptions o;
   hydrofrac::Material rock;
   rock.youngs_modulus = kYoungsModulus;
@@ -156,18 +192,22 @@ hydrofrac::MechOptions elastic_fixed_left(const hydrofrac::ContinuumMesh& mesh, 
   rock.fracture_energy_mode1 = 100.0;
   rock.fracture_energy_mode2 = 1000.0;
   o.materials = {rock};
-  o.fracturing = fracturing;
-  o.contact_full = contact;
+  o.fracturing = bench.fracturing;
+  o.contact_full = bench.contact;
   o.softening.prepare();
-  o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition("left", "fixed", mesh));
+  o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition(bench.fixed_curve, "fixed", mesh));
   return o;
 }
 
-// A smooth bending-plus-stretching field that vanishes on the fixed edge x = 0. It depends only on
-// the reference position, so the FDEM copies of a vertex start together and the cracks closed.
+// A smooth bending-plus-stretching field that vanishes on the left of the mesh's box (the square's
+// fixed edge x = 0), in coordinates scaled to the box. It depends only on the reference position, so
+// the FDEM copies of a vertex start together and the cracks closed.
 void set_initial_velocity(hydrofrac::NodeState& nodes) {
+  const auto [x_min, x_max] = std::minmax_element(nodes.ref_x.begin(), nodes.ref_x.end());
+  const auto [y_min, y_max] = std::minmax_element(nodes.ref_y.begin(), nodes.ref_y.end());
+  const double size = std::max(*x_max - *x_min, *y_max - *y_min);
   for (std::size_t i = 0; i < nodes.vx.size(); ++i) {
-    const double x = nodes.ref_x[i], y = nodes.ref_y[i];
+    const double x = (nodes.ref_x[i] - *x_min) / size, y = (nodes.ref_y[i] - *y_min) / size;
     nodes.vx[i] = 0.5 * kInitialSpeed * x * (y - 0.5);
     nodes.vy[i] = kInitialSpeed * x * x;
   }
@@ -212,10 +252,12 @@ void time_steps(const BenchOptions& o, hydrofrac::FdemSolver& solver, Result& r)
 Result run_size(const BenchOptions& o, double target_triangles) {
   Result r;
   Stopwatch clock;
-  const hydrofrac::ContinuumMesh mesh = mesh_unit_square(element_size_for(target_triangles));
+  const hydrofrac::ContinuumMesh mesh =
+      o.mesh_file.empty() ? mesh_unit_square(element_size_for(target_triangles)) : mesh_file(o.mesh_file);
   r.mesh_seconds = clock.lap();
+  r.resident_after_mesh = status_bytes("VmRSS:");
   const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::FdemSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed_left(mesh, o.fracturing, o.contact));
+  hydrofrac::FdemSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed(mesh, o));
   set_initial_velocity(solver.nodes_mutable());
   r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
 
@@ -224,16 +266,19 @@ Result run_size(const BenchOptions& o, double target_triangles) {
   r.cracks = topology.crack_count();
   r.nodes = topology.node_count();
   r.state_bytes = solver.state_bytes();
+  r.peak_resident = status_bytes("VmHWM:");  // of the process so far: run one size per process to read it
   return r;
 }
 
 void print_table(const std::vector<Result>& results) {
-  std::printf("\n%10s %10s %10s %8s %9s %12s %12s %8s %9s %8s %8s %11s\n", "triangles", "cracks", "nodes", "steps",
-              "wall_s", "Mtri-st/s", "Mcrack-st/s", "ns/tri", "bytes/tri", "mesh_s", "setup_s", "kinetic");
+  std::printf("\n%10s %10s %10s %8s %9s %12s %12s %8s %9s %8s %8s %11s %8s\n", "triangles", "cracks", "nodes",
+              "steps", "wall_s", "Mtri-st/s", "Mcrack-st/s", "ns/tri", "bytes/tri", "mesh_s", "setup_s", "kinetic",
+              "peak_MB");
   for (const Result& r : results)
-    std::printf("%10d %10d %10d %8ld %9.3f %12.3f %12.3f %8.2f %9.1f %8.2f %8.2f %11.3e\n", r.triangles, r.cracks,
-                r.nodes, r.steps, r.seconds, r.triangle_steps_per_second() / 1e6, r.crack_steps_per_second() / 1e6,
-                r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.final_kinetic);
+    std::printf("%10d %10d %10d %8ld %9.3f %12.3f %12.3f %8.2f %9.1f %8.2f %8.2f %11.3e %8.1f\n", r.triangles,
+                r.cracks, r.nodes, r.steps, r.seconds, r.triangle_steps_per_second() / 1e6,
+                r.crack_steps_per_second() / 1e6, r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds,
+                r.setup_seconds, r.final_kinetic, r.peak_resident / 1e6);
   std::printf("wall_s: fastest of %ld repeats of `steps` steps, one thread; kinetic: J/m at the end (non-zero: "
               "it moved)\n", results.front().repeats);
 }
@@ -250,12 +295,14 @@ std::ofstream open_csv(const std::string& path) {
 
 void write_csv(std::ofstream& out, const std::vector<Result>& results) {
   out << "triangles,crack_elements,fdem_nodes,steps,wall_seconds,triangle_steps_per_second,"
-         "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds,repeats\n";
+         "crack_element_steps_per_second,ns_per_triangle_step,bytes_per_triangle,mesh_seconds,setup_seconds,repeats,"
+         "resident_after_mesh_bytes,peak_resident_bytes\n";
   char row[512];
   for (const Result& r : results) {
-    std::snprintf(row, sizeof row, "%d,%d,%d,%ld,%.6f,%.6e,%.6e,%.4f,%.2f,%.4f,%.4f,%ld\n", r.triangles, r.cracks,
-                  r.nodes, r.steps, r.seconds, r.triangle_steps_per_second(), r.crack_steps_per_second(),
-                  r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.repeats);
+    std::snprintf(row, sizeof row, "%d,%d,%d,%ld,%.6f,%.6e,%.6e,%.4f,%.2f,%.4f,%.4f,%ld,%zu,%zu\n", r.triangles,
+                  r.cracks, r.nodes, r.steps, r.seconds, r.triangle_steps_per_second(), r.crack_steps_per_second(),
+                  r.ns_per_triangle_step(), r.bytes_per_triangle(), r.mesh_seconds, r.setup_seconds, r.repeats,
+                  r.resident_after_mesh, r.peak_resident);
     out << row;
   }
 }
@@ -270,7 +317,10 @@ void run_benchmark() {
   std::ofstream csv = open_csv(options.output);
   std::vector<Result> results;
   for (double target : options.target_triangles) {
-    std::printf("target %.3g triangles (element size %.5f m) ...\n", target, element_size_for(target));
+    if (options.mesh_file.empty())
+      std::printf("target %.3g triangles (element size %.5f m) ...\n", target, element_size_for(target));
+    else
+      std::printf("mesh %s ...\n", options.mesh_file.c_str());
     std::fflush(stdout);
     results.push_back(run_size(options, target));
   }

@@ -1,7 +1,9 @@
 #include "hydrofrac/mech/solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
@@ -325,8 +327,9 @@ void FdemSolver::setup_loads() {
 
 void FdemSolver::setup_constraints() {
   const auto& bcs = options_.boundary_conditions;
-  // Per node and component: the condition that prescribes it, or -1.
-  std::vector<int> owner_x(topology_.node_count(), -1), owner_y(topology_.node_count(), -1);
+  // Per boundary node and component: the condition that prescribes it, or -1 (a map: two arrays over
+  // every node cost 24 bytes a triangle that the allocator keeps after set-up).
+  std::map<int, std::array<int, 2>> owners_of;
   auto claim = [&](int& owner, int k) {
     bool both_fixed = owner >= 0 && !(bcs[owner].kind >= BcKind::Velocity) && !(bcs[k].kind >= BcKind::Velocity);
     if (owner >= 0 && owner != k && !both_fixed)
@@ -345,15 +348,16 @@ void FdemSolver::setup_constraints() {
     const int k = group >= 0 ? group_condition[group] : -1;
     if (k < 0) continue;
     for (int node : {topology_.boundary_node0[e], topology_.boundary_node1[e]}) {
-      if (bcs[k].constrains_x()) claim(owner_x[node], k);
-      if (bcs[k].constrains_y()) claim(owner_y[node], k);
+      auto& owners = owners_of.try_emplace(node, std::array<int, 2>{-1, -1}).first->second;
+      if (bcs[k].constrains_x()) claim(owners[0], k);
+      if (bcs[k].constrains_y()) claim(owners[1], k);
     }
   }
-  for (int n = 0; n < topology_.node_count(); ++n)
-    if (owner_x[n] >= 0 || owner_y[n] >= 0) {
-      constraints_.node.push_back(n);
-      constraints_.condition_x.push_back(owner_x[n]);
-      constraints_.condition_y.push_back(owner_y[n]);
+  for (const auto& [node, owners] : owners_of)  // in node order
+    if (owners[0] >= 0 || owners[1] >= 0) {
+      constraints_.node.push_back(node);
+      constraints_.condition_x.push_back(owners[0]);
+      constraints_.condition_y.push_back(owners[1]);
     }
   constraints_.v_prev_x.assign(constraints_.node.size(), 0.0);
   constraints_.v_prev_y.assign(constraints_.node.size(), 0.0);

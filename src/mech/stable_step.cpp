@@ -11,15 +11,26 @@
 
 namespace hydrofrac {
 
+// Called while the body rests in its reference state (construction): the iteration borrows the node
+// arrays (positions, velocities, forces, and the reference positions, which the mesh still holds)
+// for its vectors and leaves them as it found them, so that it needs no memory of its own (88 bytes a
+// node with vectors of its own: at 2e5 triangles 53 MB above the solver's state at set-up).
 double FdemSolver::lanczos_highest_eigenvalue() {
   const int n = topology_.node_count();
-  std::vector<double> free_x(n, 1.0), free_y(n, 1.0), sqrt_inv_mass(n);
+  for (int i = 0; i < n; ++i)
+    if (nodes_.vx[i] != 0.0 || nodes_.vy[i] != 0.0 || nodes_.x[i] != nodes_.ref_x[i] || nodes_.y[i] != nodes_.ref_y[i])
+      throw Error("internal: the stable-step estimate needs the body at rest in its reference state");
+  std::vector<unsigned char> free_axes(n, 3);  // bit 0: x free, bit 1: y free
   for (size_t k = 0; k < constraints_.node.size(); ++k) {
-    if (constraints_.condition_x[k] >= 0) free_x[constraints_.node[k]] = 0.0;
-    if (constraints_.condition_y[k] >= 0) free_y[constraints_.node[k]] = 0.0;
+    if (constraints_.condition_x[k] >= 0) free_axes[constraints_.node[k]] &= 2;
+    if (constraints_.condition_y[k] >= 0) free_axes[constraints_.node[k]] &= 1;
   }
-  for (int i = 0; i < n; ++i) sqrt_inv_mass[i] = std::sqrt(nodes_.inv_mass[i]);
-  std::vector<double> qx(n), qy(n), px(n, 0.0), py(n, 0.0), wx(n), wy(n), posx(n), posy(n);
+  auto free_x = [&](int i) { return double(free_axes[i] & 1); };
+  auto free_y = [&](int i) { return double(free_axes[i] >> 1); };
+  std::vector<double>&qx = nodes_.vx, &qy = nodes_.vy, &wx = nodes_.fx, &wy = nodes_.fy;
+  std::vector<double>&px = nodes_.ref_x, &py = nodes_.ref_y;
+  std::fill(px.begin(), px.end(), 0.0);
+  std::fill(py.begin(), py.end(), 0.0);
   std::uint64_t seed = 0x9E3779B97F4A7C15ull;  // fixed: the estimate is reproducible
   auto random = [&seed]() {
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
@@ -27,33 +38,66 @@ double FdemSolver::lanczos_highest_eigenvalue() {
   };
   double norm = 0.0;
   for (int i = 0; i < n; ++i) {
-    qx[i] = random() * free_x[i];
-    qy[i] = random() * free_y[i];
+    qx[i] = random() * free_x(i);
+    qy[i] = random() * free_y(i);
     norm += qx[i] * qx[i] + qy[i] * qy[i];
   }
-  if (norm == 0.0) return 0.0;  // everything constrained
-  norm = std::sqrt(norm);
-  for (int i = 0; i < n; ++i) qx[i] /= norm, qy[i] /= norm;
-  const double h_min = mesh_.min_edge_length();
   std::vector<double> alpha, beta;
+  if (norm > 0.0) {  // else everything is constrained
+    norm = std::sqrt(norm);
+    for (int i = 0; i < n; ++i) qx[i] /= norm, qy[i] /= norm;
+    lanczos_iterations(free_axes, alpha, beta, px, py);
+  }
+  std::fill(qx.begin(), qx.end(), 0.0);  // the borrowed arrays as they were
+  std::fill(qy.begin(), qy.end(), 0.0);
+  std::fill(wx.begin(), wx.end(), 0.0);
+  std::fill(wy.begin(), wy.end(), 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int vertex = topology_.node_vertex[i];
+    nodes_.x[i] = nodes_.ref_x[i] = mesh_.vertex_x[vertex];
+    nodes_.y[i] = nodes_.ref_y[i] = mesh_.vertex_y[vertex];
+  }
+  if (alpha.empty()) return 0.0;
+  const int m = static_cast<int>(alpha.size());
+  Eigen::VectorXd diagonal = Eigen::Map<Eigen::VectorXd>(alpha.data(), m);
+  Eigen::VectorXd off = Eigen::Map<Eigen::VectorXd>(beta.data(), m - 1);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> tridiagonal;
+  tridiagonal.computeFromTridiagonal(diagonal, off, Eigen::EigenvaluesOnly);
+  return tridiagonal.eigenvalues().maxCoeff();
+}
+
+// The Lanczos recurrence from the unit vector in (vx, vy), positions in (x, y) (from the mesh's
+// vertices), M^-1/2 K M^-1/2 q in (fx, fy); p holds the previous vector; free_axes: bit 0 x, bit 1 y
+// free per node.
+void FdemSolver::lanczos_iterations(const std::vector<unsigned char>& free_axes, std::vector<double>& alpha,
+                                    std::vector<double>& beta, std::vector<double>& px, std::vector<double>& py) {
+  const int n = topology_.node_count();
+  std::vector<double>&qx = nodes_.vx, &qy = nodes_.vy, &wx = nodes_.fx, &wy = nodes_.fy;
+  const double h_min = mesh_.min_edge_length();
   double beta_prev = 0.0;
   for (int j = 0; j < options_.lanczos_iterations; ++j) {
     // w = M^-1/2 K M^-1/2 q, with K u = -(f(X + eps u) - f(X)) / eps and f(X) = 0 without prestress.
     double umax = 0.0;
-    for (int i = 0; i < n; ++i) umax = std::max({umax, std::abs(qx[i] * sqrt_inv_mass[i]), std::abs(qy[i] * sqrt_inv_mass[i])});
+    for (int i = 0; i < n; ++i) {
+      const double root = std::sqrt(nodes_.inv_mass[i]);
+      umax = std::max({umax, std::abs(qx[i] * root), std::abs(qy[i] * root)});
+    }
     const double eps = 1e-7 * h_min / umax;
     for (int i = 0; i < n; ++i) {
-      posx[i] = nodes_.ref_x[i] + eps * qx[i] * sqrt_inv_mass[i];
-      posy[i] = nodes_.ref_y[i] + eps * qy[i] * sqrt_inv_mass[i];
+      const double root = std::sqrt(nodes_.inv_mass[i]);
+      const int vertex = topology_.node_vertex[i];
+      nodes_.x[i] = mesh_.vertex_x[vertex] + eps * qx[i] * root;
+      nodes_.y[i] = mesh_.vertex_y[vertex] + eps * qy[i] * root;
     }
     std::fill(wx.begin(), wx.end(), 0.0);
     std::fill(wy.begin(), wy.end(), 0.0);
-    triangle_forces<false>(posx.data(), posy.data(), wx.data(), wy.data(), false);
-    crack_forces<false>(posx.data(), posy.data(), wx.data(), wy.data(), false);
+    triangle_forces<false>(nodes_.x.data(), nodes_.y.data(), wx.data(), wy.data(), false);
+    crack_forces<false>(nodes_.x.data(), nodes_.y.data(), wx.data(), wy.data(), false);
     double a = 0.0;
     for (int i = 0; i < n; ++i) {
-      wx[i] = -wx[i] * sqrt_inv_mass[i] / eps * free_x[i] - beta_prev * px[i];
-      wy[i] = -wy[i] * sqrt_inv_mass[i] / eps * free_y[i] - beta_prev * py[i];
+      const double root = std::sqrt(nodes_.inv_mass[i]);
+      wx[i] = -wx[i] * root / eps * double(free_axes[i] & 1) - beta_prev * px[i];
+      wy[i] = -wy[i] * root / eps * double(free_axes[i] >> 1) - beta_prev * py[i];
       a += wx[i] * qx[i] + wy[i] * qy[i];
     }
     double b = 0.0;
@@ -72,12 +116,6 @@ double FdemSolver::lanczos_highest_eigenvalue() {
     }
     beta_prev = b;
   }
-  const int m = static_cast<int>(alpha.size());
-  Eigen::VectorXd diagonal = Eigen::Map<Eigen::VectorXd>(alpha.data(), m);
-  Eigen::VectorXd off = Eigen::Map<Eigen::VectorXd>(beta.data(), m - 1);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> tridiagonal;
-  tridiagonal.computeFromTridiagonal(diagonal, off, Eigen::EigenvaluesOnly);
-  return tridiagonal.eigenvalues().maxCoeff();
 }
 
 void FdemSolver::compute_stable_step() {

@@ -1,5 +1,8 @@
 // Meshing and mesh import through the gmsh C++ API.
 #include <gmsh.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -125,6 +128,15 @@ struct GmshSession {
   }
   int verbosity_;
 };
+
+// glibc keeps freed small blocks (gmsh's model, the edge map) in the heap, where the large arrays
+// that follow, mapped on their own, cannot use them: hand them back, so that the resident memory
+// of a run is its state and not the mesher's leftovers (benchmarks/README.md, memory).
+void return_freed_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 }  // namespace
 
 MeshOptions read_mesh_options(MPI_Comm comm) {
@@ -427,7 +439,9 @@ ContinuumMesh load_mesh(const MeshOptions& options) {
     throw InputError("mesh " + options.file + ": gmsh failed" + (message.empty() ? "" : ": " + message) +
                      " (run with -mesh_verbosity 2 to see its log)");
   }
+  session.reset();  // gmsh's model goes before the mesh is finished: the two would add up
   finish_mesh(mesh);
+  return_freed_memory();
   if (grains.count > 0)
     PetscPrintf(PETSC_COMM_WORLD,
                 "mesh: %d conforming grains in %zu pieces (%d cut off by the boundary joined a neighbour); seed "

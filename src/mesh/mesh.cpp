@@ -132,6 +132,8 @@ void build_edges(ContinuumMesh& mesh) {
       }
       mesh.triangle_edges[3 * t + k] = it->second;
     }
+  mesh.edge_vertices.shrink_to_fit();  // grown by insertion: up to twice their size
+  mesh.edge_triangles.shrink_to_fit();
   mesh.edge_curve_group.assign(mesh.edge_count(), -1);
   for (size_t g = 0; g < mesh.curve_groups.size(); ++g) {
     CurveGroup& group = mesh.curve_groups[g];

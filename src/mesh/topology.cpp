@@ -41,6 +41,13 @@ FdemTopology build_fdem_topology(const ContinuumMesh& mesh) {
   topo.triangle_count = mesh.triangle_count();
   build_vertex_map(mesh, topo);
   topo.edge_crack.assign(mesh.edge_count(), -1);
+  int boundary_count = 0;  // so that every array is allocated once, at its size
+  for (int e = 0; e < mesh.edge_count(); ++e) boundary_count += mesh.edge_triangles[2 * e + 1] < 0;
+  for (auto* v : {&topo.boundary_node0, &topo.boundary_node1, &topo.boundary_edge, &topo.boundary_group})
+    v->reserve(boundary_count);
+  for (auto* v : {&topo.crack_a0, &topo.crack_a1, &topo.crack_b0, &topo.crack_b1, &topo.crack_edge})
+    v->reserve(mesh.edge_count() - boundary_count);
+  topo.crack_preexisting.reserve(mesh.edge_count() - boundary_count);
   for (int e = 0; e < mesh.edge_count(); ++e) {
     int ta = mesh.edge_triangles[2 * e], tb = mesh.edge_triangles[2 * e + 1];
     int v0 = mesh.edge_vertices[2 * e], v1 = mesh.edge_vertices[2 * e + 1];

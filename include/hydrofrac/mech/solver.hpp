@@ -200,6 +200,8 @@ class FdemSolver {
   double node_weight_mass(int i) const { return true_mass_.empty() ? 1.0 / nodes_.inv_mass[i] : true_mass_[i]; }
   void compute_stable_step();
   double lanczos_highest_eigenvalue();
+  void lanczos_iterations(const std::vector<unsigned char>& free_axes, std::vector<double>& alpha,
+                          std::vector<double>& beta, std::vector<double>& px, std::vector<double>& py);
 
   template <bool Energy>
   double triangle_forces(const double* x, const double* y, double* fx, double* fy, bool initial_stress) const;
