@@ -12,55 +12,10 @@
 #include "hydrofrac/flow/leakoff.hpp"
 #include "hydrofrac/flow/perforations.hpp"
 #include "hydrofrac/flow/solver.hpp"
+#include "hydrofrac/mesh/partition.hpp"
 
 namespace hydrofrac {
 
-namespace {
-// New numbers of the graph's nodes so that each rank owns a contiguous range (counts: per rank).
-std::vector<int> partition_graph(MPI_Comm comm, const std::vector<std::vector<int>>& neighbours,
-                                 std::vector<PetscInt>& counts) {
-  const int nodes = static_cast<int>(neighbours.size());
-  PetscInt local = PETSC_DECIDE, global = nodes, start = 0;
-  HF_PETSC(PetscSplitOwnership(comm, &local, &global));
-  MPI_Scan(&local, &start, 1, MPIU_INT, MPI_SUM, comm);
-  start -= local;
-  PetscInt *row_start = nullptr, *columns = nullptr, nonzeros = 0;
-  for (PetscInt d = start; d < start + local; ++d) nonzeros += neighbours[d].size();
-  HF_PETSC(PetscMalloc1(local + 1, &row_start));
-  HF_PETSC(PetscMalloc1(std::max<PetscInt>(nonzeros, 1), &columns));
-  row_start[0] = 0;
-  for (PetscInt d = start, k = 0; d < start + local; ++d) {
-    for (int n : neighbours[d]) columns[k++] = n;
-    row_start[d - start + 1] = k;
-  }
-  Mat adjacency;  // owns row_start and columns
-  HF_PETSC(MatCreateMPIAdj(comm, local, global, row_start, columns, nullptr, &adjacency));
-  MatPartitioning partitioning;
-  HF_PETSC(MatPartitioningCreate(comm, &partitioning));
-  HF_PETSC(MatPartitioningSetAdjacency(partitioning, adjacency));
-#if defined(PETSC_HAVE_PTSCOTCH)
-  HF_PETSC(MatPartitioningSetType(partitioning, MATPARTITIONINGPTSCOTCH));
-#endif
-  HF_PETSC(PetscObjectSetOptionsPrefix(reinterpret_cast<PetscObject>(partitioning), "flow_"));
-  HF_PETSC(MatPartitioningSetFromOptions(partitioning));
-  IS owner, numbering, gathered;
-  HF_PETSC(MatPartitioningApply(partitioning, &owner));
-  HF_PETSC(ISPartitioningToNumbering(owner, &numbering));
-  HF_PETSC(ISPartitioningCount(owner, static_cast<PetscInt>(counts.size()), counts.data()));
-  HF_PETSC(ISAllGather(numbering, &gathered));
-  const PetscInt* index = nullptr;
-  std::vector<int> new_of_old(nodes);
-  HF_PETSC(ISGetIndices(gathered, &index));
-  for (int d = 0; d < nodes; ++d) new_of_old[d] = static_cast<int>(index[d]);
-  HF_PETSC(ISRestoreIndices(gathered, &index));
-  HF_PETSC(ISDestroy(&gathered));
-  HF_PETSC(ISDestroy(&numbering));
-  HF_PETSC(ISDestroy(&owner));
-  HF_PETSC(MatPartitioningDestroy(&partitioning));
-  HF_PETSC(MatDestroy(&adjacency));
-  return new_of_old;
-}
-}  // namespace
 
 void ExpressionAperture::apertures(double t, const FractureEdges& edges, double* w) const {
   for (int e = 0; e < edges.count(); ++e) w[e] = w_(edges.mid_x[e], edges.mid_y[e], t);
@@ -251,11 +206,11 @@ void FlowSolver::partition_dofs() {
       neighbours[a].push_back(b);
       neighbours[b].push_back(a);
     }
-    std::vector<PetscInt> counts(size);
-    new_of_old = partition_graph(comm_, neighbours, counts);
+    GraphPartition partition = partition_graph(comm_, neighbours, "flow_", size);
+    new_of_old = std::move(partition.new_of_old);
     first_ = 0;
-    for (int r = 0; r < rank_; ++r) first_ += static_cast<int>(counts[r]);
-    last_ = first_ + static_cast<int>(counts[rank_]);
+    for (int r = 0; r < rank_; ++r) first_ += static_cast<int>(partition.counts[r]);
+    last_ = first_ + static_cast<int>(partition.counts[rank_]);
   }
   renumber_dofs(new_of_old);
 }
