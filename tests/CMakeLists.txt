@@ -39,6 +39,11 @@ hydrofrac_script_test(verification output_files 600 $<TARGET_FILE:hydrofrac> ${H
 hydrofrac_script_test(verification probe_points 300 $<TARGET_FILE:hydrofrac> ${HF_INPUT})
 hydrofrac_script_test(verification brazilian_strength 900 $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 hydrofrac_script_test(verification flow_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_FLOW_SCENE})
+set_tests_properties(verification.flow_mpi PROPERTIES LABELS "verification;parallel")
+# The FDEM's pieces and halo exchange on two ranks against one piece (test_fdem_halo runs on one rank too).
+add_test(NAME verification.fdem_halo_2ranks COMMAND ${HF_MPIEXEC} -n 2 --oversubscribe $<TARGET_FILE:test_fdem_halo>)
+set_tests_properties(verification.fdem_halo_2ranks PROPERTIES LABELS "verification;parallel" TIMEOUT 300
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
 hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification kgd_free_split 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT})

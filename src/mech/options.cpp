@@ -64,7 +64,9 @@ const BcKindInfo kBcKinds[] = {{"free", BcKind::Free, 0},          {"fixed", BcK
 void resolve_boundary_condition(BoundaryCondition& bc, const ContinuumMesh& mesh) {
   const std::string option = "mech_bc_" + bc.boundary;
   bc.curve_group = mesh.curve_group_index(bc.boundary, option.c_str());
-  if (mesh.curve_groups[bc.curve_group].boundary_edge_count == 0)
+  const CurveGroup& group = mesh.curve_groups[bc.curve_group];
+  // A rank's piece of a decomposed mesh (mech/decomposition.hpp) may hold none of the curve: nothing to hold.
+  if (group.boundary_edge_count == 0 && group.embedded_edge_count > 0)
     throw InputError("option -" + option + ": curve '" + bc.boundary +
                      "' lies inside the mesh (an embedded fracture), not on its boundary");
 }

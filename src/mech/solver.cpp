@@ -425,6 +425,12 @@ double FdemSolver::stiffest_impedance() const {
   return stiffest;
 }
 
+void FdemSolver::use_time_step(double dt) {
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw Error("internal: a time step of " + format_number(dt) + " s");
+  dt_ = stable_.used = dt;
+  setup_damping();  // its factor holds dt
+}
+
 void FdemSolver::setup_damping() {
   damping_ = options_.damping;
   if (options_.damping_critical > 0)

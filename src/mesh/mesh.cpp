@@ -156,11 +156,11 @@ void build_edges(ContinuumMesh& mesh) {
 }
 }  // namespace
 
-void finish_mesh(ContinuumMesh& mesh) {
+void finish_mesh(ContinuumMesh& mesh, bool reorder) {
   if (mesh.triangle_count() == 0) throw InputError("mesh " + mesh.source + ": it has no triangles");
   if (mesh.region_names.empty()) mesh.region_names.push_back("rock");
   check_triangles(mesh);
-  reorder_for_locality(mesh);
+  if (reorder) reorder_for_locality(mesh);
   build_edges(mesh);
 }
 

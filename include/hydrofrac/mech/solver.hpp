@@ -63,6 +63,7 @@ class FdemSolver {
   const StableStep& stable_step() const { return stable_; }
   double damping() const { return damping_; }
   void set_damping(double mu);  // kg/(m s), in place of the options' (a coupling's default)
+  void use_time_step(double dt);  // s, in place of its own estimate (one step for all ranks' pieces)
   double stiffest_impedance() const;  // sqrt(rho E) of the stiffest material: critical damping 2 h sqrt(rho E)
   double penalty_normal() const { return penalty_normal_; }
   // Mass added by -mech_mass_scaling(_dt), as a fraction of the true mass (0 without scaling).

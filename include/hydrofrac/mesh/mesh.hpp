@@ -80,7 +80,7 @@ ContinuumMesh load_mesh(const MeshOptions& options);
 
 // Builds edges and validates orientation/quality from raw vertices and triangles.
 // Used by load_mesh and by tests that construct meshes directly.
-void finish_mesh(ContinuumMesh& mesh);
+void finish_mesh(ContinuumMesh& mesh, bool reorder = true);  // reorder: along a Hilbert curve (locality)
 
 // Without mechanics the output is the continuum mesh itself: its vertices, triangles and regions, each
 // output node its vertex (no cracks: a physics adds its own line elements).

@@ -1,0 +1,91 @@
+// The explicit FDEM stepped on the ranks' pieces with the halo exchange against the same run on one
+// piece (issue 19 items 1 and 5): every node within 1e-10 of the displacement scale. Run it on two
+// ranks (verification.fdem_halo_2ranks); on one rank the piece is the whole mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "hydrofrac/mech/decomposition.hpp"
+#include "hydrofrac/mech/options.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+#include "test_support.hpp"
+
+using namespace hydrofrac;
+
+namespace {
+MechOptions elastic_block(const ContinuumMesh& mesh, bool fracturing) {
+  MechOptions o;
+  Material rock;
+  rock.youngs_modulus = 30e9, rock.poisson_ratio = 0.25, rock.density = 2500.0;
+  rock.tensile_strength = 5e6, rock.cohesion = 20e6;
+  rock.fracture_energy_mode1 = 50.0, rock.fracture_energy_mode2 = 500.0;
+  o.materials = {rock};
+  o.fracturing = fracturing;
+  o.softening.prepare();
+  o.boundary_conditions.push_back(parse_boundary_condition("left", "fixed", mesh));
+  return o;
+}
+
+// Bending and stretching away from the fixed left side: the FDEM copies of a vertex start together.
+void start_moving(NodeState& nodes, double speed) {
+  for (size_t i = 0; i < nodes.vx.size(); ++i) {
+    const double x = nodes.ref_x[i], y = nodes.ref_y[i];
+    nodes.vx[i] = speed * x * (y - 0.25), nodes.vy[i] = speed * x * x;
+  }
+}
+
+// The largest distance between the pieces' owned nodes and the one-piece run's, over the largest
+// displacement of that run.
+void compare(const char* name, double speed, bool fracturing, long steps) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  const ContinuumMesh mesh = test::rectangle(1.0, 0.5, 0.04);
+  const FdemTopology whole_topology = build_fdem_topology(mesh);
+  FdemSolver whole(PETSC_COMM_SELF, mesh, whole_topology, elastic_block(mesh, fracturing));
+  start_moving(whole.nodes_mutable(), speed);
+
+  const TrianglePartition partition = partition_triangles(PETSC_COMM_WORLD, mesh, size, TriangleSplit::Graph);
+  const FdemPiece piece = fdem_piece(mesh, partition, rank);
+  const FdemTopology topology = build_fdem_topology(piece.mesh);
+  // The piece's own energy balance does not hold: the exchange replaces its ghosts' motion. The
+  // balance over the owned nodes, reduced across the ranks, is the decomposed run's (not yet built).
+  MechOptions piece_options = elastic_block(piece.mesh, fracturing);
+  piece_options.max_energy_error = 0.0;
+  FdemSolver local(PETSC_COMM_SELF, piece.mesh, topology, piece_options);
+  double dt = local.dt();
+  MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  whole.use_time_step(dt), local.use_time_step(dt);
+  start_moving(local.nodes_mutable(), speed);
+  const HaloExchange halo(PETSC_COMM_WORLD, mesh, partition, piece);
+  for (long s = 0; s < steps; ++s) {
+    whole.step();
+    local.step();
+    halo.exchange(local.nodes_mutable());
+  }
+  double largest = 0.0, worst = 0.0;
+  const NodeState &w = whole.nodes(), &l = local.nodes();
+  for (size_t i = 0; i < w.x.size(); ++i)
+    largest = std::max(largest, std::hypot(w.x[i] - w.ref_x[i], w.y[i] - w.ref_y[i]));
+  for (size_t t = 0; t < piece.global_triangle.size(); ++t) {
+    if (!piece.owned[t]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const size_t i = 3 * t + k, g = 3 * static_cast<size_t>(piece.global_triangle[t]) + k;
+      worst = std::max(worst, std::hypot(l.x[i] - w.x[g], l.y[i] - w.y[g]));
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  long broken = fracturing ? whole.broken_count() : 0;
+  PetscPrintf(PETSC_COMM_WORLD,
+              "%s on %d ranks, %ld steps: largest displacement %.3e m, worst node %.2e of it (tolerance 1e-10), "
+              "%ld ghost nodes on rank 0 (%.0f bytes an exchange), broken %ld\n",
+              name, size, steps, largest, worst / largest, halo.ghost_nodes(), halo.bytes_per_exchange(), broken);
+  EXPECT_LT(worst / largest, 1e-10);
+}
+}  // namespace
+
+TEST(FdemHalo, ElasticBlockMatchesOnePiece) { compare("elastic block", 0.01, false, 400); }
+
+TEST(FdemHalo, BreakingBlockMatchesOnePiece) { compare("breaking block", 20.0, true, 400); }
