@@ -1,0 +1,115 @@
+// The explicit FDEM step on the ranks' pieces (mech/decomposition.hpp) against one rank: run it with
+// mpiexec -n 1 and -n 2 on the same .msh. Each rank steps its triangles and ghosts and exchanges the
+// ghost nodes every step; reports the whole mesh's triangle-steps per second (the slowest rank's
+// time), the ghost nodes and bytes an exchange, and the exchange's share of the step (issue 19 item 6).
+#include <petscsys.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "hydrofrac/core/error.hpp"
+#include "hydrofrac/mech/decomposition.hpp"
+#include "hydrofrac/mech/options.hpp"
+#include "hydrofrac/mesh/topology.hpp"
+
+using namespace hydrofrac;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// bench_explicit_throughput's rock, fixed on `fixed`, elastic or with the crack law (none breaks).
+MechOptions rock_fixed(const ContinuumMesh& mesh, const std::string& fixed, bool fracturing) {
+  MechOptions o;
+  Material rock;
+  rock.youngs_modulus = 30e9, rock.poisson_ratio = 0.25, rock.density = 2500.0;
+  rock.tensile_strength = 10e6, rock.cohesion = 30e6;
+  rock.fracture_energy_mode1 = 100.0, rock.fracture_energy_mode2 = 1000.0;
+  o.materials = {rock};
+  o.fracturing = fracturing;
+  o.softening.prepare();
+  o.max_energy_error = 0.0;  // a piece's own balance does not hold: the exchange replaces its ghosts' motion
+  o.boundary_conditions.push_back(parse_boundary_condition(fixed, "fixed", mesh));
+  return o;
+}
+
+// A small smooth motion away from the left of the whole mesh's box (the same on every rank).
+void start_moving(const ContinuumMesh& mesh, NodeState& nodes) {
+  const auto [x_min, x_max] = std::minmax_element(mesh.vertex_x.begin(), mesh.vertex_x.end());
+  const auto [y_min, y_max] = std::minmax_element(mesh.vertex_y.begin(), mesh.vertex_y.end());
+  const double size = std::max(*x_max - *x_min, *y_max - *y_min);
+  for (size_t i = 0; i < nodes.vx.size(); ++i) {
+    const double x = (nodes.ref_x[i] - *x_min) / size, y = (nodes.ref_y[i] - *y_min) / size;
+    nodes.vx[i] = 0.005 * x * (y - 0.5), nodes.vy[i] = 0.01 * x * x;
+  }
+}
+
+void run(const std::string& file, const std::string& fixed, bool fracturing, long steps) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  MPI_Comm_size(PETSC_COMM_WORLD, &size);
+  MeshOptions mesh_options;
+  mesh_options.file = file;
+  mesh_options.verbosity = 0;
+  const ContinuumMesh mesh = load_mesh(mesh_options);
+  const TrianglePartition partition = partition_triangles(PETSC_COMM_WORLD, mesh, size, TriangleSplit::Graph);
+  const FdemPiece piece = fdem_piece(mesh, partition, rank);
+  const FdemTopology topology = build_fdem_topology(piece.mesh);
+  FdemSolver solver(PETSC_COMM_SELF, piece.mesh, topology, rock_fixed(piece.mesh, fixed, fracturing));
+  double dt = solver.dt();
+  MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
+  solver.use_time_step(dt);
+  start_moving(mesh, solver.nodes_mutable());
+  const HaloExchange halo(PETSC_COMM_WORLD, mesh, partition, piece);
+  for (int k = 0; k < 20; ++k) solver.step(), halo.exchange(solver.nodes_mutable());  // page in, settle
+  MPI_Barrier(PETSC_COMM_WORLD);
+  double stepping = 0.0, exchanging = 0.0;
+  const auto start = Clock::now();
+  for (long k = 0; k < steps; ++k) {
+    auto t = Clock::now();
+    solver.step();
+    stepping += since(t);
+    t = Clock::now();
+    halo.exchange(solver.nodes_mutable());
+    exchanging += since(t);
+  }
+  double wall = since(start), ghosts = static_cast<double>(halo.ghost_nodes()), bytes = halo.bytes_per_exchange();
+  MPI_Allreduce(MPI_IN_PLACE, &wall, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &exchanging, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  PetscPrintf(PETSC_COMM_WORLD,
+              "%d ranks, %d triangles (%s), %ld steps: %.3f s, %.2f M triangle-steps/s; imbalance %.4f, %d crack "
+              "elements cut; ghost nodes %.0f, %.0f bytes an exchange (all ranks), exchange %.1f us a step "
+              "(%.2f %% of the step, slowest rank)\n",
+              size, mesh.triangle_count(), fracturing ? "crack law" : "elastic", steps, wall,
+              mesh.triangle_count() * static_cast<double>(steps) / wall / 1e6, partition.imbalance(),
+              partition.cut_cracks, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (PetscInitialize(&argc, &argv, nullptr,
+                      "bench_decomposed_step -mesh_file F.msh [-fixed_curve left] [-steps 200] [-fracturing]\n"))
+    return 4;
+  char file[PETSC_MAX_PATH_LEN] = "", fixed[256] = "left";
+  PetscInt steps = 200;
+  PetscBool fracturing = PETSC_FALSE;
+  PetscOptionsGetString(nullptr, nullptr, "-mesh_file", file, sizeof file, nullptr);
+  PetscOptionsGetString(nullptr, nullptr, "-fixed_curve", fixed, sizeof fixed, nullptr);
+  PetscOptionsGetInt(nullptr, nullptr, "-steps", &steps, nullptr);
+  PetscOptionsGetBool(nullptr, nullptr, "-fracturing", &fracturing, nullptr);
+  int status = 0;
+  try {
+    if (!file[0]) throw InputError("option -mesh_file: give the .msh to step");
+    if (steps < 1) throw InputError("option -steps = " + std::to_string(steps) + ": give at least 1");
+    run(file, fixed, fracturing, steps);
+  } catch (const std::exception& e) {
+    PetscPrintf(PETSC_COMM_WORLD, "bench_decomposed_step: %s\n", e.what());
+    status = 1;
+  }
+  PetscFinalize();
+  return status;
+}
