@@ -13,38 +13,13 @@
 #include "hydrofrac/mech/decomposition.hpp"
 #include "hydrofrac/mech/options.hpp"
 #include "hydrofrac/mesh/topology.hpp"
+#include "vibrating_block.hpp"
 
 using namespace hydrofrac;
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// bench_explicit_throughput's rock, fixed on `fixed`, elastic or with the crack law (none breaks).
-MechOptions rock_fixed(const ContinuumMesh& mesh, const std::string& fixed, bool fracturing) {
-  MechOptions o;
-  Material rock;
-  rock.youngs_modulus = 30e9, rock.poisson_ratio = 0.25, rock.density = 2500.0;
-  rock.tensile_strength = 10e6, rock.cohesion = 30e6;
-  rock.fracture_energy_mode1 = 100.0, rock.fracture_energy_mode2 = 1000.0;
-  o.materials = {rock};
-  o.fracturing = fracturing;
-  o.softening.prepare();
-  o.max_energy_error = 0.0;  // a piece's own balance does not hold: the exchange replaces its ghosts' motion
-  o.boundary_conditions.push_back(parse_boundary_condition(fixed, "fixed", mesh));
-  return o;
-}
-
-// A small smooth motion away from the left of the whole mesh's box (the same on every rank).
-void start_moving(const ContinuumMesh& mesh, NodeState& nodes) {
-  const auto [x_min, x_max] = std::minmax_element(mesh.vertex_x.begin(), mesh.vertex_x.end());
-  const auto [y_min, y_max] = std::minmax_element(mesh.vertex_y.begin(), mesh.vertex_y.end());
-  const double size = std::max(*x_max - *x_min, *y_max - *y_min);
-  for (size_t i = 0; i < nodes.vx.size(); ++i) {
-    const double x = (nodes.ref_x[i] - *x_min) / size, y = (nodes.ref_y[i] - *y_min) / size;
-    nodes.vx[i] = 0.005 * x * (y - 0.5), nodes.vy[i] = 0.01 * x * x;
-  }
-}
 
 void run(const std::string& file, const std::string& fixed, bool fracturing, long steps) {
   int rank = 0, size = 1;
@@ -57,11 +32,13 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
   const TrianglePartition partition = partition_triangles(PETSC_COMM_WORLD, mesh, size, TriangleSplit::Graph);
   const FdemPiece piece = fdem_piece(mesh, partition, rank);
   const FdemTopology topology = build_fdem_topology(piece.mesh);
-  FdemSolver solver(PETSC_COMM_SELF, piece.mesh, topology, rock_fixed(piece.mesh, fixed, fracturing));
+  MechOptions rock = vibrating_rock(piece.mesh, fixed, fracturing, false);
+  rock.max_energy_error = 0.0;  // a piece's own balance does not hold: the exchange replaces its ghosts' motion
+  FdemSolver solver(PETSC_COMM_SELF, piece.mesh, topology, rock);
   double dt = solver.dt();
   MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
   solver.use_time_step(dt);
-  start_moving(mesh, solver.nodes_mutable());
+  start_vibrating(mesh, solver.nodes_mutable());
   const HaloExchange halo(PETSC_COMM_WORLD, mesh, partition, piece);
   for (int k = 0; k < 20; ++k) solver.step(), halo.exchange(solver.nodes_mutable());  // page in, settle
   MPI_Barrier(PETSC_COMM_WORLD);

@@ -18,6 +18,7 @@
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
 #include "hydrofrac/mesh/topology.hpp"
+#include "vibrating_block.hpp"
 
 namespace {
 
@@ -34,8 +35,6 @@ const char kHelp[] =
     "  -fracturing          evaluate the Y-Geo crack law on every crack element (none breaks)\n"
     "  -contact             contact between non-neighbours on (-effects_contact full)\n";
 
-constexpr double kYoungsModulus = 30e9, kPoissonRatio = 0.25, kDensity = 2500.0;  // Pa, -, kg/m3
-constexpr double kInitialSpeed = 0.01;  // m/s: small enough to stay linear, large enough to be non-zero
 constexpr int kMaxSizes = 16;
 
 struct BenchOptions {
@@ -181,38 +180,6 @@ hydrofrac::ContinuumMesh mesh_unit_square(double element_size) {
   return hydrofrac::load_mesh(options);
 }
 
-hydrofrac::MechOptions elastic_fixed(const hydrofrac::ContinuumMesh& mesh, const BenchOptions& bench) {
-  hydrofrac::MechOptions o;
-  hydrofrac::Material rock;
-  rock.youngs_modulus = kYoungsModulus;
-  rock.poisson_ratio = kPoissonRatio;
-  rock.density = kDensity;
-  rock.tensile_strength = 10e6;  // strong enough that the small vibration breaks nothing
-  rock.cohesion = 30e6;
-  rock.fracture_energy_mode1 = 100.0;
-  rock.fracture_energy_mode2 = 1000.0;
-  o.materials = {rock};
-  o.fracturing = bench.fracturing;
-  o.contact_full = bench.contact;
-  o.softening.prepare();
-  o.boundary_conditions.push_back(hydrofrac::parse_boundary_condition(bench.fixed_curve, "fixed", mesh));
-  return o;
-}
-
-// A smooth bending-plus-stretching field that vanishes on the left of the mesh's box (the square's
-// fixed edge x = 0), in coordinates scaled to the box. It depends only on the reference position, so
-// the FDEM copies of a vertex start together and the cracks closed.
-void set_initial_velocity(hydrofrac::NodeState& nodes) {
-  const auto [x_min, x_max] = std::minmax_element(nodes.ref_x.begin(), nodes.ref_x.end());
-  const auto [y_min, y_max] = std::minmax_element(nodes.ref_y.begin(), nodes.ref_y.end());
-  const double size = std::max(*x_max - *x_min, *y_max - *y_min);
-  for (std::size_t i = 0; i < nodes.vx.size(); ++i) {
-    const double x = (nodes.ref_x[i] - *x_min) / size, y = (nodes.ref_y[i] - *y_min) / size;
-    nodes.vx[i] = 0.5 * kInitialSpeed * x * (y - 0.5);
-    nodes.vy[i] = kInitialSpeed * x * x;
-  }
-}
-
 // Enough steps for about target_seconds per repeat, from the cost of probe steps. The probe runs
 // for a tenth of the target (at least 3 steps) so that one slow step does not skew the count.
 long steps_for(const BenchOptions& o, hydrofrac::FdemSolver& solver) {
@@ -257,8 +224,8 @@ Result run_size(const BenchOptions& o, double target_triangles) {
   r.mesh_seconds = clock.lap();
   r.resident_after_mesh = status_bytes("VmRSS:");
   const hydrofrac::FdemTopology topology = hydrofrac::build_fdem_topology(mesh);
-  hydrofrac::FdemSolver solver(PETSC_COMM_SELF, mesh, topology, elastic_fixed(mesh, o));
-  set_initial_velocity(solver.nodes_mutable());
+  hydrofrac::FdemSolver solver(PETSC_COMM_SELF, mesh, topology, hydrofrac::vibrating_rock(mesh, o.fixed_curve, o.fracturing, o.contact));
+  hydrofrac::start_vibrating(mesh, solver.nodes_mutable());
   r.setup_seconds = clock.lap();  // topology, per-element constants and the Lanczos stable step
 
   time_steps(o, solver, r);

@@ -26,10 +26,10 @@ void set_default_amg(PC pc, AmgOperator kind) {
 #if defined(PETSC_HAVE_HYPRE)
   HF_PETSC(PCSetType(pc, PCHYPRE));
   HF_PETSC(PCHYPRESetType(pc, "boomeramg"));
+  if (kind == AmgOperator::FractureNetwork) return;
   const char* prefix = nullptr;
   HF_PETSC(PCGetOptionsPrefix(pc, &prefix));
   const std::string own = prefix ? prefix : "";
-  if (kind == AmgOperator::FractureNetwork) return;
   default_option(own, "pc_hypre_boomeramg_coarsen_type", "HMIS");
   default_option(own, "pc_hypre_boomeramg_interp_type", "ext+i");
   default_option(own, "pc_hypre_boomeramg_P_max", "4");

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <set>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "hydrofrac/core/error.hpp"
 
@@ -22,23 +21,17 @@ std::vector<int> piece_triangles(const ContinuumMesh& mesh, const TrianglePartit
 }
 
 namespace {
-std::uint64_t key(int a, int b) {
-  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
-}
-
-// The named curves and points of the mesh that the piece holds: a segment where it is an edge of
-// the piece's triangles, a point where it is one of the piece's vertices.
-void restrict_groups(const ContinuumMesh& mesh, const std::vector<int>& local_vertex, ContinuumMesh& piece) {
-  std::unordered_set<std::uint64_t> edges;
-  for (int t = 0; t < piece.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k)
-      edges.insert(key(piece.triangle_vertices[3 * t + k], piece.triangle_vertices[3 * t + (k + 1) % 3]));
+// The named curves and points of the mesh that the piece holds: a segment where its edge has a
+// triangle in the piece, a point where it is one of the piece's vertices.
+void restrict_groups(const ContinuumMesh& mesh, const std::vector<char>& in_piece, const std::vector<int>& local_vertex,
+                     ContinuumMesh& piece) {
   for (const CurveGroup& group : mesh.curve_groups) {
     CurveGroup local{group.name, {}, {}, 0, 0};
-    for (size_t s = 0; s + 1 < group.segment_vertices.size(); s += 2) {
-      const int a = local_vertex[group.segment_vertices[s]], b = local_vertex[group.segment_vertices[s + 1]];
-      if (a >= 0 && b >= 0 && edges.count(key(a, b)))
-        local.segment_vertices.insert(local.segment_vertices.end(), {a, b});
+    for (int e : group.edges) {  // one per segment
+      const int a = mesh.edge_triangles[2 * e], b = mesh.edge_triangles[2 * e + 1];
+      if (!in_piece[a] && !(b >= 0 && in_piece[b])) continue;
+      local.segment_vertices.insert(local.segment_vertices.end(), {local_vertex[mesh.edge_vertices[2 * e]],
+                                                                   local_vertex[mesh.edge_vertices[2 * e + 1]]});
     }
     piece.curve_groups.push_back(local);
   }
@@ -58,7 +51,9 @@ FdemPiece fdem_piece(const ContinuumMesh& mesh, const TrianglePartition& partiti
   local.source = mesh.source + " (rank " + std::to_string(rank) + "'s piece)";
   local.region_names = mesh.region_names;
   std::vector<int> local_vertex(mesh.vertex_count(), -1);
+  std::vector<char> in_piece(mesh.triangle_count(), 0);
   for (int t : piece.global_triangle) {
+    in_piece[t] = 1;
     piece.owned.push_back(partition.part[t] == rank);
     local.triangle_region.push_back(mesh.triangle_region[t]);
     if (!mesh.triangle_grain.empty()) local.triangle_grain.push_back(mesh.triangle_grain[t]);
@@ -72,7 +67,7 @@ FdemPiece fdem_piece(const ContinuumMesh& mesh, const TrianglePartition& partiti
       local.triangle_vertices.push_back(v);
     }
   }
-  restrict_groups(mesh, local_vertex, local);
+  restrict_groups(mesh, in_piece, local_vertex, local);
   finish_mesh(local, false);  // the global order, already along a Hilbert curve
   return piece;
 }

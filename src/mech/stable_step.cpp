@@ -11,6 +11,11 @@
 
 namespace hydrofrac {
 
+namespace {
+// 1 where a node's component (0: x, 1: y) is free in the mask of free axes (bit 0 x, bit 1 y), else 0.
+double free_component(unsigned char free_axes, int axis) { return double((free_axes >> axis) & 1); }
+}  // namespace
+
 // Called while the body rests in its reference state (construction): the iteration borrows the node
 // arrays (positions, velocities, forces, and the reference positions, which the mesh still holds)
 // for its vectors and leaves them as it found them, so that it needs no memory of its own (88 bytes a
@@ -25,8 +30,6 @@ double FdemSolver::lanczos_highest_eigenvalue() {
     if (constraints_.condition_x[k] >= 0) free_axes[constraints_.node[k]] &= 2;
     if (constraints_.condition_y[k] >= 0) free_axes[constraints_.node[k]] &= 1;
   }
-  auto free_x = [&](int i) { return double(free_axes[i] & 1); };
-  auto free_y = [&](int i) { return double(free_axes[i] >> 1); };
   std::vector<double>&qx = nodes_.vx, &qy = nodes_.vy, &wx = nodes_.fx, &wy = nodes_.fy;
   std::vector<double>&px = nodes_.ref_x, &py = nodes_.ref_y;
   std::fill(px.begin(), px.end(), 0.0);
@@ -38,8 +41,8 @@ double FdemSolver::lanczos_highest_eigenvalue() {
   };
   double norm = 0.0;
   for (int i = 0; i < n; ++i) {
-    qx[i] = random() * free_x(i);
-    qy[i] = random() * free_y(i);
+    qx[i] = random() * free_component(free_axes[i], 0);
+    qy[i] = random() * free_component(free_axes[i], 1);
     norm += qx[i] * qx[i] + qy[i] * qy[i];
   }
   std::vector<double> alpha, beta;
@@ -96,8 +99,8 @@ void FdemSolver::lanczos_iterations(const std::vector<unsigned char>& free_axes,
     double a = 0.0;
     for (int i = 0; i < n; ++i) {
       const double root = std::sqrt(nodes_.inv_mass[i]);
-      wx[i] = -wx[i] * root / eps * double(free_axes[i] & 1) - beta_prev * px[i];
-      wy[i] = -wy[i] * root / eps * double(free_axes[i] >> 1) - beta_prev * py[i];
+      wx[i] = -wx[i] * root / eps * free_component(free_axes[i], 0) - beta_prev * px[i];
+      wy[i] = -wy[i] * root / eps * free_component(free_axes[i], 1) - beta_prev * py[i];
       a += wx[i] * qx[i] + wy[i] * qy[i];
     }
     double b = 0.0;
