@@ -1,12 +1,13 @@
 // The explicit FDEM step on the ranks' pieces (mech/decomposition.hpp) against one rank: run it with
-// mpiexec -n 1 and -n 2 on the same .msh. Each rank steps its triangles and ghosts and exchanges the
-// ghost nodes every step; reports the whole mesh's triangle-steps per second (the slowest rank's
+// mpiexec -n 1 and -n 2 on the same .msh. Each rank steps its triangles and exchanges the ghost nodes
+// every step; reports the whole mesh's triangle-steps per second (the slowest rank's
 // time), the ghost nodes and bytes an exchange, and the exchange's share of the step (issue 19 item 6).
 #include <petscsys.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "hydrofrac/core/error.hpp"
@@ -21,49 +22,54 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// One rank: the solver on the whole mesh. Several: as the hydrofrac command steps them, each rank's
+// solver on its piece with its share (mech/decomposition.hpp), the exchange (timed here) inside each
+// step and the energies reduced every guard interval.
 void run(const std::string& file, const std::string& fixed, bool fracturing, long steps) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  int size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   MeshOptions mesh_options;
   mesh_options.file = file;
   mesh_options.verbosity = 0;
   const ContinuumMesh mesh = load_mesh(mesh_options);
-  const TrianglePartition partition = partition_triangles(PETSC_COMM_WORLD, mesh, size, TriangleSplit::Graph);
-  const FdemPiece piece = fdem_piece(mesh, partition, rank);
-  const FdemTopology topology = build_fdem_topology(piece.mesh);
-  MechOptions rock = vibrating_rock(piece.mesh, fixed, fracturing, false);
-  rock.max_energy_error = 0.0;  // a piece's own balance does not hold: the exchange replaces its ghosts' motion
-  FdemSolver solver(PETSC_COMM_SELF, piece.mesh, topology, rock);
-  double dt = solver.dt();
-  MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
-  solver.use_time_step(dt);
-  start_vibrating(mesh, solver.nodes_mutable());
-  const HaloExchange halo(PETSC_COMM_WORLD, mesh, partition, piece);
-  for (int k = 0; k < 20; ++k) solver.step(), halo.exchange(solver.nodes_mutable());  // page in, settle
-  MPI_Barrier(PETSC_COMM_WORLD);
-  double stepping = 0.0, exchanging = 0.0;
-  const auto start = Clock::now();
-  for (long k = 0; k < steps; ++k) {
-    auto t = Clock::now();
-    solver.step();
-    stepping += since(t);
-    t = Clock::now();
-    halo.exchange(solver.nodes_mutable());
-    exchanging += since(t);
+  const FdemTopology whole_topology = build_fdem_topology(mesh);
+  std::unique_ptr<DecomposedFdem> decomposed;
+  PieceShare share;
+  double exchanging = 0.0;
+  if (size > 1) {
+    decomposed = std::make_unique<DecomposedFdem>(PETSC_COMM_WORLD, mesh, whole_topology);
+    share = decomposed->share();
+    const HaloExchange* halo = &decomposed->halo();
+    share.exchange = [halo, &exchanging](NodeState& nodes) {
+      const auto t = Clock::now();
+      halo->exchange(nodes);
+      exchanging += since(t);
+    };
   }
-  double wall = since(start), ghosts = static_cast<double>(halo.ghost_nodes()), bytes = halo.bytes_per_exchange();
+  const ContinuumMesh& solver_mesh = decomposed ? decomposed->piece().mesh : mesh;
+  FdemSolver solver(PETSC_COMM_WORLD, solver_mesh, decomposed ? decomposed->topology() : whole_topology,
+                    vibrating_rock(solver_mesh, fixed, fracturing, false), decomposed ? &share : nullptr);
+  start_vibrating(mesh, solver.nodes_mutable());
+  for (int k = 0; k < 20; ++k) solver.step();  // page in, settle
+  MPI_Barrier(PETSC_COMM_WORLD);
+  exchanging = 0.0;
+  const auto start = Clock::now();
+  for (long k = 0; k < steps; ++k) solver.step();
+  double wall = since(start);
+  double ghosts = decomposed ? static_cast<double>(decomposed->halo().ghost_nodes()) : 0.0;
+  double bytes = decomposed ? decomposed->halo().bytes_per_exchange() : 0.0;
   MPI_Allreduce(MPI_IN_PLACE, &wall, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &exchanging, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  const TrianglePartition* partition = decomposed ? &decomposed->partition() : nullptr;
   PetscPrintf(PETSC_COMM_WORLD,
               "%d ranks, %d triangles (%s), %ld steps: %.3f s, %.2f M triangle-steps/s; imbalance %.4f, %d crack "
               "elements cut; ghost nodes %.0f, %.0f bytes an exchange (all ranks), exchange %.1f us a step "
               "(%.2f %% of the step, slowest rank)\n",
               size, mesh.triangle_count(), fracturing ? "crack law" : "elastic", steps, wall,
-              mesh.triangle_count() * static_cast<double>(steps) / wall / 1e6, partition.imbalance(),
-              partition.cut_cracks, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall);
+              mesh.triangle_count() * static_cast<double>(steps) / wall / 1e6, partition ? partition->imbalance() : 1.0,
+              partition ? partition->cut_cracks : 0, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall);
 }
 }  // namespace
 

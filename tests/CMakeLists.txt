@@ -44,6 +44,9 @@ set_tests_properties(verification.flow_mpi PROPERTIES LABELS "verification;paral
 add_test(NAME verification.fdem_halo_2ranks COMMAND ${HF_MPIEXEC} -n 2 --oversubscribe $<TARGET_FILE:test_fdem_halo>)
 set_tests_properties(verification.fdem_halo_2ranks PROPERTIES LABELS "verification;parallel" TIMEOUT 300
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The hydrofrac command's FDEM on two ranks against one (the Brazilian disc through its breakage).
+hydrofrac_script_test(verification fdem_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_SCENE})
+set_tests_properties(verification.fdem_mpi PROPERTIES LABELS "verification;parallel")
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
 hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification kgd_free_split 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT})

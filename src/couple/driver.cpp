@@ -29,6 +29,13 @@ void Driver::setup() {
     run_ = read_run_options(comm_, scene_);
   }
   build_physics();
+  if (!checkpoints() && (run_.checkpoint_interval > 0 || !run_.restart.empty()))
+    throw InputError(run_.restart.empty()
+                         ? "option -checkpoint_interval = " + format_number(run_.checkpoint_interval) +
+                               ": the FDEM mechanics on several ranks writes no checkpoints in this version (allowed: "
+                               "0, or run on one rank)"
+                         : "option -restart = " + run_.restart + ": the FDEM mechanics on several ranks restarts from "
+                               "no checkpoint in this version (run on one rank)");
   start = Clock::now();
   std::unique_ptr<CheckpointReader> restart;
   {
@@ -141,15 +148,17 @@ void Driver::run() {
   write_plots();
 }
 
+// Every rank builds the frame (a decomposed physics gathers its fields onto rank 0); rank 0 writes.
 void Driver::write_frame() {
-  if (rank_ != 0) return;
   const auto start = Clock::now();
   LogStageScope stage(log_stages().output);
   FieldFrame frame;
   frame.time = clock_->frame_time();
-  if (fields_->frame_count() > 0 && fields_->last_time() == frame.time) return;  // this state is written
+  int written = rank_ == 0 && fields_->frame_count() > 0 && fields_->last_time() == frame.time;  // this state
+  MPI_Bcast(&written, 1, MPI_INT, 0, comm_);
+  if (written) return;
   for (const auto& physics : physics_) physics->frame_fields(layout_, frame);
-  fields_->write(frame);
+  if (rank_ == 0) fields_->write(frame);
   wall_.output += seconds(start);
 }
 

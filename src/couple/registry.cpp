@@ -26,13 +26,11 @@ class MechanicsBuilder : public PhysicsBuilder {
                 "Per-region materials: -mech_region_<surface>_youngs_modulus|poisson_ratio|density\n");
   }
   void read_options(SceneSetup& scene) override {
-    int size = 1;
-    MPI_Comm_size(scene.comm, &size);
-    if (size > 1)
-      throw InputError("the explicit mechanics runs on one MPI rank in this version; run without mpiexec "
-                       "(flow-only scenes, -effects_mechanics none, run on several)");
     options_ = read_mech_options(scene.comm, scene.effects.mechanics == Mechanics::Fdem,
                                  scene.effects.contact == ContactModel::Full);
+    int size = 1;
+    MPI_Comm_size(scene.comm, &size);
+    if (size > 1) refuse_on_several_ranks(scene.effects);
   }
   bool needs_topology() const override { return true; }
   void resolve(SceneSetup& scene) override {
@@ -46,6 +44,20 @@ class MechanicsBuilder : public PhysicsBuilder {
   }
 
  private:
+  // On several ranks this version runs the FDEM mechanics alone; what it does not yet do there is named.
+  void refuse_on_several_ranks(const Effects& e) const {
+    std::string what;
+    if (e.fluid == Fluid::Lubrication) what = "-effects_fluid lubrication (the coupled flow)";
+    else if (e.fluid == Fluid::Cavity) what = "-effects_fluid cavity";
+    else if (e.contact == ContactModel::Full) what = "-effects_contact full";
+    else if (e.thermal) what = "-effects_thermal on";
+    else if (options_.grains.count > 0) what = "-mech_grains " + std::to_string(options_.grains.count);
+    else if (!options_.grains.minerals.empty()) what = "grains (-mech_grain_minerals)";
+    else if (options_.mass_scaling != 1.0 || options_.mass_scaling_dt > 0.0) what = "mass scaling (-mech_mass_scaling*)";
+    if (!what.empty())
+      throw InputError("on several MPI ranks this version runs the FDEM mechanics without fluid (-effects_fluid none) "
+                       "or the flow without mechanics; " + what + " is on: run it on one rank");
+  }
   MechOptions options_;
 };
 

@@ -19,6 +19,10 @@
 namespace hydrofrac {
 
 namespace {
+const char kNoCheckpoint[] =
+    "no checkpoint written: the FDEM mechanics on several ranks writes none in this version (run on one rank to "
+    "checkpoint)";
+
 // Stores `value`, or loads the stored one and refuses a checkpoint whose value differs.
 template <class T>
 void same_as_stored(StateArchive& a, const std::string& name, const T& value, const std::string& file,
@@ -65,7 +69,14 @@ void Driver::archive_state(StateArchive& a) {
   for (auto& physics : physics_) physics->archive(a);
 }
 
+bool Driver::checkpoints() const {
+  for (const auto& physics : physics_)
+    if (!physics->checkpoints()) return false;
+  return true;
+}
+
 void Driver::write_checkpoint() {
+  if (!checkpoints()) return;
   const auto start = std::chrono::steady_clock::now();
   LogStageScope stage(log_stages().output);
   LogEventScope scope(log_events().io_checkpoint);
@@ -100,13 +111,16 @@ void Driver::after_step(double time, const StopSignals& signals) {
   write_checkpoint();
   write_frame();
   const std::string message = std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
-                              format_number(time) + " s; checkpoint written to " + run_.checkpoint_file +
-                              "; continue with -restart " + run_.checkpoint_file;
+                              format_number(time) + " s; " +
+                              (checkpoints() ? "checkpoint written to " + run_.checkpoint_file + "; continue with "
+                                                   "-restart " + run_.checkpoint_file
+                                             : std::string(kNoCheckpoint));
   write_summary("interrupted", message);
   throw Interrupted(message, signal);
 }
 
 void Driver::finish_checkpoint(bool stopped_early) {
+  if (stopped_early && !checkpoints()) PetscPrintf(comm_, "note: %s\n", kNoCheckpoint);
   if (stopped_early || run_.checkpoint_interval > 0) write_checkpoint();
 }
 

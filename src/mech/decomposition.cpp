@@ -115,4 +115,66 @@ void HaloExchange::exchange(NodeState& nodes) const {
     HF_PETSC(PetscSFBcastEnd(sf_, MPI_DOUBLE, field->data(), field->data(), MPI_REPLACE));
 }
 
+PieceShare piece_share(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, const FdemPiece& piece,
+                       const FdemTopology& piece_topology) {
+  PieceShare share;
+  share.comm = comm;
+  share.owned = piece.owned;
+  share.global_triangle = piece.global_triangle;
+  share.global_crack_count = topology.crack_count();
+  share.mean_edge_length = mesh.mean_edge_length();
+  share.min_edge_length = mesh.min_edge_length();
+  // A crack element by the node that starts its edge in either triangle: a0 in A (v0 -> v1 runs
+  // counter-clockwise there) and b1 in B.
+  std::vector<int> crack_starting_at(topology.node_count(), -1);
+  for (int c = 0; c < topology.crack_count(); ++c)
+    crack_starting_at[topology.crack_a0[c]] = crack_starting_at[topology.crack_b1[c]] = c;
+  const auto global_node = [&](int node) { return 3 * piece.global_triangle[node / 3] + node % 3; };
+  const int cracks = piece_topology.crack_count();
+  share.global_crack.resize(cracks);
+  share.crack_booked.resize(cracks);
+  for (int c = 0; c < cracks; ++c) {
+    share.global_crack[c] = crack_starting_at[global_node(piece_topology.crack_a0[c])];
+    if (share.global_crack[c] < 0) throw Error("internal: a piece's crack element is not in the whole mesh");
+    const int a = piece_topology.crack_a0[c] / 3, b = piece_topology.crack_b0[c] / 3;
+    share.crack_booked[c] = piece.owned[piece.global_triangle[a] < piece.global_triangle[b] ? a : b];
+  }
+  return share;
+}
+
+std::vector<double> gather_on_root(MPI_Comm comm, const std::vector<int>& index, const std::vector<double>& values,
+                                   int components, int count) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int mine = static_cast<int>(index.size());
+  std::vector<int> counts(size), offsets(size + 1, 0);
+  MPI_Gather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  for (int r = 0; r < size; ++r) offsets[r + 1] = offsets[r] + counts[r];
+  std::vector<int> all_index(rank == 0 ? offsets[size] : 0);
+  MPI_Gatherv(index.data(), mine, MPI_INT, all_index.data(), counts.data(), offsets.data(), MPI_INT, 0, comm);
+  for (int r = 0; r < size; ++r) counts[r] *= components, offsets[r] *= components;
+  std::vector<double> all_values(rank == 0 ? static_cast<size_t>(offsets[size - 1] + counts[size - 1]) : 0);
+  MPI_Gatherv(values.data(), mine * components, MPI_DOUBLE, all_values.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, comm);
+  if (rank != 0) return {};
+  std::vector<double> result(static_cast<size_t>(count) * components, 0.0);
+  for (size_t k = 0; k < all_index.size(); ++k)
+    std::copy_n(&all_values[k * components], components, &result[static_cast<size_t>(all_index[k]) * components]);
+  return result;
+}
+
+DecomposedFdem::DecomposedFdem(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  partition_ = partition_triangles(comm, mesh, size, TriangleSplit::Graph);
+  piece_ = fdem_piece(mesh, partition_, rank);
+  topology_ = build_fdem_topology(piece_.mesh);
+  halo_ = std::make_unique<HaloExchange>(comm, mesh, partition_, piece_);
+  share_ = piece_share(comm, mesh, topology, piece_, topology_);
+  const HaloExchange* halo = halo_.get();
+  share_.exchange = [halo](NodeState& nodes) { halo->exchange(nodes); };
+}
+
 }  // namespace hydrofrac

@@ -74,14 +74,14 @@ __attribute__((always_inline)) inline void apply_crack_forces(const CrackKinemat
 template <bool Energy>
 double FdemSolver::triangle_forces(const double* x, const double* y, double* fx, double* fy,
                                        bool initial_stress) const {
-  const int n = topology_.triangle_count;
   const double *d00 = tri_.dinv00.data(), *d01 = tri_.dinv01.data(), *d10 = tri_.dinv10.data(),
                *d11 = tri_.dinv11.data(), *area = tri_.area.data();
   const int* material = tri_.material.data();
   const double *lambda = constants_.lambda.data(), *shear = constants_.shear.data();
   const bool prestress = initial_stress && options_.insitu_on;
   double energy = 0.0;
-  for (int t = 0; t < n; ++t) {
+  for (const auto& [first, last] : triangle_runs_)
+  for (int t = first; t < last; ++t) {
     const int i = 3 * t;
     const auto [c, s, exx, eyy, exy] = corotated_strain(x, y, t, d00[t], d01[t], d10[t], d11[t]);
     const double lam = lambda[material[t]], mu2 = 2.0 * shear[material[t]];
@@ -150,15 +150,16 @@ double FdemSolver::crack_forces(const double* x, const double* y, double* fx, do
     const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
     const CrackKinematics k = crack_kinematics(x, y, a, b);
     double sigma[2], tau[2];  // here tractions times L0/2, so the half length passed below is 1
+    const double book = Energy ? booked_weight(c) : 0.0;  // each element's energy on one rank
     for (int end = 0; end < 2; ++end) {
       sigma[end] = half_pn * k.opening[end];
       tau[end] = half_pt * k.slip[end];
-      if (Energy) energy += 0.5 * (sigma[end] * k.opening[end] + tau[end] * k.slip[end]);
+      if (Energy) energy += book * 0.5 * (sigma[end] * k.opening[end] + tau[end] * k.slip[end]);
       if (pretraction) {
         const double hn = 0.5 * length[c] * crack_.t0n[c], ht = 0.5 * length[c] * crack_.t0t[c];
         sigma[end] += hn;
         tau[end] += ht;
-        if (Energy) energy += hn * k.opening[end] + ht * k.slip[end];
+        if (Energy) energy += book * (hn * k.opening[end] + ht * k.slip[end]);
       }
     }
     apply_crack_forces(k, 1.0, sigma, tau, a, b, fx, fy);
@@ -273,7 +274,7 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
     if (Energy) {
       const double kn = penalty_normal_ * f.inv_length[c], kt = penalty_tangential_ * f.inv_length[c];
       for (int end = 0; end < 2; ++end)
-        totals.energy += 0.5 * crack_.length[c] *
+        totals.energy += booked_weight(c) * 0.5 * crack_.length[c] *
                          cohesive_energy(curve, crack_strength(c), kn, kt, k.opening[end], k.slip[end], CrackPointState{});
     }
     apply_crack_forces(k, 1.0, sigma, tau, a, b, fx, fy);
@@ -288,6 +289,7 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
     const double length = crack_.length[c], kn = penalty_normal_ * f.inv_length[c],
                  kt = penalty_tangential_ * f.inv_length[c];
     const CrackStrength strength = crack_strength(c);
+    const double book = booked_weight(c);  // decomposed: 1 on the one rank that books the element
     double sigma[2], tau[2];
     PreviousStep previous;
     for (int end = 0; end < 2; ++end) {
@@ -305,14 +307,13 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
       f.damage[p] = point.damage;
       f.plastic_slip[p] = point.plastic_slip;
       f.broken[p] = point.broken;
-      totals.dissipated += 0.5 * length * r.dissipated;
-      totals.friction += 0.5 * length * r.friction;
+      totals.dissipated += book * 0.5 * length * r.dissipated;
+      totals.friction += book * 0.5 * length * r.friction;
       if (r.broke != BreakMode::None && f.broken[2 * c + 1 - end]) {  // the element's second end broke
-        ++f.broken_count;
-        f.broken_length[static_cast<int>(r.broke) - 1] += length;
+        if (book > 0.0) ++f.broken_count, f.broken_length[static_cast<int>(r.broke) - 1] += length;
         f.newly_broken.push_back(c);
       }
-      if (Energy) totals.energy += 0.5 * length * cohesive_energy(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
+      if (Energy) totals.energy += book * 0.5 * length * cohesive_energy(curve, strength, kn, kt, k.opening[end], k.slip[end], point);
       sigma[end] = r.sigma;
       tau[end] = r.tau;
     }

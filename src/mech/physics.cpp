@@ -8,8 +8,32 @@ namespace hydrofrac {
 
 MechanicsPhysics::MechanicsPhysics(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
                                    MechOptions options, double time_end)
-    : comm_(comm), mesh_(mesh), topology_(topology),
-      solver_(std::make_unique<FdemSolver>(comm, mesh, topology, std::move(options))), time_end_(time_end) {}
+    : comm_(comm), mesh_(mesh), topology_(topology), time_end_(time_end) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  if (size == 1) {
+    solver_ = std::make_unique<FdemSolver>(comm, mesh, topology, std::move(options));
+    state_bytes_ = static_cast<double>(solver_->state_bytes());
+    return;
+  }
+  decomposed_ = std::make_unique<DecomposedFdem>(comm, mesh, topology);
+  solver_ = std::make_unique<FdemSolver>(comm, decomposed_->piece().mesh, decomposed_->topology(), std::move(options),
+                                         &decomposed_->share());
+  state_bytes_ = static_cast<double>(solver_->state_bytes());
+  MPI_Allreduce(MPI_IN_PLACE, &state_bytes_, 1, MPI_DOUBLE, MPI_SUM, comm);
+  gather_materials();
+}
+
+void MechanicsPhysics::gather_materials() {
+  std::vector<int> index;
+  std::vector<double> material;
+  const FdemPiece& piece = decomposed_->piece();
+  for (size_t t = 0; t < piece.global_triangle.size(); ++t)
+    if (piece.owned[t])
+      index.push_back(piece.global_triangle[t]), material.push_back(solver_->triangle_material(static_cast<int>(t)));
+  for (double m : gather_on_root(comm_, index, material, 1, mesh_.triangle_count()))
+    triangle_material_.push_back(static_cast<int>(m));
+}
 
 void MechanicsPhysics::step() {
   LogStageScope stage(log_stages().mechanics);
@@ -28,15 +52,18 @@ void MechanicsPhysics::wall_split(double steps_s, JsonObject& wall, std::string&
 
 // The FDEM mesh: every triangle has its own three nodes, every interior edge a crack element.
 bool MechanicsPhysics::output_mesh(OutputMesh& out, OutputLayout& layout) const {
-  const NodeState& nodes = solver_->nodes();
   const int n = topology_.node_count();
-  for (int i = 0; i < n; ++i) out.node_xy.insert(out.node_xy.end(), {nodes.ref_x[i], nodes.ref_y[i]});
+  for (int i = 0; i < n; ++i)  // each node's reference position: its vertex's
+    out.node_xy.insert(out.node_xy.end(), {mesh_.vertex_x[topology_.node_vertex[i]], mesh_.vertex_y[topology_.node_vertex[i]]});
   out.triangle_nodes.resize(n);
   for (int i = 0; i < n; ++i) out.triangle_nodes[i] = i;
   for (int c = 0; c < topology_.crack_count(); ++c)
     out.crack_nodes.insert(out.crack_nodes.end(), {topology_.crack_a0[c], topology_.crack_a1[c]});
   out.triangle_region = mesh_.triangle_region;
-  for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
+  if (decomposed_)
+    out.triangle_material = triangle_material_;
+  else
+    for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
   out.triangle_grain = solver_->triangle_grain();
   out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
   layout.fdem = true;
@@ -45,39 +72,102 @@ bool MechanicsPhysics::output_mesh(OutputMesh& out, OutputLayout& layout) const 
   return true;
 }
 
+namespace {
+// The frame's values per entity: a node's displacement and velocity, a triangle's stress (xx yy zz xy),
+// a crack element's state, damage, opening, slip and aperture.
+constexpr int kNodeValues = 4, kTriangleValues = 4, kCrackValues = 5;
+const char* const kCrackFieldNames[kCrackValues] = {"crack_state", "crack_damage", "crack_opening", "crack_slip",
+                                                    "crack_aperture"};
+
+void node_values(const NodeState& nodes, int i, double* out) {
+  out[0] = nodes.x[i] - nodes.ref_x[i], out[1] = nodes.y[i] - nodes.ref_y[i];
+  out[2] = nodes.vx[i], out[3] = nodes.vy[i];
+}
+
+void triangle_values(const FdemSolver& solver, int t, double* out) {
+  double s[4];
+  solver.triangle_stress(t, s);
+  out[0] = s[0], out[1] = s[1], out[2] = s[3], out[3] = s[2];
+}
+
+void crack_values(const FdemSolver& solver, int c, double* out) {
+  out[0] = static_cast<int>(solver.crack_state(c));  // CrackState: 0 intact, 1 yielded, 2 broken
+  out[1] = solver.crack_damage(c);
+  solver.crack_opening_slip(c, out[2], out[3]);
+  out[4] = solver.crack_aperture(c);
+}
+
+// A field of `components` (3 or 6) from `values` (`stride` per entity, the first `taken` of them).
+Field padded_field(const char* name, const std::vector<double>& values, int stride, int first, int taken,
+                   int components) {
+  const size_t count = values.size() / stride;
+  Field field{name, components, std::vector<double>(components * count, 0.0)};
+  for (size_t e = 0; e < count; ++e)
+    for (int k = 0; k < taken; ++k) field.values[components * e + k] = values[stride * e + first + k];
+  return field;
+}
+}  // namespace
+
+// The frame on one rank: straight into the fields (no copy of the values: frames come at the peak).
 void MechanicsPhysics::frame_fields(const OutputLayout& /*layout*/, FieldFrame& frame) const {
-  const NodeState& nodes = solver_->nodes();
-  const int n = topology_.node_count();
-  Field displacement{"displacement", 3, std::vector<double>(3 * n, 0.0)};
-  Field velocity{"velocity", 3, std::vector<double>(3 * n, 0.0)};
-  for (int i = 0; i < n; ++i) {
-    displacement.values[3 * i] = nodes.x[i] - nodes.ref_x[i];
-    displacement.values[3 * i + 1] = nodes.y[i] - nodes.ref_y[i];
-    velocity.values[3 * i] = nodes.vx[i];
-    velocity.values[3 * i + 1] = nodes.vy[i];
+  if (decomposed_) return decomposed_frame_fields(frame);
+  const int nodes = topology_.node_count(), triangles = topology_.triangle_count, cracks = topology_.crack_count();
+  Field displacement{"displacement", 3, std::vector<double>(3 * size_t(nodes), 0.0)};
+  Field velocity{"velocity", 3, std::vector<double>(3 * size_t(nodes), 0.0)};
+  Field stress{"stress", 6, std::vector<double>(6 * size_t(triangles), 0.0)};
+  double v[kCrackValues];
+  for (int i = 0; i < nodes; ++i) {
+    node_values(solver_->nodes(), i, v);
+    displacement.values[3 * i] = v[0], displacement.values[3 * i + 1] = v[1];
+    velocity.values[3 * i] = v[2], velocity.values[3 * i + 1] = v[3];
   }
-  Field stress{"stress", 6, std::vector<double>(6 * topology_.triangle_count, 0.0)};
-  for (int t = 0; t < topology_.triangle_count; ++t) {
-    double s[4];
-    solver_->triangle_stress(t, s);
-    double* out = &stress.values[6 * t];
-    out[0] = s[0], out[1] = s[1], out[2] = s[3], out[3] = s[2];  // xx yy zz xy yz xz
-  }
-  const int nc = topology_.crack_count();
-  Field state{"crack_state", 1, std::vector<double>(nc, 0.0)};  // CrackState: 0 intact, 1 yielded, 2 broken
-  Field damage{"crack_damage", 1, std::vector<double>(nc, 0.0)};
-  Field opening{"crack_opening", 1, std::vector<double>(nc)}, slip{"crack_slip", 1, std::vector<double>(nc)};
-  Field aperture{"crack_aperture", 1, std::vector<double>(nc)};
-  for (int c = 0; c < nc; ++c) {
-    solver_->crack_opening_slip(c, opening.values[c], slip.values[c]);
-    state.values[c] = static_cast<int>(solver_->crack_state(c));
-    damage.values[c] = solver_->crack_damage(c);
-    aperture.values[c] = solver_->crack_aperture(c);
+  for (int t = 0; t < triangles; ++t) triangle_values(*solver_, t, &stress.values[6 * t]);
+  std::vector<Field> crack_fields;
+  for (const char* name : kCrackFieldNames) crack_fields.push_back(Field{name, 1, std::vector<double>(cracks)});
+  for (int c = 0; c < cracks; ++c) {
+    crack_values(*solver_, c, v);
+    for (int k = 0; k < kCrackValues; ++k) crack_fields[k].values[c] = v[k];
   }
   frame.node_fields.push_back(std::move(displacement));
   frame.node_fields.push_back(std::move(velocity));
   frame.triangle_fields.push_back(std::move(stress));
-  for (Field* f : {&state, &damage, &opening, &slip, &aperture}) frame.crack_fields.push_back(std::move(*f));
+  for (Field& f : crack_fields) frame.crack_fields.push_back(std::move(f));
+}
+
+// Decomposed: the owned nodes and triangles and the booked crack elements of every piece, gathered
+// onto rank 0 (which writes) in the whole mesh's numbering.
+void MechanicsPhysics::decomposed_frame_fields(FieldFrame& frame) const {
+  const FdemTopology& local = solver_->topology();
+  const PieceShare& share = decomposed_->share();
+  std::vector<int> node_index, triangle_index, crack_index;
+  std::vector<double> node_local, triangle_local, crack_local;
+  double v[kCrackValues];
+  for (int t = 0; t < local.triangle_count; ++t) {
+    if (!share.owned[t]) continue;
+    triangle_index.push_back(share.global_triangle[t]);
+    triangle_values(*solver_, t, v), triangle_local.insert(triangle_local.end(), v, v + kTriangleValues);
+    for (int k = 0; k < 3; ++k) {
+      node_index.push_back(3 * share.global_triangle[t] + k);
+      node_values(solver_->nodes(), 3 * t + k, v), node_local.insert(node_local.end(), v, v + kNodeValues);
+    }
+  }
+  for (int c = 0; c < local.crack_count(); ++c) {
+    if (!share.crack_booked[c]) continue;
+    crack_index.push_back(share.global_crack[c]);
+    crack_values(*solver_, c, v), crack_local.insert(crack_local.end(), v, v + kCrackValues);
+  }
+  const std::vector<double> node = gather_on_root(comm_, node_index, node_local, kNodeValues, topology_.node_count());
+  const std::vector<double> triangle =
+      gather_on_root(comm_, triangle_index, triangle_local, kTriangleValues, topology_.triangle_count);
+  const std::vector<double> crack = gather_on_root(comm_, crack_index, crack_local, kCrackValues, topology_.crack_count());
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  if (rank != 0) return;
+  frame.node_fields.push_back(padded_field("displacement", node, kNodeValues, 0, 2, 3));
+  frame.node_fields.push_back(padded_field("velocity", node, kNodeValues, 2, 2, 3));
+  frame.triangle_fields.push_back(padded_field("stress", triangle, kTriangleValues, 0, 4, 6));
+  for (int k = 0; k < kCrackValues; ++k)
+    frame.crack_fields.push_back(padded_field(kCrackFieldNames[k], crack, kCrackValues, k, 1, 1));
 }
 
 // Alone, the energy balance, the fracture and the reaction on each support (N/m); driven by a
@@ -116,6 +206,15 @@ void MechanicsPhysics::start_lines(const Stepper& clock, Lines& lines) const {
   lines.push_back(formatted("stable step: %.4e s (Lanczos 2/omega_max); classical estimates: CST h/c_p %.4e s, "
                             "penalty spring %.4e s; using %.4e s (safety %.3g)", s.lanczos, s.triangle_cfl,
                             s.penalty_limit, s.used, solver_->options().dt_safety));
+  if (decomposed_) {
+    const TrianglePartition& partition = decomposed_->partition();
+    int ranks = 1;
+    MPI_Comm_size(comm_, &ranks);
+    lines.push_back(formatted("decomposed on %d ranks: triangles split through their dual graph, imbalance %.3f, "
+                              "%d crack elements between ranks, rank 0 exchanges %ld ghost nodes a step (%.0f bytes)",
+                              ranks, partition.imbalance(), partition.cut_cracks, decomposed_->halo().ghost_nodes(),
+                              decomposed_->halo().bytes_per_exchange()));
+  }
   if (solver_->fracturing()) process_zone_lines(lines);
   std::string line = formatted("penalty pn = %.4g Pa, damping mu = %.4g kg/(m s)", solver_->penalty_normal(),
                                solver_->damping());
@@ -160,8 +259,7 @@ void MechanicsPhysics::summary(JsonObject& top, JsonObject& mesh) const {
       .add("penalty_limit_s", s.penalty_limit).add("safety", solver_->options().dt_safety);
   top.add_raw("time_step", step.str(2)).add("steps", solver_->step_count())
       .add("broken_crack_elements", solver_->broken_count()).add("simulated_time_s", solver_->time())
-      .add("state_bytes_per_triangle",
-           static_cast<double>(solver_->state_bytes()) / std::max(1, mesh_.triangle_count()));
+      .add("state_bytes_per_triangle", state_bytes_ / std::max(1, mesh_.triangle_count()));
   if (solver_->fracturing()) {
     JsonObject broken;
     broken.add("tensile", solver_->broken_length(0)).add("shear", solver_->broken_length(1))

@@ -21,10 +21,20 @@ std::size_t vector_bytes(const std::vector<T>& v) {
 }
 }  // namespace
 
-FdemSolver::FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology,
-                               MechOptions options)
-    : comm_(comm), mesh_(mesh), topology_(topology), options_(std::move(options)), events_(log_events()) {
+FdemSolver::FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
+                       const PieceShare* share)
+    : comm_(comm), mesh_(mesh), topology_(topology), options_(std::move(options)), share_(share),
+      events_(log_events()) {
   LogEventScope scope(events_.mech_setup);
+  if (!share_) {
+    triangle_runs_.push_back({0, topology_.triangle_count});
+  } else {
+    for (int t = 0; t < topology_.triangle_count; ++t)
+      if (share_->owned[t] && (triangle_runs_.empty() || triangle_runs_.back().second != t))
+        triangle_runs_.push_back({t, t + 1});
+      else if (share_->owned[t])
+        triangle_runs_.back().second = t + 1;
+  }
   setup_triangles();
   setup_cracks();
   if (options_.fracturing) setup_fracture();
@@ -148,11 +158,13 @@ void FdemSolver::setup_fracture() {
   if (options_.curve_strength_group.size() != options_.curve_strengths.size())
     throw Error("curve strengths were not resolved against the mesh (call resolve_mech_options)");
   const SofteningCurve& curve = options_.softening;
-  const std::vector<double> scatter = options_.weibull_modulus > 0
-                                          ? weibull_factors(n, options_.weibull_modulus, options_.weibull_seed)
-                                          : std::vector<double>();
+  // The scatter is drawn for the whole mesh's crack elements, so that every piece draws the same.
+  const std::vector<double> scatter =
+      options_.weibull_modulus > 0
+          ? weibull_factors(share_ ? share_->global_crack_count : n, options_.weibull_modulus, options_.weibull_seed)
+          : std::vector<double>();
   for (int c = 0; c < n; ++c) {
-    const bool weak_plane = assign_crack_strength(c, scatter.empty() ? 1.0 : scatter[c]);
+    const bool weak_plane = assign_crack_strength(c, scatter.empty() ? 1.0 : scatter[share_ ? share_->global_crack[c] : c]);
     if (topology_.crack_preexisting[c] && options_.preexisting_joints && !weak_plane) {
       f.broken[2 * c] = f.broken[2 * c + 1] = 1;
       f.pristine[c] = 0;
@@ -165,7 +177,7 @@ void FdemSolver::setup_fracture() {
   for (int c = 0; c < n; ++c)
     for (int end = 0; end < 2; ++end) {
       CrackPointState point{f.damage[2 * c + end], f.plastic_slip[2 * c + end], f.broken[2 * c + end] != 0};
-      f.initial_energy += 0.5 * crack_.length[c] *
+      f.initial_energy += booked_weight(c) * 0.5 * crack_.length[c] *
                           cohesive_energy(curve, crack_strength(c), penalty_normal_ / crack_.length[c],
                                           penalty_tangential_ / crack_.length[c],
                                           f.opening0.empty() ? 0.0 : f.opening0[c], f.slip0.empty() ? 0.0 : f.slip0[c],
@@ -313,6 +325,7 @@ void FdemSolver::setup_loads() {
     bool insitu = options_.insitu_on && !(condition >= 0 && kind == BcKind::Free);
     if (!loaded && !insitu) continue;
     int n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
+    if (share_ && !share_->owned[n0 / 3]) continue;  // a ghost's edge: its owner loads it
     double dx = nodes_.ref_x[n1] - nodes_.ref_x[n0], dy = nodes_.ref_y[n1] - nodes_.ref_y[n0];
     double length = std::hypot(dx, dy);
     loads_.node0.push_back(n0);
@@ -346,7 +359,7 @@ void FdemSolver::setup_constraints() {
   for (int e = 0; e < topology_.boundary_edge_count(); ++e) {
     const int group = topology_.boundary_group[e];
     const int k = group >= 0 ? group_condition[group] : -1;
-    if (k < 0) continue;
+    if (k < 0 || (share_ && !share_->owned[topology_.boundary_node0[e] / 3])) continue;  // a ghost's: its owner's
     for (int node : {topology_.boundary_node0[e], topology_.boundary_node1[e]}) {
       auto& owners = owners_of.try_emplace(node, std::array<int, 2>{-1, -1}).first->second;
       if (bcs[k].constrains_x()) claim(owners[0], k);
@@ -363,6 +376,8 @@ void FdemSolver::setup_constraints() {
   constraints_.v_prev_y.assign(constraints_.node.size(), 0.0);
   constraints_.reaction_x.assign(bcs.size(), 0.0);
   constraints_.reaction_y.assign(bcs.size(), 0.0);
+  booked_.reaction_x.assign(bcs.size(), 0.0);
+  booked_.reaction_y.assign(bcs.size(), 0.0);
 }
 
 // Mass scaling for quasi-static runs: uniform (-mech_mass_scaling), then selective: each triangle whose
@@ -434,7 +449,8 @@ void FdemSolver::use_time_step(double dt) {
 void FdemSolver::setup_damping() {
   damping_ = options_.damping;
   if (options_.damping_critical > 0)
-    damping_ = options_.damping_critical * 2.0 * mesh_.mean_edge_length() * stiffest_impedance();
+    damping_ = options_.damping_critical * 2.0 * (share_ ? share_->mean_edge_length : mesh_.mean_edge_length()) *
+               stiffest_impedance();
   if (damping_ > 0) {
     damping_factor_.resize(topology_.node_count());
     for (int n = 0; n < topology_.node_count(); ++n) damping_factor_[n] = 0.5 * damping_ * dt_ * nodes_.inv_mass[n];

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
@@ -14,6 +15,60 @@ namespace hydrofrac {
 namespace {
 // 1 where a node's component (0: x, 1: y) is free in the mask of free axes (bit 0 x, bit 1 y), else 0.
 double free_component(unsigned char free_axes, int axis) { return double((free_axes >> axis) & 1); }
+
+// The start vector's draws: a linear congruential stream, two draws per node in the whole mesh's node
+// order, so that every piece of a decomposed run draws its nodes' values as one piece does.
+class StartVector {
+ public:
+  double draw() {
+    seed_ = seed_ * kMultiplier + kIncrement;
+    ++drawn_;
+    return static_cast<double>(seed_ >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+  }
+  // Skips ahead to the draw `index` (counting from 0) in O(log) steps: the k-fold affine map by squaring.
+  void skip_to(std::uint64_t index) {
+    std::uint64_t steps = index - drawn_, multiplier = kMultiplier, increment = kIncrement;
+    std::uint64_t total_multiplier = 1, total_increment = 0;
+    for (; steps > 0; steps >>= 1) {
+      if (steps & 1) total_multiplier *= multiplier, total_increment = total_increment * multiplier + increment;
+      increment = (multiplier + 1) * increment;
+      multiplier *= multiplier;
+    }
+    seed_ = total_multiplier * seed_ + total_increment;
+    drawn_ = index;
+  }
+
+ private:
+  static constexpr std::uint64_t kMultiplier = 6364136223846793005ull, kIncrement = 1442695040888963407ull;
+  std::uint64_t seed_ = 0x9E3779B97F4A7C15ull;  // fixed: the estimate is reproducible
+  std::uint64_t drawn_ = 0;
+};
+
+// A sum carried to twice the precision of a double (Neumaier's two-sum): the Lanczos recurrence with
+// its finite-difference product amplifies the round-off of its dot products about 1e7 times, so a
+// plain sum would give each split of the mesh its own step (1e-9 apart on two ranks). Summed this way
+// and rounded once, the sum does not depend on the order of its terms, nor on the ranks.
+struct CarriedSum {
+  double sum = 0.0, carry = 0.0;
+  void add(double x) {
+    const double t = sum + x;
+    carry += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
+    sum = t;
+  }
+};
+
+// The carried sums of every rank added in rank order, then rounded.
+double total_over_ranks(CarriedSum local, MPI_Comm comm) {
+  if (comm == MPI_COMM_NULL) return local.sum + local.carry;
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  std::vector<double> parts(2 * size);
+  const double mine[2] = {local.sum, local.carry};
+  MPI_Allgather(mine, 2, MPI_DOUBLE, parts.data(), 2, MPI_DOUBLE, comm);
+  CarriedSum total;
+  for (int r = 0; r < size; ++r) total.add(parts[2 * r]), total.carry += parts[2 * r + 1];
+  return total.sum + total.carry;
+}
 }  // namespace
 
 // Called while the body rests in its reference state (construction): the iteration borrows the node
@@ -34,17 +89,16 @@ double FdemSolver::lanczos_highest_eigenvalue() {
   std::vector<double>&px = nodes_.ref_x, &py = nodes_.ref_y;
   std::fill(px.begin(), px.end(), 0.0);
   std::fill(py.begin(), py.end(), 0.0);
-  std::uint64_t seed = 0x9E3779B97F4A7C15ull;  // fixed: the estimate is reproducible
-  auto random = [&seed]() {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(seed >> 11) * 0x1.0p-53 * 2.0 - 1.0;
-  };
-  double norm = 0.0;
-  for (int i = 0; i < n; ++i) {
-    qx[i] = random() * free_component(free_axes[i], 0);
-    qy[i] = random() * free_component(free_axes[i], 1);
-    norm += qx[i] * qx[i] + qy[i] * qy[i];
+  StartVector random;
+  for (int i = 0; i < n; ++i) {  // in the whole mesh's node order (a piece's triangles keep it)
+    random.skip_to(2 * global_node(i));
+    qx[i] = random.draw() * free_component(free_axes[i], 0);
+    qy[i] = random.draw() * free_component(free_axes[i], 1);
   }
+  CarriedSum squares;
+  for (const auto& [first, last] : triangle_runs_)
+    for (int i = 3 * first; i < 3 * last; ++i) squares.add(qx[i] * qx[i] + qy[i] * qy[i]);
+  double norm = total_over_ranks(squares, share_ ? share_->comm : MPI_COMM_NULL);
   std::vector<double> alpha, beta;
   if (norm > 0.0) {  // else everything is constrained
     norm = std::sqrt(norm);
@@ -76,15 +130,24 @@ void FdemSolver::lanczos_iterations(const std::vector<unsigned char>& free_axes,
                                     std::vector<double>& beta, std::vector<double>& px, std::vector<double>& py) {
   const int n = topology_.node_count();
   std::vector<double>&qx = nodes_.vx, &qy = nodes_.vy, &wx = nodes_.fx, &wy = nodes_.fy;
-  const double h_min = mesh_.min_edge_length();
+  const double h_min = share_ ? share_->min_edge_length : mesh_.min_edge_length();
+  // Sums over the nodes this rank owns (all on one piece), over all ranks.
+  auto owned_sum = [&](auto&& term) {
+    CarriedSum sum;
+    for (const auto& [first, last] : triangle_runs_)
+      for (int i = 3 * first; i < 3 * last; ++i) sum.add(term(i));
+    return total_over_ranks(sum, share_ ? share_->comm : MPI_COMM_NULL);
+  };
   double beta_prev = 0.0;
   for (int j = 0; j < options_.lanczos_iterations; ++j) {
+    if (share_) share_->exchange(nodes_);  // the ghosts' q from their owners (q lives in vx, vy)
     // w = M^-1/2 K M^-1/2 q, with K u = -(f(X + eps u) - f(X)) / eps and f(X) = 0 without prestress.
     double umax = 0.0;
     for (int i = 0; i < n; ++i) {
       const double root = std::sqrt(nodes_.inv_mass[i]);
       umax = std::max({umax, std::abs(qx[i] * root), std::abs(qy[i] * root)});
     }
+    reduce(&umax, 1, MPI_MAX);
     const double eps = 1e-7 * h_min / umax;
     for (int i = 0; i < n; ++i) {
       const double root = std::sqrt(nodes_.inv_mass[i]);
@@ -96,20 +159,17 @@ void FdemSolver::lanczos_iterations(const std::vector<unsigned char>& free_axes,
     std::fill(wy.begin(), wy.end(), 0.0);
     triangle_forces<false>(nodes_.x.data(), nodes_.y.data(), wx.data(), wy.data(), false);
     crack_forces<false>(nodes_.x.data(), nodes_.y.data(), wx.data(), wy.data(), false);
-    double a = 0.0;
-    for (int i = 0; i < n; ++i) {
+    const double a = owned_sum([&](int i) {
       const double root = std::sqrt(nodes_.inv_mass[i]);
       wx[i] = -wx[i] * root / eps * free_component(free_axes[i], 0) - beta_prev * px[i];
       wy[i] = -wy[i] * root / eps * free_component(free_axes[i], 1) - beta_prev * py[i];
-      a += wx[i] * qx[i] + wy[i] * qy[i];
-    }
-    double b = 0.0;
-    for (int i = 0; i < n; ++i) {
+      return wx[i] * qx[i] + wy[i] * qy[i];
+    });
+    const double b = std::sqrt(owned_sum([&](int i) {
       wx[i] -= a * qx[i];
       wy[i] -= a * qy[i];
-      b += wx[i] * wx[i] + wy[i] * wy[i];
-    }
-    b = std::sqrt(b);
+      return wx[i] * wx[i] + wy[i] * wy[i];
+    }));
     alpha.push_back(a);
     if (b <= 1e-12 * std::abs(a)) break;  // invariant subspace: the Ritz values are exact
     beta.push_back(b);
@@ -135,12 +195,14 @@ void FdemSolver::compute_stable_step() {
     const double altitude = 2.0 * tri_.area[t] / longest;
     stable_.triangle_cfl = std::min(stable_.triangle_cfl, altitude / options_.materials[tri_.material[t]].p_wave_speed());
   }
+  reduce(&stable_.triangle_cfl, 1, MPI_MIN);
   stable_.penalty_limit = INFINITY;
   const double spring = 0.5 * std::max(penalty_normal_, penalty_tangential_);
   for (int c = 0; c < topology_.crack_count(); ++c) {
     const double w2 = spring * (nodes_.inv_mass[topology_.crack_a0[c]] + nodes_.inv_mass[topology_.crack_b0[c]]);
     stable_.penalty_limit = std::min(stable_.penalty_limit, 2.0 / std::sqrt(w2));
   }
+  reduce(&stable_.penalty_limit, 1, MPI_MIN);
   const double lambda_max = lanczos_highest_eigenvalue();
   if (!(lambda_max > 0) || !std::isfinite(lambda_max))
     throw Error("could not estimate the highest frequency of the mesh (Lanczos gave " + format_number(lambda_max) + ")");

@@ -55,7 +55,6 @@ double FdemSolver::boundary_forces(double t) {
 // mu dt v(n+1/2).vbar; the energy at step n adds mu dt/4 v(n-1/2).v(n+1/2) (returned in `cross`).
 template <bool Energy, bool Damped>
 void FdemSolver::update(double& kinetic, double& dissipation, double& cross, double& vmax) {
-  const int n = topology_.node_count();
   double* __restrict x = nodes_.x.data();
   double* __restrict y = nodes_.y.data();
   double* __restrict vx = nodes_.vx.data();
@@ -66,7 +65,8 @@ void FdemSolver::update(double& kinetic, double& dissipation, double& cross, dou
   const double* __restrict alpha = Damped ? damping_factor_.data() : nullptr;
   const double dt = dt_;
   double twice_kinetic = 0.0, twice_kinetic_plus = 0.0, damped_power = 0.0, damped_cross = 0.0, v2max = 0.0;
-  for (int i = 0; i < n; ++i) {
+  for (const auto& [first_triangle, last_triangle] : triangle_runs_)
+  for (int i = 3 * first_triangle; i < 3 * last_triangle; ++i) {
     double ax = dt * fx[i] * inv_mass[i], ay = dt * fy[i] * inv_mass[i];
     double nvx, nvy;
     if (Damped) {
@@ -139,8 +139,9 @@ void FdemSolver::apply_constraints(double t_mid, double& reaction_power_before, 
 double FdemSolver::gravity_work() const {
   if (!options_.gravity_on) return 0.0;
   double work = 0.0;
-  for (int i = 0; i < topology_.node_count(); ++i)
-    work += (options_.gravity[0] * (nodes_.x[i] - nodes_.ref_x[i]) +
+  for (const auto& [first_triangle, last_triangle] : triangle_runs_)
+    for (int i = 3 * first_triangle; i < 3 * last_triangle; ++i)
+      work += (options_.gravity[0] * (nodes_.x[i] - nodes_.ref_x[i]) +
              options_.gravity[1] * (nodes_.y[i] - nodes_.ref_y[i])) * node_weight_mass(i);
   return work;
 }
@@ -192,13 +193,16 @@ double FdemSolver::internal_forces_at_n(bool energy_step) {
 // The energy below which the guard does not look: round-off of the strain energy, and the energy the
 // in-situ stress stores (an excavation may release it).
 double FdemSolver::energy_floor() const {
-  double scale = 0.0, insitu = 0.0;
+  double sums[2] = {0.0, 0.0};  // scale, insitu
   const double* s0 = options_.insitu_stress;
-  for (int t = 0; t < topology_.triangle_count; ++t) {
-    const double e = options_.materials[tri_.material[t]].youngs_modulus;
-    scale += tri_.area[t] * e;
-    if (options_.insitu_on) insitu += tri_.area[t] * (s0[0] * s0[0] + s0[1] * s0[1] + 2 * s0[2] * s0[2]) / e;
-  }
+  for (const auto& [first, last] : triangle_runs_)
+    for (int t = first; t < last; ++t) {
+      const double e = options_.materials[tri_.material[t]].youngs_modulus;
+      sums[0] += tri_.area[t] * e;
+      if (options_.insitu_on) sums[1] += tri_.area[t] * (s0[0] * s0[0] + s0[1] * s0[1] + 2 * s0[2] * s0[2]) / e;
+    }
+  reduce(sums, 2, MPI_SUM);
+  const double scale = sums[0], insitu = sums[1];
   return 1e-24 * scale + 1e-12 * std::abs(initial_energy_) + insitu;
 }
 
@@ -207,6 +211,19 @@ double FdemSolver::energy_floor() const {
 void FdemSolver::record_energies(double kinetic, double elastic, double vmax, double work_at_n,
                                      double dissipated_before, double cross) {
   LogEventScope scope(events_.mech_energy);
+  double gravity = gravity_work(), fracture = fracture_.dissipated, friction = fracture_.friction + contact_friction_;
+  double work_so_far = external_work_;  // through the end of this step, before gravity's
+  if (share_) {  // this rank's parts, summed over the ranks
+    double sums[10] = {kinetic, elastic, work_at_n, dissipated_before, cross, gravity, fracture, friction,
+                       kinetic_plus_, external_work_};
+    reduce(sums, 10, MPI_SUM);
+    reduce(&vmax, 1, MPI_MAX);
+    kinetic = sums[0], elastic = sums[1], work_at_n = sums[2], dissipated_before = sums[3], cross = sums[4];
+    gravity = sums[5], fracture = sums[6], friction = sums[7], kinetic_plus_ = sums[8];
+    reduce(&last_.fluid_work, 1, MPI_SUM);
+    reduce_booked_totals();
+    work_so_far = sums[9];
+  }
   if (step_count_ == 0) {
     initial_cross_ = cross, initial_half_work_ = work_at_n;
     initial_energy_ = kinetic + elastic;
@@ -216,10 +233,11 @@ void FdemSolver::record_energies(double kinetic, double elastic, double vmax, do
   last_.kinetic = kinetic;
   last_.elastic = elastic;
   last_.max_velocity = vmax;
-  last_.external_work = work_at_n - initial_half_work_ + gravity_work();
+  last_.external_work = work_at_n - initial_half_work_ + gravity;
+  guard_work_ = work_so_far - initial_half_work_ + gravity;
   last_.damping_dissipation = dissipated_before + cross - initial_cross_;
-  last_.fracture_dissipation = fracture_.dissipated;
-  last_.friction_dissipation = fracture_.friction + contact_friction_;
+  last_.fracture_dissipation = fracture;
+  last_.friction_dissipation = friction;
   max_abs_work_ = std::max(max_abs_work_, std::abs(last_.external_work));
   const double created = kinetic + elastic + last_.damping_dissipation + last_.fracture_dissipation +
                          last_.friction_dissipation - last_.external_work - initial_energy_;
@@ -277,6 +295,25 @@ void FdemSolver::step() {
   }
   time_ += dt_;
   ++step_count_;
+  if (share_) share_->exchange(nodes_);
+}
+
+void FdemSolver::reduce(double* values, int count, MPI_Op op) const {
+  if (share_) MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, op, share_->comm);
+}
+
+// Broken elements (each booked by one rank) and the reactions on every support, over all ranks.
+void FdemSolver::reduce_booked_totals() {
+  const size_t conditions = constraints_.reaction_x.size();
+  std::vector<double> sums = {static_cast<double>(fracture_.broken_count), fracture_.broken_length[0],
+                              fracture_.broken_length[1], fracture_.broken_length[2]};
+  sums.insert(sums.end(), constraints_.reaction_x.begin(), constraints_.reaction_x.end());
+  sums.insert(sums.end(), constraints_.reaction_y.begin(), constraints_.reaction_y.end());
+  reduce(sums.data(), static_cast<int>(sums.size()), MPI_SUM);
+  booked_.broken_count = std::lround(sums[0]);
+  for (int mode = 0; mode < 3; ++mode) booked_.broken_length[mode] = sums[1 + mode];
+  booked_.reaction_x.assign(sums.begin() + 4, sums.begin() + 4 + conditions);
+  booked_.reaction_y.assign(sums.begin() + 4 + conditions, sums.end());
 }
 
 void FdemSolver::check_stability() {
@@ -296,8 +333,7 @@ void FdemSolver::check_stability() {
   // so the guard watches the positive 1/2 v+ M v+ and U instead. Stable runs keep them within a
   // few times the energy put in (1/(1 - (omega dt/2)^2) ~ 5 at safety 0.9).
   // The work through the end of this step counts too: a load applied at once puts its energy into v+.
-  const double input = std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_,
-                                 std::abs(external_work_ - initial_half_work_ + gravity_work())});
+  const double input = std::max({std::abs(initial_energy_), max_abs_work_, energy_floor_, std::abs(guard_work_)});
   const double grown = std::max(kinetic_plus_, last_.elastic);
   if (!std::isfinite(kinetic_plus_) || grown > 100.0 * input)
     fail("energy grew to " + format_number(grown) + " J/m with " + format_number(input) +
@@ -347,8 +383,8 @@ double FdemSolver::crack_aperture(int c) const {
 }
 
 void FdemSolver::boundary_reaction(int condition, double& rx, double& ry) const {
-  rx = constraints_.reaction_x.at(condition);
-  ry = constraints_.reaction_y.at(condition);
+  rx = (share_ ? booked_.reaction_x : constraints_.reaction_x).at(condition);
+  ry = (share_ ? booked_.reaction_y : constraints_.reaction_y).at(condition);
 }
 
 }  // namespace hydrofrac

@@ -101,6 +101,11 @@ class ProbeBuilder : public PhysicsBuilder {
     if (points_.empty()) return nullptr;
     const auto* flow = scene.find<FlowPhysics>();
     const auto* mechanics = scene.find<MechanicsPhysics>();
+    int size = 1;
+    MPI_Comm_size(scene.comm, &size);
+    if (mechanics && size > 1)
+      throw InputError("option -probe_points: the probes read the FDEM mechanics on one rank in this version (the "
+                       "decomposed run's displacements are in fields.h5); run on one rank, or leave out the probes");
     return std::make_unique<ProbePhysics>(*scene.mesh, points_, flow ? &flow->solver() : nullptr,
                                           mechanics ? &mechanics->solver() : nullptr, scene.topology);
   }

@@ -1,6 +1,7 @@
-// The explicit FDEM stepped on the ranks' pieces with the halo exchange against the same run on one
-// piece (issue 19 items 1 and 5): every node within 1e-10 of the displacement scale. Run it on two
-// ranks (verification.fdem_halo_2ranks); on one rank the piece is the whole mesh.
+// The explicit FDEM stepped on the ranks' pieces with their shares (the halo exchange, the booked
+// energies, the global stable step) against the same run on one piece (issue 19 items 1 and 5):
+// every node within 1e-10 of the displacement scale, the same step, the energies within round-off.
+// Run it on two ranks (verification.fdem_halo_2ranks); on one rank the piece is the whole mesh.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -37,7 +38,8 @@ void start_moving(NodeState& nodes, double speed) {
 }
 
 // The largest distance between the pieces' owned nodes and the one-piece run's, over the largest
-// displacement of that run.
+// displacement of that run; the step (one global Lanczos estimate) and the energies (each rank's
+// booked part, reduced) against the one piece's.
 void compare(const char* name, double speed, bool fracturing, long steps) {
   int rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
@@ -47,23 +49,16 @@ void compare(const char* name, double speed, bool fracturing, long steps) {
   FdemSolver whole(PETSC_COMM_SELF, mesh, whole_topology, elastic_block(mesh, fracturing));
   start_moving(whole.nodes_mutable(), speed);
 
-  const TrianglePartition partition = partition_triangles(PETSC_COMM_WORLD, mesh, size, TriangleSplit::Graph);
-  const FdemPiece piece = fdem_piece(mesh, partition, rank);
-  const FdemTopology topology = build_fdem_topology(piece.mesh);
-  // The piece's own energy balance does not hold: the exchange replaces its ghosts' motion. The
-  // balance over the owned nodes, reduced across the ranks, is the decomposed run's (not yet built).
-  MechOptions piece_options = elastic_block(piece.mesh, fracturing);
-  piece_options.max_energy_error = 0.0;
-  FdemSolver local(PETSC_COMM_SELF, piece.mesh, topology, piece_options);
-  double dt = local.dt();
-  MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, PETSC_COMM_WORLD);
-  whole.use_time_step(dt), local.use_time_step(dt);
+  const DecomposedFdem decomposed(PETSC_COMM_WORLD, mesh, whole_topology);
+  const FdemPiece& piece = decomposed.piece();
+  FdemSolver local(PETSC_COMM_WORLD, piece.mesh, decomposed.topology(), elastic_block(piece.mesh, fracturing),
+                   &decomposed.share());
+  EXPECT_EQ(local.dt(), whole.dt()) << "the pieces' Lanczos estimate differs from the whole mesh's";
   start_moving(local.nodes_mutable(), speed);
-  const HaloExchange halo(PETSC_COMM_WORLD, mesh, partition, piece);
   for (long s = 0; s < steps; ++s) {
+    if (s + 1 == steps) whole.request_energy(), local.request_energy();
     whole.step();
-    local.step();
-    halo.exchange(local.nodes_mutable());
+    local.step();  // exchanges the ghosts itself
   }
   double largest = 0.0, worst = 0.0;
   const NodeState &w = whole.nodes(), &l = local.nodes();
@@ -77,12 +72,24 @@ void compare(const char* name, double speed, bool fracturing, long steps) {
     }
   }
   MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
-  long broken = fracturing ? whole.broken_count() : 0;
+  const EnergyTerms &ew = whole.energies(), &el = local.energies();
+  const double input = std::max(std::abs(ew.external_work), ew.kinetic + ew.elastic);
+  const double energy_error =
+      std::max({std::abs(ew.kinetic - el.kinetic), std::abs(ew.elastic - el.elastic),
+                std::abs(ew.damping_dissipation - el.damping_dissipation),
+                std::abs(ew.fracture_dissipation - el.fracture_dissipation), std::abs(ew.external_work - el.external_work)}) /
+      input;
+  const long broken = fracturing ? whole.broken_count() : 0, broken_pieces = fracturing ? local.broken_count() : 0;
+  const HaloExchange& halo = decomposed.halo();
   PetscPrintf(PETSC_COMM_WORLD,
               "%s on %d ranks, %ld steps: largest displacement %.3e m, worst node %.2e of it (tolerance 1e-10), "
-              "%ld ghost nodes on rank 0 (%.0f bytes an exchange), broken %ld\n",
-              name, size, steps, largest, worst / largest, halo.ghost_nodes(), halo.bytes_per_exchange(), broken);
+              "energies %.2e of the largest (1e-12), balance error %.3e / %.3e; %ld ghost nodes on rank 0 (%.0f bytes "
+              "an exchange), broken %ld / %ld\n",
+              name, size, steps, largest, worst / largest, energy_error, ew.balance_error, el.balance_error,
+              halo.ghost_nodes(), halo.bytes_per_exchange(), broken, broken_pieces);
   EXPECT_LT(worst / largest, 1e-10);
+  EXPECT_LT(energy_error, 1e-12);  // the same terms summed in another order: round-off
+  EXPECT_EQ(broken, broken_pieces);
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #pragma once
 #include <petscsf.h>
 
+#include <memory>
 #include <vector>
 
 #include "hydrofrac/mech/solver.hpp"
@@ -43,6 +44,38 @@ class HaloExchange {
  private:
   PetscSF sf_ = nullptr;
   long ghost_nodes_ = 0;
+};
+
+// What the piece's solver books by (its PieceShare): the owned triangles, each crack element booked by
+// the rank of its lower-numbered triangle, the piece's crack elements in the whole mesh's numbering
+// (`topology` is the whole mesh's, `piece_topology` the piece's), and the whole mesh's edge lengths.
+PieceShare piece_share(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, const FdemPiece& piece,
+                       const FdemTopology& piece_topology);
+
+// Values of entities spread over the ranks, onto rank 0 in the whole mesh's numbering: `index` holds
+// the global numbers of this rank's entities and `values` `components` numbers per entity. Rank 0
+// gets `count` x `components` values (each entity given by one rank), the others nothing.
+std::vector<double> gather_on_root(MPI_Comm comm, const std::vector<int>& index, const std::vector<double>& values,
+                                   int components, int count);
+
+// One rank's part of a decomposed FDEM run: the triangles split through their dual graph (PT-Scotch
+// where PETSc has it, or what -mesh_mat_partitioning_type names), the rank's piece with its topology,
+// the halo exchange, and the share that a solver on the piece is built with.
+class DecomposedFdem {
+ public:
+  DecomposedFdem(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology);
+  const TrianglePartition& partition() const { return partition_; }
+  const FdemPiece& piece() const { return piece_; }
+  const FdemTopology& topology() const { return topology_; }  // the piece's
+  const PieceShare& share() const { return share_; }
+  const HaloExchange& halo() const { return *halo_; }
+
+ private:
+  TrianglePartition partition_;
+  FdemPiece piece_;
+  FdemTopology topology_;
+  std::unique_ptr<HaloExchange> halo_;
+  PieceShare share_;
 };
 
 }  // namespace hydrofrac

@@ -3,10 +3,13 @@
 #include <memory>
 
 #include "hydrofrac/core/physics.hpp"
+#include "hydrofrac/mech/decomposition.hpp"
 #include "hydrofrac/mech/solver.hpp"
 
 namespace hydrofrac {
 
+// On several ranks each steps its piece of the mesh (DecomposedFdem); the reports are the whole
+// mesh's: reduced energies, and the fields gathered onto rank 0 in the whole mesh's numbering.
 class MechanicsPhysics : public Physics, public Stepper {
  public:
   MechanicsPhysics(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
@@ -22,6 +25,7 @@ class MechanicsPhysics : public Physics, public Stepper {
   void end_lines(const Stepper& clock, Lines& lines) const override;
   void summary(JsonObject& top, JsonObject& mesh) const override;
   void archive(StateArchive& a) override { solver_->archive(a); }
+  bool checkpoints() const override { return !decomposed_; }
   bool rock_broken() const override { return solver_->broken_count() > 0; }
 
   void step() override;
@@ -39,11 +43,16 @@ class MechanicsPhysics : public Physics, public Stepper {
 
  private:
   void process_zone_lines(Lines& lines) const;
+  void gather_materials();
+  void decomposed_frame_fields(FieldFrame& frame) const;
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
-  const FdemTopology& topology_;
+  const FdemTopology& topology_;  // the whole mesh's
+  std::unique_ptr<DecomposedFdem> decomposed_;  // several ranks: this rank's piece
   std::unique_ptr<FdemSolver> solver_;
   double time_end_;
+  std::vector<int> triangle_material_;  // decomposed: the whole mesh's (rank 0)
+  double state_bytes_ = 0.0;            // over all ranks
 };
 
 }  // namespace hydrofrac

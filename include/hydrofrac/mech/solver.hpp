@@ -5,6 +5,7 @@
 #include <petscksp.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -52,9 +53,25 @@ struct NodeState {
   std::vector<double> inv_mass;      // 1 / lumped mass, m/kg
 };
 
+// A rank's share of a decomposed run (mech/decomposition.hpp builds it): the solver steps a piece of
+// the mesh with a ghost layer, books only what the rank owns (its triangles and their nodes, and each
+// crack element once over all ranks) and reduces energies, reactions and the stable step over `comm`.
+struct PieceShare {
+  MPI_Comm comm = MPI_COMM_NULL;
+  std::vector<char> owned;                  // per piece triangle
+  std::vector<std::uint8_t> crack_booked;   // per crack element: this rank books it
+  std::vector<int> global_triangle;         // per piece triangle
+  std::vector<int> global_crack;            // per crack element
+  int global_crack_count = 0;
+  double mean_edge_length = 0.0, min_edge_length = 0.0;  // of the whole mesh, m
+  std::function<void(NodeState&)> exchange;              // x, y, vx, vy of the ghosts from their owners
+};
+
 class FdemSolver {
  public:
-  FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options);
+  // share: this rank's part of a decomposed run (kept by the caller); null on one piece.
+  FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
+             const PieceShare* share = nullptr);
 
   void step();                      // one central-difference step of size dt()
   double time() const { return time_; }
@@ -93,16 +110,18 @@ class FdemSolver {
   // Hydraulic aperture, m: opening (never negative) plus the residual aperture on broken elements
   // (and yielded ones with -mech_aperture_on_yield); 0 on intact rock. The coupling hands it to the flow.
   double crack_aperture(int c) const;
-  // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m.
-  long broken_count() const { return fracture_.broken_count; }
-  double broken_length(int mode) const { return fracture_.broken_length[mode]; }
+  // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m. In a
+  // decomposed run, over all ranks as of the last energy evaluation.
+  long broken_count() const { return share_ ? booked_.broken_count : fracture_.broken_count; }
+  double broken_length(int mode) const { return share_ ? booked_.broken_length[mode] : fracture_.broken_length[mode]; }
   double crack_length(int c) const { return crack_.length[c]; }  // reference length, m
   bool fracturing() const { return options_.fracturing; }
   const ContactTotals* contact() const { return contact_ ? &last_contact_ : nullptr; }
   // Process-zone sizes of Abuaisha et al. 2015, Eq. 7.15 (short crack, E dc / 4 ft) and 7.16 (long crack,
   // pi E dc / 32 ft) of the material with the lowest ft, with dc on an element of length h.
   void process_zone(double h, double& short_crack, double& long_crack) const;
-  // Total reaction force on a boundary with a displacement condition, N/m.
+  // Total reaction force on a boundary with a displacement condition, N/m (decomposed: over all ranks,
+  // as of the last energy evaluation).
   void boundary_reaction(int condition, double& rx, double& ry) const;
   std::size_t state_bytes() const;
   // Checkpoints: stores (or restores) everything the steps change; the setup rebuilds the rest.
@@ -230,11 +249,27 @@ class FdemSolver {
   void quasistatic_load(std::vector<double>& load);
   void record_energies(double kinetic, double elastic, double vmax, double work_at_n, double dissipated_before,
                        double cross);
+  // Decomposed runs: sums (or maxima) over the ranks, in place; nothing on one piece.
+  void reduce(double* values, int count, MPI_Op op) const;
+  void reduce_booked_totals();
+  double booked_weight(int c) const { return share_ ? share_->crack_booked[c] : 1.0; }
+  std::uint64_t global_node(int i) const {
+    return share_ ? 3ull * static_cast<std::uint64_t>(share_->global_triangle[i / 3]) + i % 3 : i;
+  }
 
   MPI_Comm comm_;
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;
   MechOptions options_;
+  const PieceShare* share_ = nullptr;
+  // [first, last) runs of the triangles this rank steps: all of them on one piece, the owned ones of a
+  // piece (the ghosts' nodes take their owners' motion, so their own forces and update are not needed).
+  std::vector<std::pair<int, int>> triangle_runs_;
+  struct Booked {  // a decomposed run's totals over all ranks, at the last energy evaluation
+    long broken_count = 0;
+    double broken_length[3] = {0.0, 0.0, 0.0};
+    std::vector<double> reaction_x, reaction_y;
+  } booked_;
   LogEvents events_;
   NodeState nodes_;
   Triangles tri_;
@@ -282,6 +317,7 @@ class FdemSolver {
   bool energy_requested_ = false, energy_evaluated_ = false;
   EnergyTerms last_;
   double initial_energy_ = 0.0, energy_floor_ = 0.0, max_abs_work_ = 0.0;
+  double guard_work_ = 0.0;  // the work through the end of the last energy step (the guard's input), J/m
   std::string energy_hint_ = "lower -mech_dt_safety, or raise the damping (-mech_damping_critical)";
   double fluid_work_ = 0.0;
   double kinetic_plus_ = 0.0, external_work_ = 0.0, damping_dissipation_ = 0.0, initial_cross_ = 0.0, initial_half_work_ = 0.0;
