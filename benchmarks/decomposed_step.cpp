@@ -25,7 +25,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 // One rank: the solver on the whole mesh. Several: as the hydrofrac command steps them, each rank's
 // solver on its piece with its share (mech/decomposition.hpp), the exchange (timed here) inside each
 // step and the energies reduced every guard interval.
-void run(const std::string& file, const std::string& fixed, bool fracturing, long steps) {
+// blocking: the exchange begun and ended at the end of each step (no overlap with the triangle forces).
+void run(const std::string& file, const std::string& fixed, bool fracturing, long steps, bool blocking) {
   int size = 1;
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   MeshOptions mesh_options;
@@ -40,9 +41,14 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
     decomposed = std::make_unique<DecomposedFdem>(PETSC_COMM_WORLD, mesh, whole_topology);
     share = decomposed->share();
     const HaloExchange* halo = &decomposed->halo();
-    share.exchange = [halo, &exchanging](NodeState& nodes) {
+    share.begin_exchange = [halo, &exchanging, blocking](NodeState& nodes) {
       const auto t = Clock::now();
-      halo->exchange(nodes);
+      blocking ? halo->exchange(nodes) : halo->begin(nodes);
+      exchanging += since(t);
+    };
+    share.end_exchange = [halo, &exchanging, blocking]() {
+      const auto t = Clock::now();
+      if (!blocking) halo->end();
       exchanging += since(t);
     };
   }
@@ -64,10 +70,11 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
   MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   const TrianglePartition* partition = decomposed ? &decomposed->partition() : nullptr;
   PetscPrintf(PETSC_COMM_WORLD,
-              "%d ranks, %d triangles (%s), %ld steps: %.3f s, %.2f M triangle-steps/s; imbalance %.4f, %d crack "
+              "%d ranks%s, %d triangles (%s), %ld steps: %.3f s, %.2f M triangle-steps/s; imbalance %.4f, %d crack "
               "elements cut; ghost nodes %.0f, %.0f bytes an exchange (all ranks), exchange %.1f us a step "
               "(%.2f %% of the step, slowest rank)\n",
-              size, mesh.triangle_count(), fracturing ? "crack law" : "elastic", steps, wall,
+              size, size > 1 ? (blocking ? " (blocking exchange)" : " (exchange overlapped)") : "",
+              mesh.triangle_count(), fracturing ? "crack law" : "elastic", steps, wall,
               mesh.triangle_count() * static_cast<double>(steps) / wall / 1e6, partition ? partition->imbalance() : 1.0,
               partition ? partition->cut_cracks : 0, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall);
 }
@@ -75,20 +82,21 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
 
 int main(int argc, char** argv) {
   if (PetscInitialize(&argc, &argv, nullptr,
-                      "bench_decomposed_step -mesh_file F.msh [-fixed_curve left] [-steps 200] [-fracturing]\n"))
+                      "bench_decomposed_step -mesh_file F.msh [-fixed_curve left] [-steps 200] [-fracturing] [-blocking]\n"))
     return 4;
   char file[PETSC_MAX_PATH_LEN] = "", fixed[256] = "left";
   PetscInt steps = 200;
-  PetscBool fracturing = PETSC_FALSE;
+  PetscBool fracturing = PETSC_FALSE, blocking = PETSC_FALSE;
   PetscOptionsGetString(nullptr, nullptr, "-mesh_file", file, sizeof file, nullptr);
   PetscOptionsGetString(nullptr, nullptr, "-fixed_curve", fixed, sizeof fixed, nullptr);
   PetscOptionsGetInt(nullptr, nullptr, "-steps", &steps, nullptr);
   PetscOptionsGetBool(nullptr, nullptr, "-fracturing", &fracturing, nullptr);
+  PetscOptionsGetBool(nullptr, nullptr, "-blocking", &blocking, nullptr);
   int status = 0;
   try {
     if (!file[0]) throw InputError("option -mesh_file: give the .msh to step");
     if (steps < 1) throw InputError("option -steps = " + std::to_string(steps) + ": give at least 1");
-    run(file, fixed, fracturing, steps);
+    run(file, fixed, fracturing, steps, blocking);
   } catch (const std::exception& e) {
     PetscPrintf(PETSC_COMM_WORLD, "bench_decomposed_step: %s\n", e.what());
     status = 1;

@@ -29,13 +29,6 @@ void Driver::setup() {
     run_ = read_run_options(comm_, scene_);
   }
   build_physics();
-  if (!checkpoints() && (run_.checkpoint_interval > 0 || !run_.restart.empty()))
-    throw InputError(run_.restart.empty()
-                         ? "option -checkpoint_interval = " + format_number(run_.checkpoint_interval) +
-                               ": the FDEM mechanics on several ranks writes no checkpoints in this version (allowed: "
-                               "0, or run on one rank)"
-                         : "option -restart = " + run_.restart + ": the FDEM mechanics on several ranks restarts from "
-                               "no checkpoint in this version (run on one rank)");
   start = Clock::now();
   std::unique_ptr<CheckpointReader> restart;
   {

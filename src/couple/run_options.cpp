@@ -38,7 +38,7 @@ PetscErrorCode read_run_block(MPI_Comm comm, RunOptions& o, RunPaths& paths) {
                              "SIGINT or SIGTERM", "", o.checkpoint_interval, &o.checkpoint_interval, nullptr));
   PetscCall(PetscOptionsString("-checkpoint_file", "Checkpoint file (default OUTPUT_DIR/checkpoint.h5)", "",
                                paths.checkpoint, paths.checkpoint, length, nullptr));
-  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint (same scene, mesh and ranks)", "",
+  PetscCall(PetscOptionsString("-restart", "Continue from this checkpoint (same scene and mesh; with the flow, the same ranks)", "",
                                paths.restart, paths.restart, length, nullptr));
   PetscOptionsEnd();
   PetscFunctionReturn(PETSC_SUCCESS);

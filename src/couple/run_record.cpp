@@ -19,10 +19,6 @@
 namespace hydrofrac {
 
 namespace {
-const char kNoCheckpoint[] =
-    "no checkpoint written: the FDEM mechanics on several ranks writes none in this version (run on one rank to "
-    "checkpoint)";
-
 // Stores `value`, or loads the stored one and refuses a checkpoint whose value differs.
 template <class T>
 void same_as_stored(StateArchive& a, const std::string& name, const T& value, const std::string& file,
@@ -48,8 +44,13 @@ void Driver::archive_identity(StateArchive& a) {
   same_as_stored(a, "identity.scene", std::filesystem::path(scene_).filename().string(), file,
                  "scene (this run: " + (scene_.empty() ? std::string("options only") : scene_) + ")");
   same_as_stored(a, "identity.effects", effects, file, "set of effects (this run: " + shown + ")");
-  same_as_stored(a, "identity.ranks", static_cast<long>(ranks), file,
-                 "number of MPI ranks: restart with the ranks it was written with");
+  bool tied = false;  // the FDEM's checkpoint is in the whole mesh's layout: it restarts on any ranks
+  for (const auto& physics : physics_) tied = tied || physics->state_tied_to_ranks();
+  long stored_ranks = ranks;
+  if (tied)
+    same_as_stored(a, "identity.ranks", stored_ranks, file, "number of MPI ranks: restart with the ranks it was written with");
+  else
+    a.item("identity.ranks", stored_ranks);
   const std::string mesh = "mesh (this run: " + mesh_.source + ", " + std::to_string(mesh_.vertex_count()) + " vertices)";
   same_as_stored(a, "identity.vertex_x", mesh_.vertex_x, file, mesh);
   same_as_stored(a, "identity.vertex_y", mesh_.vertex_y, file, mesh);
@@ -69,14 +70,7 @@ void Driver::archive_state(StateArchive& a) {
   for (auto& physics : physics_) physics->archive(a);
 }
 
-bool Driver::checkpoints() const {
-  for (const auto& physics : physics_)
-    if (!physics->checkpoints()) return false;
-  return true;
-}
-
 void Driver::write_checkpoint() {
-  if (!checkpoints()) return;
   const auto start = std::chrono::steady_clock::now();
   LogStageScope stage(log_stages().output);
   LogEventScope scope(log_events().io_checkpoint);
@@ -111,16 +105,13 @@ void Driver::after_step(double time, const StopSignals& signals) {
   write_checkpoint();
   write_frame();
   const std::string message = std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") + " at t = " +
-                              format_number(time) + " s; " +
-                              (checkpoints() ? "checkpoint written to " + run_.checkpoint_file + "; continue with "
-                                                   "-restart " + run_.checkpoint_file
-                                             : std::string(kNoCheckpoint));
+                              format_number(time) + " s; checkpoint written to " + run_.checkpoint_file +
+                              "; continue with -restart " + run_.checkpoint_file;
   write_summary("interrupted", message);
   throw Interrupted(message, signal);
 }
 
 void Driver::finish_checkpoint(bool stopped_early) {
-  if (stopped_early && !checkpoints()) PetscPrintf(comm_, "note: %s\n", kNoCheckpoint);
   if (stopped_early || run_.checkpoint_interval > 0) write_checkpoint();
 }
 

@@ -106,13 +106,21 @@ HaloExchange::HaloExchange(MPI_Comm comm, const ContinuumMesh& mesh, const Trian
 
 HaloExchange::~HaloExchange() { (void)PetscSFDestroy(&sf_); }
 
-void HaloExchange::exchange(NodeState& nodes) const {
+void HaloExchange::begin(NodeState& nodes) const {
+  if (pending_[0]) throw Error("internal: a halo exchange begun twice");
   // The ghosts' entries are leaves and the owned ones roots of the same arrays: they never overlap.
-  std::vector<double>* fields[4] = {&nodes.x, &nodes.y, &nodes.vx, &nodes.vy};
-  for (std::vector<double>* field : fields)
-    HF_PETSC(PetscSFBcastBegin(sf_, MPI_DOUBLE, field->data(), field->data(), MPI_REPLACE));
-  for (std::vector<double>* field : fields)
-    HF_PETSC(PetscSFBcastEnd(sf_, MPI_DOUBLE, field->data(), field->data(), MPI_REPLACE));
+  double* fields[4] = {nodes.x.data(), nodes.y.data(), nodes.vx.data(), nodes.vy.data()};
+  for (int k = 0; k < 4; ++k) {
+    pending_[k] = fields[k];
+    HF_PETSC(PetscSFBcastBegin(sf_, MPI_DOUBLE, fields[k], fields[k], MPI_REPLACE));
+  }
+}
+
+void HaloExchange::end() const {
+  for (double*& field : pending_) {
+    HF_PETSC(PetscSFBcastEnd(sf_, MPI_DOUBLE, field, field, MPI_REPLACE));
+    field = nullptr;
+  }
 }
 
 PieceShare piece_share(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, const FdemPiece& piece,
@@ -121,6 +129,7 @@ PieceShare piece_share(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopol
   share.comm = comm;
   share.owned = piece.owned;
   share.global_triangle = piece.global_triangle;
+  share.global_triangle_count = topology.triangle_count;
   share.global_crack_count = topology.crack_count();
   share.mean_edge_length = mesh.mean_edge_length();
   share.min_edge_length = mesh.min_edge_length();
@@ -174,7 +183,8 @@ DecomposedFdem::DecomposedFdem(MPI_Comm comm, const ContinuumMesh& mesh, const F
   halo_ = std::make_unique<HaloExchange>(comm, mesh, partition_, piece_);
   share_ = piece_share(comm, mesh, topology, piece_, topology_);
   const HaloExchange* halo = halo_.get();
-  share_.exchange = [halo](NodeState& nodes) { halo->exchange(nodes); };
+  share_.begin_exchange = [halo](NodeState& nodes) { halo->begin(nodes); };
+  share_.end_exchange = [halo]() { halo->end(); };
 }
 
 }  // namespace hydrofrac

@@ -53,6 +53,7 @@ void FdemSolver::isotropic_stress_forces(const std::vector<double>& triangle_str
 }
 
 void FdemSolver::volumetric_strain(std::vector<double>& strain) const {
+  settled();
   strain.resize(topology_.triangle_count);
   for (int t = 0; t < topology_.triangle_count; ++t) {
     const int i = 3 * t;

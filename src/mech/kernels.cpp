@@ -1,4 +1,5 @@
 // Hot loops of the explicit step: triangle and crack-element forces.
+#include <algorithm>
 #include <cmath>
 
 #include "hydrofrac/mech/crack_law.hpp"
@@ -259,6 +260,7 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
   CrackTotals totals;
   int* active = f.active.data();
   int active_count = f.active_count;
+  const int active_before = active_count;
   for (int c = 0; c < n; ++c) {
     if (!f.pristine[c]) continue;
     const int a[2] = {ia0[c], ia1[c]}, b[2] = {ib0[c], ib1[c]};
@@ -320,10 +322,15 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
     apply_crack_forces(k, 0.5 * length, sigma, tau, a, b, fx, fy);
   }
   if (Energy) totals.energy -= f.initial_energy;
+  // The list stays in element order (the new ones came in that order): the forces on a node then add up
+  // in an order that does not depend on when its elements left the pristine branches, so that a
+  // checkpoint restarts alike on any number of ranks.
+  if (active_count > active_before) std::inplace_merge(active, active + active_before, active + active_count);
   return totals;
 }
 
 void FdemSolver::triangle_stress(int t, double stress[4]) const {
+  settled();
   const auto [c, s, exx, eyy, exy] =
       corotated_strain(nodes_.x.data(), nodes_.y.data(), t, tri_.dinv00[t], tri_.dinv01[t], tri_.dinv10[t],
                        tri_.dinv11[t]);
@@ -352,6 +359,7 @@ void FdemSolver::triangle_stress(int t, double stress[4]) const {
 // load has undone it), or the initial gap of an open joint (-mech_joint_aperture), both in opening0.
 // This is the gap the crack law sees, so a joint closed by the in-situ stress has no aperture.
 void FdemSolver::crack_opening_slip(int c, double& opening, double& slip) const {
+  settled();
   const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
   const CrackKinematics k = crack_kinematics(nodes_.x.data(), nodes_.y.data(), a, b);
   const bool offset = !fracture_.opening0.empty();

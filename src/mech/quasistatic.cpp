@@ -113,6 +113,7 @@ void FdemSolver::quasistatic_load(std::vector<double>& load) {
 }
 
 int FdemSolver::solve_quasistatic() {
+  settled();
   const int n = topology_.node_count(), dofs = 2 * n;
   LogEventScope scope(events_.mech_quasistatic);
   if (!quasistatic_) quasistatic_ = std::make_unique<QuasiStatic>();  // a restart may have made it, without objects

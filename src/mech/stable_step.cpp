@@ -140,7 +140,7 @@ void FdemSolver::lanczos_iterations(const std::vector<unsigned char>& free_axes,
   };
   double beta_prev = 0.0;
   for (int j = 0; j < options_.lanczos_iterations; ++j) {
-    if (share_) share_->exchange(nodes_);  // the ghosts' q from their owners (q lives in vx, vy)
+    if (share_) exchange_now();  // the ghosts' q from their owners (q lives in vx, vy)
     // w = M^-1/2 K M^-1/2 q, with K u = -(f(X + eps u) - f(X)) / eps and f(X) = 0 without prestress.
     double umax = 0.0;
     for (int i = 0; i < n; ++i) {

@@ -164,6 +164,7 @@ double FdemSolver::internal_forces_at_n(bool energy_step) {
     }
     elastic += energy_step ? triangle_forces<true>(x, y, fx, fy, true) : triangle_forces<false>(x, y, fx, fy, true);
   }
+  settled();  // the crack elements between ranks read the ghosts
   {
     LogEventScope scope(events_.mech_crack_forces);
     if (options_.fracturing) {
@@ -295,7 +296,12 @@ void FdemSolver::step() {
   }
   time_ += dt_;
   ++step_count_;
-  if (share_) share_->exchange(nodes_);
+  if (share_) share_->begin_exchange(nodes_), exchange_pending_ = true;
+}
+
+void FdemSolver::exchange_now() {
+  share_->begin_exchange(nodes_);
+  share_->end_exchange();
 }
 
 void FdemSolver::reduce(double* values, int count, MPI_Op op) const {
@@ -353,6 +359,7 @@ void FdemSolver::check_stability() {
 
 void FdemSolver::internal_forces(bool triangles, bool cracks, std::vector<double>& fx,
                                      std::vector<double>& fy) const {
+  settled();
   fx.assign(topology_.node_count(), 0.0);
   fy.assign(topology_.node_count(), 0.0);
   if (triangles) triangle_forces<false>(nodes_.x.data(), nodes_.y.data(), fx.data(), fy.data(), true);

@@ -6,7 +6,10 @@ in twice the double precision, so the two runs do the same arithmetic: every fie
 the crack states (which elements broke by then) included, within 1e-10 of its largest value (the
 issue's requirement for elastic runs; here it holds through the breakage), the series' energies,
 reactions and broken counts likewise, and the energy balance error, a ratio of sums whose order
-differs, within 1e-10 of the energy put in. Bad input on two ranks gives one message, exit 2."""
+differs, within 1e-10 of the energy put in. A checkpoint holds the whole mesh's layout whatever the
+ranks: stopped after the first breakages on two ranks and continued on one, and the reverse, the run
+ends with the uninterrupted one's fields and series, to the same tolerance. Bad input on two ranks
+gives one message, exit 2."""
 import csv
 import os
 import subprocess
@@ -24,6 +27,9 @@ TOLERANCE = 1e-10
 # A coarser disc (2106 triangles) through its first breakages (from 5.7e-4 s) to 42 broken elements.
 extra = ["-mesh_size", "0.0015", "-time_end", "1e-3", "-output_fields_interval", "5e-5",
          "-output_progress_interval", "0", "-output_plots", "0"]
+
+
+STOP = 45000  # of 67 611 steps: after the first breakages (from step 38 500)
 
 
 def run(ranks, out, options):
@@ -46,45 +52,67 @@ for ranks in (1, 2):
     results[ranks] = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
 
 failures = []
-fields1, fields2 = results[1][0], results[2][0]
-assert fields1.keys() == fields2.keys(), "the two runs wrote different frames or fields"
-worst_field, worst_name = 0.0, ""
-for name, values in fields1.items():
-    scale = np.abs(values).max()
-    error = np.abs(values - fields2[name]).max() / scale if scale > 0 else np.abs(fields2[name]).max()
-    if error > worst_field:
-        worst_field, worst_name = error, name
-last = sorted(k for k in fields1 if k.endswith("crack_state"))[-1]
-broken = int((fields1[last] == 2).sum())
-print(f"fields: {len(fields1)} arrays in {len(fields1) // 8} frames, worst {worst_field:.2e} of its largest value "
-      f"({worst_name or 'all equal'}; tolerance {TOLERANCE:g}); {broken} elements broken in the last frame")
-if worst_field > TOLERANCE:
-    failures.append("fields")
+
+
+def compare(label, reference, other):
+    """The worst field and series differences of `other` against `reference` (each: frames, rows)."""
+    fields1, fields2 = reference[0], other[0]
+    if fields1.keys() != fields2.keys():
+        print(f"{label}: the runs wrote different frames or fields")
+        return False
+    worst_field, worst_name = 0.0, ""
+    for name, values in fields1.items():
+        scale = np.abs(values).max()
+        error = np.abs(values - fields2[name]).max() / scale if scale > 0 else np.abs(fields2[name]).max()
+        if error > worst_field:
+            worst_field, worst_name = error, name
+    rows1, rows2 = reference[1], other[1]
+    if len(rows1) != len(rows2) or rows1[0].keys() != rows2[0].keys():
+        print(f"{label}: series.csv has {len(rows2)} rows against {len(rows1)}")
+        return False
+    worst_series, worst_column = 0.0, ""
+    for column in rows1[0]:
+        a = np.array([float(r[column]) for r in rows1])
+        b = np.array([float(r[column]) for r in rows2])
+        # the balance error is a ratio to the energy put in; the rest against their own largest value
+        scale = 1.0 if column == "energy_balance_error" else np.abs(a).max()
+        error = np.abs(a - b).max() / scale if scale > 0 else np.abs(b).max()
+        if error > worst_series:
+            worst_series, worst_column = error, column
+    print(f"{label}: fields {len(fields1)} arrays, worst {worst_field:.2e} of its largest value "
+          f"({worst_name or 'all equal'}); series {len(rows1)} rows, worst {worst_series:.2e} "
+          f"({worst_column or 'all equal'}); broken {rows1[-1]['broken_count']} / {rows2[-1]['broken_count']} "
+          f"(tolerance {TOLERANCE:g})")
+    return worst_field <= TOLERANCE and worst_series <= TOLERANCE and \
+        rows1[-1]["broken_count"] == rows2[-1]["broken_count"]
+
+
+last = sorted(k for k in results[1][0] if k.endswith("crack_state"))[-1]
+broken = int((results[1][0][last] == 2).sum())
+first_break = next((r["time"] for r in results[1][1] if float(r["broken_count"]) > 0), None)
+print(f"one rank: {len(results[1][0]) // 8} frames, first breakage at t = {first_break} s, {broken} elements broken "
+      f"in the last frame")
 if broken < 10:
     failures.append(f"only {broken} elements broke: the check did not reach the breakage")
+if not compare("2 ranks against 1", results[1], results[2]):
+    failures.append("2 ranks")
 
-rows1, rows2 = results[1][1], results[2][1]
-assert len(rows1) == len(rows2) and rows1[0].keys() == rows2[0].keys()
-energy_scale = max(abs(float(r["external_work"])) for r in rows1)
-worst_series, worst_column = 0.0, ""
-for column in rows1[0]:
-    a = np.array([float(r[column]) for r in rows1])
-    b = np.array([float(r[column]) for r in rows2])
-    # the balance error is a ratio to the energy put in; the rest against their own largest value
-    scale = 1.0 if column == "energy_balance_error" else np.abs(a).max()
-    error = np.abs(a - b).max() / scale if scale > 0 else np.abs(b).max()
-    if error > worst_series:
-        worst_series, worst_column = error, column
-first_break = next((r["time"] for r in rows1 if float(r["broken_count"]) > 0), None)
-print(f"series: {len(rows1)} rows, worst {worst_series:.2e} ({worst_column or 'all equal'}; tolerance {TOLERANCE:g}); "
-      f"first breakage at t = {first_break} s, broken {rows1[-1]['broken_count']} / {rows2[-1]['broken_count']}, "
-      f"external work {energy_scale:.4g} J/m")
-if worst_series > TOLERANCE or rows1[-1]["broken_count"] != rows2[-1]["broken_count"]:
-    failures.append("series")
+# Checkpoints across rank counts: stopped at step STOP on one count, continued on the other.
+for first, then in ((2, 1), (1, 2)):
+    out = os.path.join(work, f"restart_{first}_{then}")
+    stopped = run(first, out, [scene] + extra + ["-time_max_steps", str(STOP)])
+    resumed = run(then, out, [scene] + extra + ["-restart", os.path.join(out, "checkpoint.h5")])
+    print(resumed.stdout[-300:], resumed.stderr[-600:])
+    if stopped.returncode != 0 or resumed.returncode != 0:
+        failures.append(f"restart {first} -> {then}: exit {stopped.returncode} / {resumed.returncode}")
+        continue
+    restarted = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
+    if not compare(f"stopped at step {STOP} on {first} rank(s), continued on {then}", results[1], restarted):
+        failures.append(f"restart {first} -> {then}")
 
 # Bad input on two ranks: one message (rank 0's), exit 2.
 for what, options in (("a coupled scene", [kgd_scene]),
-                      ("a checkpoint", [scene, "-checkpoint_interval", "1e-4"])):
+                      ("contact", [scene, "-effects_contact", "full"])):
     done = run(2, os.path.join(work, "refused"), options)
     messages = [line for line in done.stderr.splitlines() if line.startswith("hydrofrac: error:")]
     print(f"{what} on 2 ranks: exit {done.returncode}, {len(messages)} message(s): {messages[:1]}")

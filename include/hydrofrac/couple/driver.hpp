@@ -65,7 +65,6 @@ class Driver {
   // physics' state; after each step, a checkpoint when one is due and the stop a signal asked for.
   void archive_identity(StateArchive& a);
   void archive_state(StateArchive& a);
-  bool checkpoints() const;  // every physics can store its state
   void write_checkpoint();
   void after_step(double time, const StopSignals& signals);
   void finish_checkpoint(bool stopped_early);

@@ -37,13 +37,17 @@ class HaloExchange {
   HaloExchange(const HaloExchange&) = delete;
   HaloExchange& operator=(const HaloExchange&) = delete;
 
-  void exchange(NodeState& nodes) const;  // x, y, vx, vy of the ghost nodes
+  void exchange(NodeState& nodes) const { begin(nodes), end(); }  // x, y, vx, vy of the ghost nodes
+  // The same in two halves: between them the nodes' arrays are the messages' (read them, write none).
+  void begin(NodeState& nodes) const;
+  void end() const;
   long ghost_nodes() const { return ghost_nodes_; }
   double bytes_per_exchange() const { return 4.0 * sizeof(double) * ghost_nodes_; }  // received by this rank
 
  private:
   PetscSF sf_ = nullptr;
   long ghost_nodes_ = 0;
+  mutable double* pending_[4] = {nullptr, nullptr, nullptr, nullptr};  // the arrays of the exchange begun
 };
 
 // What the piece's solver books by (its PieceShare): the owned triangles, each crack element booked by

@@ -25,7 +25,6 @@ class MechanicsPhysics : public Physics, public Stepper {
   void end_lines(const Stepper& clock, Lines& lines) const override;
   void summary(JsonObject& top, JsonObject& mesh) const override;
   void archive(StateArchive& a) override { solver_->archive(a); }
-  bool checkpoints() const override { return !decomposed_; }
   bool rock_broken() const override { return solver_->broken_count() > 0; }
 
   void step() override;

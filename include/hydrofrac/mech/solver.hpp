@@ -62,9 +62,13 @@ struct PieceShare {
   std::vector<std::uint8_t> crack_booked;   // per crack element: this rank books it
   std::vector<int> global_triangle;         // per piece triangle
   std::vector<int> global_crack;            // per crack element
-  int global_crack_count = 0;
+  int global_triangle_count = 0, global_crack_count = 0;
   double mean_edge_length = 0.0, min_edge_length = 0.0;  // of the whole mesh, m
-  std::function<void(NodeState&)> exchange;              // x, y, vx, vy of the ghosts from their owners
+  // x, y, vx, vy of the ghosts from their owners, in two halves: the step begins the exchange once its
+  // nodes have moved and ends it after the next step's triangle forces (which read no ghost), so the
+  // messages travel while the triangles are evaluated.
+  std::function<void(NodeState&)> begin_exchange;
+  std::function<void()> end_exchange;
 };
 
 class FdemSolver {
@@ -72,6 +76,8 @@ class FdemSolver {
   // share: this rank's part of a decomposed run (kept by the caller); null on one piece.
   FdemSolver(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
              const PieceShare* share = nullptr);
+  ~FdemSolver() { settled(); }  // no exchange left in flight
+  FdemSolver(FdemSolver&&) = default;  // (a set-up's return; never with an exchange in flight)
 
   void step();                      // one central-difference step of size dt()
   double time() const { return time_; }
@@ -98,8 +104,8 @@ class FdemSolver {
 
   // Internal forces at the current positions (triangles and/or crack elements, with prestress), N/m.
   void internal_forces(bool triangles, bool cracks, std::vector<double>& fx, std::vector<double>& fy) const;
-  const NodeState& nodes() const { return nodes_; }
-  NodeState& nodes_mutable() { return nodes_; }
+  const NodeState& nodes() const { return settled(); }
+  NodeState& nodes_mutable() { settled(); return nodes_; }
   // Co-rotated stress of triangle t: sxx, syy, sxy, and szz (plane strain), Pa.
   void triangle_stress(int t, double stress[4]) const;
   // Opening (normal) and slip (tangential) at the crack element's midpoint, m.
@@ -175,7 +181,7 @@ class FdemSolver {
     std::vector<double> damage, plastic_slip;  // per crack end (2 per crack)
     std::vector<std::uint8_t> broken;          // per crack end
     std::vector<std::uint8_t> pristine;        // per crack: neither end has yielded (fast path)
-    std::vector<int> active;                   // the other elements (capacity: every crack)
+    std::vector<int> active;                   // the other elements, in element order (capacity: every crack)
     int active_count = 0;
     std::vector<double> opening0, slip0;       // gap that carries the in-situ traction, per crack (when on)
     std::vector<double> joint_gap;             // -mech_joint_aperture of the pre-existing joints (when on)
@@ -251,7 +257,15 @@ class FdemSolver {
                        double cross);
   // Decomposed runs: sums (or maxima) over the ranks, in place; nothing on one piece.
   void reduce(double* values, int count, MPI_Op op) const;
+  // Decomposed: the ghosts' exchange that the last step began, ended before anything reads them.
+  const NodeState& settled() const {
+    if (exchange_pending_) share_->end_exchange(), exchange_pending_ = false;
+    return nodes_;
+  }
+  void exchange_now();  // begun and ended (set-up)
   void reduce_booked_totals();
+  void archive_totals(StateArchive& a);
+  void archive_pieces(StateArchive& a);
   double booked_weight(int c) const { return share_ ? share_->crack_booked[c] : 1.0; }
   std::uint64_t global_node(int i) const {
     return share_ ? 3ull * static_cast<std::uint64_t>(share_->global_triangle[i / 3]) + i % 3 : i;
@@ -262,6 +276,7 @@ class FdemSolver {
   const FdemTopology& topology_;
   MechOptions options_;
   const PieceShare* share_ = nullptr;
+  mutable bool exchange_pending_ = false;
   // [first, last) runs of the triangles this rank steps: all of them on one piece, the owned ones of a
   // piece (the ghosts' nodes take their owners' motion, so their own forces and update are not needed).
   std::vector<std::pair<int, int>> triangle_runs_;
