@@ -8,8 +8,10 @@ issue's requirement for elastic runs; here it holds through the breakage), the s
 reactions and broken counts likewise, and the energy balance error, a ratio of sums whose order
 differs, within 1e-10 of the energy put in. A checkpoint holds the whole mesh's layout whatever the
 ranks: stopped after the first breakages on two ranks and continued on one, and the reverse, the run
-ends with the uninterrupted one's fields and series, to the same tolerance. Bad input on two ranks
-gives one message, exit 2."""
+ends with the uninterrupted one's fields and series, to the same tolerance. So does the disc with
+Weibull scatter (drawn by the whole mesh's element numbers), in-situ stress (its boundary tractions
+and prestressed crack elements) and gravity (its work), to 7e-4 s. Bad input on two ranks gives one
+message, exit 2."""
 import csv
 import os
 import subprocess
@@ -109,6 +111,21 @@ for first, then in ((2, 1), (1, 2)):
     restarted = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
     if not compare(f"stopped at step {STOP} on {first} rank(s), continued on {then}", results[1], restarted):
         failures.append(f"restart {first} -> {then}")
+
+# Per-element scatter, prestress and gravity: each is set up or booked per rank.
+loaded = ["-mech_weibull_modulus", "6", "-mech_insitu_stress", "-2e6,-1e6,0.5e6", "-mech_gravity", "0,-9.81",
+          "-time_end", "7e-4"]
+variant = {}
+for ranks in (1, 2):
+    out = os.path.join(work, f"loaded_ranks{ranks}")
+    done = run(ranks, out, [scene] + extra + loaded)
+    if done.returncode != 0:
+        print(done.stdout[-800:], done.stderr[-800:])
+        failures.append(f"scatter, prestress and gravity on {ranks} rank(s): exit {done.returncode}")
+        break
+    variant[ranks] = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
+if len(variant) == 2 and not compare("scatter, prestress and gravity, 2 ranks against 1", variant[1], variant[2]):
+    failures.append("scatter, prestress and gravity")
 
 # Bad input on two ranks: one message (rank 0's), exit 2.
 for what, options in (("a coupled scene", [kgd_scene]),
