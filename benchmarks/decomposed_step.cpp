@@ -36,9 +36,11 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
   const FdemTopology whole_topology = build_fdem_topology(mesh);
   std::unique_ptr<DecomposedFdem> decomposed;
   PieceShare share;
-  double exchanging = 0.0;
+  double exchanging = 0.0, decomposing = 0.0;
   if (size > 1) {
+    const auto begun = Clock::now();
     decomposed = std::make_unique<DecomposedFdem>(PETSC_COMM_WORLD, mesh, whole_topology);
+    decomposing = since(begun);
     share = decomposed->share();
     const HaloExchange* halo = &decomposed->halo();
     share.begin_exchange = [halo, &exchanging, blocking](NodeState& nodes) {
@@ -66,17 +68,18 @@ void run(const std::string& file, const std::string& fixed, bool fracturing, lon
   double bytes = decomposed ? decomposed->halo().bytes_per_exchange() : 0.0;
   MPI_Allreduce(MPI_IN_PLACE, &wall, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &exchanging, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &decomposing, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &ghosts, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   const TrianglePartition* partition = decomposed ? &decomposed->partition() : nullptr;
   PetscPrintf(PETSC_COMM_WORLD,
               "%d ranks%s, %d triangles (%s), %ld steps: %.3f s, %.2f M triangle-steps/s; imbalance %.4f, %d crack "
               "elements cut; ghost nodes %.0f, %.0f bytes an exchange (all ranks), exchange %.1f us a step "
-              "(%.2f %% of the step, slowest rank)\n",
+              "(%.2f %% of the step, slowest rank); decomposition set up in %.2f s (slowest rank)\n",
               size, size > 1 ? (blocking ? " (blocking exchange)" : " (exchange overlapped)") : "",
               mesh.triangle_count(), fracturing ? "crack law" : "elastic", steps, wall,
               mesh.triangle_count() * static_cast<double>(steps) / wall / 1e6, partition ? partition->imbalance() : 1.0,
-              partition ? partition->cut_cracks : 0, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall);
+              partition ? partition->cut_cracks : 0, ghosts, bytes, 1e6 * exchanging / steps, 100.0 * exchanging / wall, decomposing);
 }
 }  // namespace
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <set>
-#include <unordered_map>
 
 #include "hydrofrac/core/error.hpp"
 
@@ -72,28 +71,54 @@ FdemPiece fdem_piece(const ContinuumMesh& mesh, const TrianglePartition& partiti
   return piece;
 }
 
+namespace {
+// Where each of this rank's ghosts sits in its owner's piece (that piece's triangles in the global
+// order: the owner's own and its ghosts), found in one pass over the mesh whatever the number of
+// neighbours: the owner's triangles before it, plus the owner's ghosts before it.
+std::vector<int> index_in_owner(const ContinuumMesh& mesh, const TrianglePartition& partition, const FdemPiece& piece) {
+  const std::vector<int>& part = partition.part;
+  std::vector<int> owned_before(mesh.triangle_count());
+  std::vector<int> running(partition.triangles.size(), 0);
+  for (int t = 0; t < mesh.triangle_count(); ++t) owned_before[t] = running[part[t]]++;
+  std::vector<char> neighbour(partition.triangles.size(), 0);
+  for (size_t t = 0; t < piece.global_triangle.size(); ++t)
+    if (!piece.owned[t]) neighbour[part[piece.global_triangle[t]]] = 1;
+  std::vector<std::vector<int>> ghosts_of(partition.triangles.size());  // of the neighbours only
+  for (int e = 0; e < mesh.edge_count(); ++e) {
+    const int a = mesh.edge_triangles[2 * e], b = mesh.edge_triangles[2 * e + 1];
+    if (b < 0 || part[a] == part[b]) continue;
+    if (neighbour[part[a]]) ghosts_of[part[a]].push_back(b);
+    if (neighbour[part[b]]) ghosts_of[part[b]].push_back(a);
+  }
+  for (std::vector<int>& ghosts : ghosts_of) {
+    std::sort(ghosts.begin(), ghosts.end());
+    ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  }
+  std::vector<int> index(piece.global_triangle.size(), -1);
+  for (size_t t = 0; t < piece.global_triangle.size(); ++t) {
+    if (piece.owned[t]) continue;
+    const int global = piece.global_triangle[t];
+    const std::vector<int>& ghosts = ghosts_of[part[global]];
+    index[t] = owned_before[global] + static_cast<int>(std::lower_bound(ghosts.begin(), ghosts.end(), global) -
+                                                       ghosts.begin());
+  }
+  return index;
+}
+}  // namespace
+
 // Leaves: this rank's ghost nodes (3 per ghost triangle, FDEM node 3 t + k); roots: the same nodes
-// in their owner's piece, whose triangle list every rank can rebuild from the partition.
+// in their owner's piece.
 HaloExchange::HaloExchange(MPI_Comm comm, const ContinuumMesh& mesh, const TrianglePartition& partition,
                            const FdemPiece& piece) {
-  const int parts = static_cast<int>(partition.triangles.size());
-  std::vector<std::unordered_map<int, int>> index_in(parts);  // per rank: global triangle -> its local index
-  std::set<int> needed;
-  for (size_t t = 0; t < piece.global_triangle.size(); ++t)
-    if (!piece.owned[t]) needed.insert(partition.part[piece.global_triangle[t]]);
-  for (int r : needed) {
-    const std::vector<int> theirs = piece_triangles(mesh, partition, r);
-    for (size_t t = 0; t < theirs.size(); ++t) index_in[r][theirs[t]] = static_cast<int>(t);
-  }
+  const std::vector<int> remote_index = index_in_owner(mesh, partition, piece);
   std::vector<PetscInt> leaves;
   std::vector<PetscSFNode> roots;
   for (size_t t = 0; t < piece.global_triangle.size(); ++t) {
     if (piece.owned[t]) continue;
-    const int global = piece.global_triangle[t], owner = partition.part[global];
-    const int remote = index_in[owner].at(global);
+    const int owner = partition.part[piece.global_triangle[t]];
     for (int k = 0; k < 3; ++k) {
       leaves.push_back(static_cast<PetscInt>(3 * t + k));
-      roots.push_back({owner, static_cast<PetscInt>(3 * remote + k)});
+      roots.push_back({owner, static_cast<PetscInt>(3 * remote_index[t] + k)});
     }
   }
   ghost_nodes_ = static_cast<long>(leaves.size());
