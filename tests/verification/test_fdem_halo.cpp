@@ -37,10 +37,23 @@ void start_moving(NodeState& nodes, double speed) {
   }
 }
 
+// A fluid pressure on the crack elements whose midpoints lie within 3 cm of the block's mid-height
+// between x = 0.3 and 0.7 m, found by position: on a piece every copy it holds (a crack element
+// between ranks is loaded on both sides). Equal end pressures, so either side may be A.
+void load_cracks(FdemSolver& solver, const ContinuumMesh& mesh, const FdemTopology& topology, double pressure) {
+  std::vector<int> cracks;
+  for (int c = 0; c < topology.crack_count(); ++c) {
+    const int a = mesh.edge_vertices[2 * topology.crack_edge[c]], b = mesh.edge_vertices[2 * topology.crack_edge[c] + 1];
+    const double x = 0.5 * (mesh.vertex_x[a] + mesh.vertex_x[b]), y = 0.5 * (mesh.vertex_y[a] + mesh.vertex_y[b]);
+    if (std::abs(y - 0.25) < 0.03 && x > 0.3 && x < 0.7) cracks.push_back(c);
+  }
+  solver.set_crack_pressure(cracks, std::vector<double>(2 * cracks.size(), pressure));
+}
+
 // The largest distance between the pieces' owned nodes and the one-piece run's, over the largest
 // displacement of that run; the step (one global Lanczos estimate) and the energies (each rank's
-// booked part, reduced) against the one piece's.
-void compare(const char* name, double speed, bool fracturing, long steps) {
+// booked part, reduced) against the one piece's. pressure: on some crack elements (load_cracks), Pa.
+void compare(const char* name, double speed, bool fracturing, long steps, double pressure = 0.0) {
   int rank = 0, size = 1;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
@@ -55,6 +68,10 @@ void compare(const char* name, double speed, bool fracturing, long steps) {
                    &decomposed.share());
   EXPECT_EQ(local.dt(), whole.dt()) << "the pieces' Lanczos estimate differs from the whole mesh's";
   start_moving(local.nodes_mutable(), speed);
+  if (pressure > 0.0) {
+    load_cracks(whole, mesh, whole_topology, pressure);
+    load_cracks(local, piece.mesh, decomposed.topology(), pressure);
+  }
   for (long s = 0; s < steps; ++s) {
     if (s + 1 == steps) whole.request_energy(), local.request_energy();
     whole.step();
@@ -77,15 +94,16 @@ void compare(const char* name, double speed, bool fracturing, long steps) {
   const double energy_error =
       std::max({std::abs(ew.kinetic - el.kinetic), std::abs(ew.elastic - el.elastic),
                 std::abs(ew.damping_dissipation - el.damping_dissipation),
-                std::abs(ew.fracture_dissipation - el.fracture_dissipation), std::abs(ew.external_work - el.external_work)}) /
+                std::abs(ew.fracture_dissipation - el.fracture_dissipation), std::abs(ew.external_work - el.external_work),
+                std::abs(ew.fluid_work - el.fluid_work)}) /
       input;
   const long broken = fracturing ? whole.broken_count() : 0, broken_pieces = fracturing ? local.broken_count() : 0;
   const HaloExchange& halo = decomposed.halo();
   PetscPrintf(PETSC_COMM_WORLD,
               "%s on %d ranks, %ld steps: largest displacement %.3e m, worst node %.2e of it (tolerance 1e-10), "
-              "energies %.2e of the largest (1e-12), balance error %.3e / %.3e; %ld ghost nodes on rank 0 (%.0f bytes "
-              "an exchange), broken %ld / %ld\n",
-              name, size, steps, largest, worst / largest, energy_error, ew.balance_error, el.balance_error,
+              "energies %.2e of the largest (1e-12; fluid work %.4e J/m), balance error %.3e / %.3e; %ld ghost nodes "
+              "on rank 0 (%.0f bytes an exchange), broken %ld / %ld\n",
+              name, size, steps, largest, worst / largest, energy_error, ew.fluid_work, ew.balance_error, el.balance_error,
               halo.ghost_nodes(), halo.bytes_per_exchange(), broken, broken_pieces);
   EXPECT_LT(worst / largest, 1e-10);
   EXPECT_LT(energy_error, 1e-12);  // the same terms summed in another order: round-off
@@ -96,3 +114,6 @@ void compare(const char* name, double speed, bool fracturing, long steps) {
 TEST(FdemHalo, ElasticBlockMatchesOnePiece) { compare("elastic block", 0.01, false, 400); }
 
 TEST(FdemHalo, BreakingBlockMatchesOnePiece) { compare("breaking block", 20.0, true, 400); }
+
+// Fluid loads on a piece (the coupled runs' crack pressures): each rank books its own nodes' work.
+TEST(FdemHalo, PressurisedCracksMatchOnePiece) { compare("pressurised block", 0.01, true, 400, 20e6); }
