@@ -1,9 +1,13 @@
 // The coupled loop's and the cavity model's state for checkpoints.
 #include <utility>
 
+#include <string>
+
 #include "hydrofrac/core/archive.hpp"
+#include "hydrofrac/core/error.hpp"
 #include "hydrofrac/couple/cavity.hpp"
 #include "hydrofrac/couple/coupling.hpp"
+#include "hydrofrac/mech/decomposition.hpp"
 
 namespace hydrofrac {
 
@@ -33,14 +37,44 @@ void CoupledLoop::archive(StateArchive& a) {
   a.item("couple.last_iterations", last_iterations_);
 }
 
+// Decomposed, in the layout of one rank (the wet vertices are kept in it; the wet elements are gathered
+// by their whole-mesh numbers), so that the checkpoint restarts on any number of ranks.
 void CavityModel::archive(StateArchive& a) {
   a.item("cavity.wet_vertex", wet_vertex_, true);
-  a.item("cavity.is_wet", is_wet_, true);
-  a.item("cavity.wet", wet_);
-  a.item("cavity.broken_seen", broken_seen_);
-  double scalars[4] = {mass_, volume_, pressure_, wet_length_};
-  a.item("cavity.scalars", scalars, 4);
+  double scalars[5] = {mass_, volume_, pressure_, wet_length_, static_cast<double>(wet_count_)};
+  a.item("cavity.scalars", scalars, 5);
   mass_ = scalars[0], volume_ = scalars[1], pressure_ = scalars[2], wet_length_ = scalars[3];
+  wet_count_ = static_cast<int>(scalars[4]);
+  if (!piece_.share) {
+    a.item("cavity.is_wet", is_wet_, true);
+    a.item("cavity.wet", wet_);
+    a.item("cavity.broken_seen", broken_seen_);
+    return;
+  }
+  const PieceShare& share = *piece_.share;
+  std::vector<int> booked_global;
+  std::vector<double> flags;
+  for (int c = 0; c < topology_.crack_count(); ++c)
+    if (share.crack_booked[c]) booked_global.push_back(share.global_crack[c]), flags.push_back(is_wet_[c]);
+  std::vector<char> whole;
+  std::vector<int> wet;
+  if (!a.loading())
+    for (double flag : gather_on_root(share.comm, booked_global, flags, 1, share.global_crack_count))
+      whole.push_back(static_cast<char>(flag));
+  for (int c = 0; c < static_cast<int>(whole.size()); ++c)
+    if (whole[c]) wet.push_back(c);
+  long seen = mechanics_.broken_count();
+  a.item("cavity.is_wet", whole);
+  a.item("cavity.wet", wet);
+  a.item("cavity.broken_seen", seen);
+  if (!a.loading()) return;
+  if (whole.size() != static_cast<size_t>(share.global_crack_count))
+    throw InputError("option -restart: the checkpoint's cavity.is_wet holds " + std::to_string(whole.size()) +
+                     " values, the mesh needs " + std::to_string(share.global_crack_count));
+  wet_.clear();
+  for (int c = 0; c < topology_.crack_count(); ++c)
+    if ((is_wet_[c] = whole[share.global_crack[c]])) wet_.push_back(c);
+  broken_seen_ = mechanics_.piece_breaks();
 }
 
 }  // namespace hydrofrac

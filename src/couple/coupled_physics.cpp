@@ -68,8 +68,8 @@ void CoupledPhysics::end_lines(const Stepper& /*clock*/, Lines& lines) const {
 }
 
 CavityPhysics::CavityPhysics(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
-                             CavityOptions options)
-    : mechanics_(mechanics), model_(mechanics, mesh, topology, std::move(options)) {}
+                             CavityOptions options, CavityPiece piece)
+    : mechanics_(mechanics), model_(mechanics, mesh, topology, std::move(options), piece) {}
 
 void CavityPhysics::series(const Stepper& /*clock*/, SeriesRow& row) const {
   row.add("cavity_pressure", model_.pressure());

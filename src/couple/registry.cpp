@@ -48,15 +48,15 @@ class MechanicsBuilder : public PhysicsBuilder {
   void refuse_on_several_ranks(const Effects& e) const {
     std::string what;
     if (e.fluid == Fluid::Lubrication) what = "-effects_fluid lubrication (the coupled flow)";
-    else if (e.fluid == Fluid::Cavity) what = "-effects_fluid cavity";
     else if (e.contact == ContactModel::Full) what = "-effects_contact full";
     else if (e.thermal) what = "-effects_thermal on";
     else if (options_.grains.count > 0) what = "-mech_grains " + std::to_string(options_.grains.count);
     else if (!options_.grains.minerals.empty()) what = "grains (-mech_grain_minerals)";
     else if (options_.mass_scaling != 1.0 || options_.mass_scaling_dt > 0.0) what = "mass scaling (-mech_mass_scaling*)";
     if (!what.empty())
-      throw InputError("on several MPI ranks this version runs the FDEM mechanics without fluid (-effects_fluid none) "
-                       "or the flow without mechanics; " + what + " is on: run it on one rank");
+      throw InputError("on several MPI ranks this version runs the FDEM mechanics without fluid or with the cavity "
+                       "(-effects_fluid none | cavity), or the flow without mechanics; " + what +
+                       " is on: run it on one rank");
   }
   MechOptions options_;
 };
@@ -119,8 +119,12 @@ class CavityBuilder : public PhysicsBuilder {
   void help(MPI_Comm comm) override { read_for_help([&] { read_cavity_options(comm); }); }
   void read_options(SceneSetup& scene) override { options_ = read_cavity_options(scene.comm); }
   std::unique_ptr<Physics> build(SceneSetup& scene) override {
-    return std::make_unique<CavityPhysics>(scene.find<MechanicsPhysics>()->solver(), *scene.mesh, *scene.topology,
-                                           options_);
+    MechanicsPhysics* mechanics = scene.find<MechanicsPhysics>();
+    if (const DecomposedFdem* pieces = mechanics->decomposed())  // the rank's piece
+      return std::make_unique<CavityPhysics>(
+          mechanics->solver(), pieces->piece().mesh, pieces->topology(), options_,
+          CavityPiece{&pieces->share(), &pieces->piece().global_vertex, scene.mesh->vertex_count()});
+    return std::make_unique<CavityPhysics>(mechanics->solver(), *scene.mesh, *scene.topology, options_);
   }
 
  private:

@@ -27,8 +27,9 @@ void FdemSolver::archive(StateArchive& a) {
     archive_pieces(a);
   } else {
     using Named = std::pair<const char*, std::vector<double>*>;
-    for (auto [name, values] : {Named{"mech.x", &nodes_.x}, Named{"mech.y", &nodes_.y}, Named{"mech.vx", &nodes_.vx},
-                                Named{"mech.vy", &nodes_.vy}, Named{"mech.fx", &nodes_.fx}, Named{"mech.fy", &nodes_.fy}})
+    for (auto [name, values] :
+         {Named{"mech.x", &nodes_.x}, Named{"mech.y", &nodes_.y}, Named{"mech.vx", &nodes_.vx},
+          Named{"mech.vy", &nodes_.vy}, Named{"mech.fx", &nodes_.fx}, Named{"mech.fy", &nodes_.fy}})
       a.item(name, *values, true);
     if (options_.fracturing) {
       Fracture& f = fracture_;
@@ -44,12 +45,16 @@ void FdemSolver::archive(StateArchive& a) {
   }
   archive_totals(a);
   // The boundary loads' last forces are not stored: the next step sets them before it reads them.
-  a.item("mech.pressure_cracks", pressure_.crack);
-  a.item("mech.pressure_ends", pressure_.end);
-  a.item("mech.pressure_boundary", pressure_.boundary);
-  a.item("mech.boundary_pressure", pressure_.boundary_pressure);
-  a.item("mech.pressure_force", pressure_.force);
-  a.item("mech.pore_force", pressure_.pore_force);
+  // Decomposed, the fluid loads are the cavity's, which loads the faces again before every step: the
+  // lists are stored empty (they are a piece's).
+  CrackPressure none;
+  CrackPressure& fluid = share_ ? none : pressure_;
+  a.item("mech.pressure_cracks", fluid.crack);
+  a.item("mech.pressure_ends", fluid.end);
+  a.item("mech.pressure_boundary", fluid.boundary);
+  a.item("mech.boundary_pressure", fluid.boundary_pressure);
+  a.item("mech.pressure_force", fluid.force);
+  a.item("mech.pore_force", fluid.pore_force);
   std::vector<char> closed = quasistatic_ ? quasistatic_->closed : std::vector<char>();
   a.item("mech.quasistatic_closed", closed);
   if (a.loading() && !closed.empty()) {  // the active set to start from; the factorisation is redone
@@ -153,8 +158,7 @@ void whole_mesh_item(StateArchive& a, const char* name, std::vector<T>& values, 
 // numbering. The list of elements off the pristine branches is rebuilt from their flags (it is kept in
 // element order, so the forces add up as they did).
 void FdemSolver::archive_pieces(StateArchive& a) {
-  if (contact_ || !pressure_.empty())
-    throw Error("internal: a decomposed run's checkpoint with contact or fluid loads is not written in this version");
+  if (contact_) throw Error("internal: a decomposed run's checkpoint with contact is not written in this version");
   std::vector<int> owned_local, owned_global, node_global(topology_.node_count());
   for (int i = 0; i < topology_.node_count(); ++i) {
     node_global[i] = static_cast<int>(global_node(i));

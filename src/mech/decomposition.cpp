@@ -60,6 +60,7 @@ FdemPiece fdem_piece(const ContinuumMesh& mesh, const TrianglePartition& partiti
       int& v = local_vertex[mesh.triangle_vertices[3 * t + k]];
       if (v < 0) {
         v = local.vertex_count();
+        piece.global_vertex.push_back(mesh.triangle_vertices[3 * t + k]);
         local.vertex_x.push_back(mesh.vertex_x[mesh.triangle_vertices[3 * t + k]]);
         local.vertex_y.push_back(mesh.vertex_y[mesh.triangle_vertices[3 * t + k]]);
       }

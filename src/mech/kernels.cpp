@@ -313,6 +313,7 @@ FdemSolver::CrackTotals FdemSolver::fracture_forces(const double* __restrict x, 
       totals.friction += book * 0.5 * length * r.friction;
       if (r.broke != BreakMode::None && f.broken[2 * c + 1 - end]) {  // the element's second end broke
         if (book > 0.0) ++f.broken_count, f.broken_length[static_cast<int>(r.broke) - 1] += length;
+        ++f.piece_breaks;
         f.newly_broken.push_back(c);
       }
       if (Energy) totals.energy += book * 0.5 * length * cohesive_energy(curve, strength, kn, kt, k.opening[end], k.slip[end], point);

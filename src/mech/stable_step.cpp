@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hydrofrac/core/carried_sum.hpp"
 #include "hydrofrac/core/error.hpp"
 #include "hydrofrac/core/options.hpp"
 #include "hydrofrac/mech/solver.hpp"
@@ -44,31 +45,6 @@ class StartVector {
   std::uint64_t drawn_ = 0;
 };
 
-// A sum carried to twice the precision of a double (Neumaier's two-sum): the Lanczos recurrence with
-// its finite-difference product amplifies the round-off of its dot products about 1e7 times, so a
-// plain sum would give each split of the mesh its own step (1e-9 apart on two ranks). Summed this way
-// and rounded once, the sum does not depend on the order of its terms, nor on the ranks.
-struct CarriedSum {
-  double sum = 0.0, carry = 0.0;
-  void add(double x) {
-    const double t = sum + x;
-    carry += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
-    sum = t;
-  }
-};
-
-// The carried sums of every rank added in rank order, then rounded.
-double total_over_ranks(CarriedSum local, MPI_Comm comm) {
-  if (comm == MPI_COMM_NULL) return local.sum + local.carry;
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  std::vector<double> parts(2 * size);
-  const double mine[2] = {local.sum, local.carry};
-  MPI_Allgather(mine, 2, MPI_DOUBLE, parts.data(), 2, MPI_DOUBLE, comm);
-  CarriedSum total;
-  for (int r = 0; r < size; ++r) total.add(parts[2 * r]), total.carry += parts[2 * r + 1];
-  return total.sum + total.carry;
-}
 }  // namespace
 
 // Called while the body rests in its reference state (construction): the iteration borrows the node

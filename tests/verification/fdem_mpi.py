@@ -10,8 +10,10 @@ differs, within 1e-10 of the energy put in. A checkpoint holds the whole mesh's 
 ranks: stopped after the first breakages on two ranks and continued on one, and the reverse, the run
 ends with the uninterrupted one's fields and series, to the same tolerance. So does the disc with
 Weibull scatter (drawn by the whole mesh's element numbers), in-situ stress (its boundary tractions
-and prestressed crack elements) and gravity (its work), to 7e-4 s. Bad input on two ranks gives one
-message, exit 2."""
+and prestressed crack elements) and gravity (its work), to 7e-4 s; and the borehole_breakdown scene's
+cavity (its wet region grows across ranks, its volume is a carried sum), weakened and pumped fast so
+that it breaks down by 1.07 ms, through its breakdown on 2 ranks against 1, and stopped at step 20 500
+on 2 ranks and continued on 1. Bad input on two ranks gives one message, exit 2."""
 import csv
 import os
 import subprocess
@@ -23,6 +25,7 @@ import numpy as np
 
 mpiexec, hydrofrac, scene = sys.argv[1], sys.argv[2], sys.argv[3]
 kgd_scene = os.path.join(os.path.dirname(scene), "kgd.yaml")
+borehole_scene = os.path.join(os.path.dirname(scene), "borehole_breakdown.yaml")
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 work = tempfile.mkdtemp(prefix="hydrofrac_fdem_mpi_")
 TOLERANCE = 1e-10
@@ -126,6 +129,36 @@ for ranks in (1, 2):
     variant[ranks] = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
 if len(variant) == 2 and not compare("scatter, prestress and gravity, 2 ranks against 1", variant[1], variant[2]):
     failures.append("scatter, prestress and gravity")
+
+# The cavity: breakdown at 9.6 MPa with T = 1 MPa, G = 2 J/m2 and 150 kg/s per m, no in-situ stress.
+cavity = [borehole_scene, "-mech_insitu_stress", "0,0,0", "-mech_tensile_strength", "1e6",
+          "-mech_fracture_energy_mode1", "2", "-mech_fracture_energy_mode2", "200", "-cavity_mass_rate", "150", "-time_end", "1.2e-3",
+          "-output_fields_interval", "3e-4", "-output_progress_interval", "0", "-output_plots", "0"]
+pumped = {}
+for ranks, stop in ((1, None), (2, None), (2, 20500)):
+    out = os.path.join(work, f"cavity_{ranks}_{stop}")
+    if stop:
+        done = run(ranks, out, cavity + ["-time_max_steps", str(stop)])
+        done = run(1, out, cavity + ["-restart", os.path.join(out, "checkpoint.h5")]) if done.returncode == 0 else done
+    else:
+        done = run(ranks, out, cavity)
+    if done.returncode != 0:
+        print(done.stdout[-800:], done.stderr[-800:])
+        failures.append(f"cavity on {ranks} rank(s): exit {done.returncode}")
+        break
+    print(done.stdout[-400:])
+    pumped[(ranks, stop)] = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
+if len(pumped) == 3:
+    wet = pumped[(1, None)][1][-1]["wet_crack_count"]
+    print(f"cavity: peak {max(float(r['cavity_pressure']) for r in pumped[(1, None)][1]) / 1e6:.3f} MPa, "
+          f"{wet} wet elements at the end")
+    if float(wet) < 10:
+        failures.append("the cavity did not break down")
+    if not compare("cavity, 2 ranks against 1", pumped[(1, None)], pumped[(2, None)]):
+        failures.append("cavity on 2 ranks")
+    if not compare("cavity, stopped at step 20500 on 2 ranks (after the breakdown), continued on 1",
+                   pumped[(1, None)], pumped[(2, 20500)]):
+        failures.append("cavity restart 2 -> 1")
 
 # Bad input on two ranks: one message (rank 0's), exit 2.
 for what, options in (("a coupled scene", [kgd_scene]),

@@ -25,31 +25,51 @@ struct CavityOptions {
 
 CavityOptions read_cavity_options(MPI_Comm comm);
 
+// A decomposed run's cavity: the rank's piece (mesh and topology are the piece's), its share, and the
+// piece's vertices in the whole mesh's numbering (the wet vertices are kept in that numbering on every
+// rank, so that the wet region grows across ranks).
+struct CavityPiece {
+  const PieceShare* share = nullptr;
+  const std::vector<int>* global_vertex = nullptr;
+  int global_vertex_count = 0;
+};
+
 class CavityModel {
  public:
-  CavityModel(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options);
+  CavityModel(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology, CavityOptions options,
+              CavityPiece piece = {});
   // Before each mechanics step: grow the wet region, update mass, volume and pressure, load the wet edges.
   void update(double dt);
   double pressure() const { return pressure_; }
   double volume() const { return volume_; }           // m2 per unit thickness
   double mass() const { return mass_; }               // kg per unit thickness
-  int wet_cracks() const { return static_cast<int>(wet_.size()); }
+  int wet_cracks() const { return wet_count_; }
   double wet_length() const { return wet_length_; }   // m, broken elements filled by the fluid
   void archive(StateArchive& a);  // checkpoints: mass, wet region, pressure
 
  private:
   void grow_wet_region();
+  bool grow_here();  // one pass to a fixed point on this piece; true when it grew
+  void count_wet();
   double current_volume() const;
+  int vertex(int local) const { return piece_.share ? (*piece_.global_vertex)[local] : local; }
+  bool booked(int crack) const { return !piece_.share || piece_.share->crack_booked[crack]; }
+  bool owned_edge(int boundary_edge) const {
+    return !piece_.share || piece_.share->owned[topology_.boundary_node0[boundary_edge] / 3];
+  }
+  double reduced(double value) const;
 
   FdemSolver& mechanics_;
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;
   CavityOptions options_;
+  CavityPiece piece_;
   std::vector<int> wall_;           // boundary edges of the borehole
-  std::vector<char> wet_vertex_;    // continuum vertices the fluid reaches
+  std::vector<char> wet_vertex_;    // continuum vertices the fluid reaches (the whole mesh's numbering)
   std::vector<char> is_wet_;        // per crack element
-  std::vector<int> wet_;            // wet crack elements
-  long broken_seen_ = -1;
+  std::vector<int> wet_;            // wet crack elements, in element order
+  long broken_seen_ = -1;           // breaks seen (decomposed: the piece's, its ghosts' included)
+  int wet_count_ = 0;               // over all ranks
   double mass_ = 0.0, volume_ = 0.0, pressure_ = 0.0, wet_length_ = 0.0;
 };
 

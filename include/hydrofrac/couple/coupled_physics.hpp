@@ -44,7 +44,7 @@ class CoupledPhysics : public Physics, public Stepper {
 class CavityPhysics : public Physics {
  public:
   CavityPhysics(FdemSolver& mechanics, const ContinuumMesh& mesh, const FdemTopology& topology,
-                CavityOptions options);
+                CavityOptions options, CavityPiece piece = {});
   void before_step(double dt) override { model_.update(dt); }
   void series(const Stepper& clock, SeriesRow& row) const override;
   void end_lines(const Stepper& clock, Lines& lines) const override;

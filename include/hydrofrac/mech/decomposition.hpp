@@ -21,6 +21,7 @@ struct FdemPiece {
   ContinuumMesh mesh;
   std::vector<int> global_triangle;  // per local triangle
   std::vector<char> owned;           // per local triangle
+  std::vector<int> global_vertex;    // per local vertex
 };
 
 // The triangles of `rank` in the partition and their neighbours across an interior edge.

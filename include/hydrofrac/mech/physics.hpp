@@ -14,7 +14,8 @@ class MechanicsPhysics : public Physics, public Stepper {
  public:
   MechanicsPhysics(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopology& topology, MechOptions options,
                    double time_end);
-  FdemSolver& solver() { return *solver_; }
+  FdemSolver& solver() { return *solver_; }  // decomposed: the rank's piece's
+  const DecomposedFdem* decomposed() const { return decomposed_.get(); }  // null on one rank
   const FdemSolver& solver() const { return *solver_; }
 
   Stepper* stepper() override { return this; }

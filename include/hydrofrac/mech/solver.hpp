@@ -119,6 +119,9 @@ class FdemSolver {
   // Broken crack elements so far: count and length by mode (0 tensile, 1 shear, 2 mixed), m. In a
   // decomposed run, over all ranks as of the last energy evaluation.
   long broken_count() const { return share_ ? booked_.broken_count : fracture_.broken_count; }
+  // Elements this solver has seen break, its ghost layer's included (on one piece: broken_count()): a
+  // decomposed run's per-step sign that something broke here.
+  long piece_breaks() const { return fracture_.piece_breaks; }
   double broken_length(int mode) const { return share_ ? booked_.broken_length[mode] : fracture_.broken_length[mode]; }
   double crack_length(int c) const { return crack_.length[c]; }  // reference length, m
   bool fracturing() const { return options_.fracturing; }
@@ -189,6 +192,7 @@ class FdemSolver {
     double dissipated = 0.0, friction = 0.0;
     double broken_length[3] = {0.0, 0.0, 0.0};
     long broken_count = 0;
+    long piece_breaks = 0;                     // booked or not
     std::vector<int> newly_broken;             // since the last step, for the contact surface
   };
   struct CrackTotals {  // what one crack-force pass adds up
