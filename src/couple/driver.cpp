@@ -44,8 +44,11 @@ void Driver::setup() {
   start = Clock::now();
   {
     LogStageScope stage(log_stages().output);
+    SeriesRow columns;  // the names of a row, made as a row is: on every rank (a physics may reduce for it)
+    columns.add("time", 0.0), columns.add("step", 0.0);
+    for (const auto& physics : physics_) physics->series(*clock_, columns);
     if (rank_ == 0) {
-      setup_output(restart.get());
+      setup_output(restart.get(), columns.columns());
       if (restart && !fields_->resumed())
         PetscPrintf(comm_, "note: %s/fields.h5 is not the one the checkpoint's run wrote; its frames start at the "
                     "restart (t = %.6g s)\n", run_.output_dir.c_str(), restart_time_);
@@ -90,15 +93,12 @@ void Driver::build_physics() {
   wall_.setup = seconds(start);
 }
 
-void Driver::setup_output(StateArchive* restart) {
+void Driver::setup_output(StateArchive* restart, const std::vector<std::string>& columns) {
   OutputMesh out;
   for (const auto& physics : physics_)
     if (physics->output_mesh(out, layout_)) break;
   fields_ = std::make_unique<FieldWriter>(run_.output_dir, out, restart);
-  SeriesRow columns;  // the names of a row, made as a row is
-  columns.add("time", 0.0), columns.add("step", 0.0);
-  for (const auto& physics : physics_) physics->series(*clock_, columns);
-  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns.columns(),
+  series_ = std::make_unique<SeriesWriter>(run_.output_dir + "/series.csv", columns,
                                            restart ? &restart_series_ : nullptr);
 }
 
@@ -155,9 +155,9 @@ void Driver::write_frame() {
   wall_.output += seconds(start);
 }
 
-// One row of series.csv from every physics; the watched pressure's peak follows the rows.
+// One row of series.csv from every physics, built on every rank (a decomposed physics may reduce for
+// it), written by rank 0; the watched pressure's peak follows the rows.
 void Driver::write_row() {
-  if (rank_ != 0) return;
   const auto start = Clock::now();
   LogStageScope stage(log_stages().output);
   SeriesRow row;
@@ -168,7 +168,7 @@ void Driver::write_row() {
     if (!std::isfinite(row.values()[k]))
       throw InstabilityError(std::string(clock_->step_name()) + " " + std::to_string(clock_->step_count()) +
                              ": the series value " + row.columns()[k] + " is not finite");
-  series_->row(row.values());
+  if (rank_ == 0) series_->row(row.values());
   for (const auto& physics : physics_) {
     double pressure;
     std::string what;

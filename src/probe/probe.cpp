@@ -1,5 +1,6 @@
 #include "hydrofrac/probe/probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -29,15 +30,18 @@ int nearest_vertex(const ContinuumMesh& mesh, double x, double y, Allowed&& allo
 // the matrix is not solved), the displacement at the nearest vertex (the mean of its FDEM nodes).
 class ProbePhysics : public Physics {
  public:
-  ProbePhysics(const ContinuumMesh& mesh, std::vector<ProbePoint> points, const FlowSolver* flow,
-               const FdemSolver* mechanics, const FdemTopology* topology)
-      : mesh_(mesh), points_(std::move(points)), flow_(flow), mechanics_(mechanics), topology_(topology) {
+  // pieces: a decomposed mechanics (its solver and topology are the rank's piece's), or null.
+  ProbePhysics(MPI_Comm comm, const ContinuumMesh& mesh, std::vector<ProbePoint> points, const FlowSolver* flow,
+               const FdemSolver* mechanics, const FdemTopology* topology, const DecomposedFdem* pieces)
+      : comm_(comm), mesh_(mesh), points_(std::move(points)), flow_(flow), mechanics_(mechanics), topology_(topology),
+        pieces_(pieces) {
     for (const ProbePoint& p : points_) {
       rock_vertex_.push_back(vertex_near(mesh_, p.x, p.y));
       if (rock_vertex_.back() < 0)
         throw InputError("option -probe_points: " + p.name + " at (" + format_number(p.x) + ", " + format_number(p.y) +
                          ") m lies outside the mesh");
       fluid_vertex_.push_back(flow_ ? nearest_vertex(mesh_, p.x, p.y, [&](int v) { return flow_->in_solve(v); }) : -1);
+      piece_vertex_.push_back(pieces_ ? piece_vertex(rock_vertex_.back()) : rock_vertex_.back());
     }
   }
   void series(const Stepper& /*clock*/, SeriesRow& row) const override {
@@ -46,7 +50,7 @@ class ProbePhysics : public Physics {
       if (fluid_vertex_[k] >= 0) row.add(column + "_pressure", flow_->vertex_pressure(fluid_vertex_[k]));
       if (!mechanics_) continue;
       double ux, uy;
-      displacement(rock_vertex_[k], ux, uy);
+      displacement(static_cast<int>(k), ux, uy);
       row.add(column + "_ux", ux);
       row.add(column + "_uy", uy);
     }
@@ -65,22 +69,35 @@ class ProbePhysics : public Physics {
   std::string at(int v) const {
     return formatted(" at vertex %d (%.4g, %.4g) m", v, mesh_.vertex_x[v], mesh_.vertex_y[v]);
   }
-  void displacement(int vertex, double& ux, double& uy) const {
-    const NodeState& nodes = mechanics_->nodes();
-    const int first = topology_->vertex_node_offset[vertex], last = topology_->vertex_node_offset[vertex + 1];
-    ux = uy = 0.0;
-    for (int k = first; k < last; ++k) {
-      const int n = topology_->vertex_nodes[k];
-      ux += nodes.x[n] - nodes.ref_x[n], uy += nodes.y[n] - nodes.ref_y[n];
-    }
-    ux /= std::max(1, last - first), uy /= std::max(1, last - first);
+  // The vertex in this rank's piece, or -1 where the piece does not hold it.
+  int piece_vertex(int vertex) const {
+    const std::vector<int>& global = pieces_->piece().global_vertex;
+    const auto found = std::find(global.begin(), global.end(), vertex);
+    return found == global.end() ? -1 : static_cast<int>(found - global.begin());
   }
+  // The mean over the vertex's FDEM nodes; decomposed, over the nodes each rank owns, summed over the ranks
+  // (every rank calls it: the rows are built on all).
+  void displacement(int k, double& ux, double& uy) const {
+    const NodeState& nodes = mechanics_->nodes();
+    const int vertex = piece_vertex_[k];
+    double sums[3] = {0.0, 0.0, 0.0};  // ux, uy, nodes
+    if (vertex >= 0)
+      for (int j = topology_->vertex_node_offset[vertex]; j < topology_->vertex_node_offset[vertex + 1]; ++j) {
+        const int n = topology_->vertex_nodes[j];
+        if (pieces_ && !pieces_->share().owned[n / 3]) continue;
+        sums[0] += nodes.x[n] - nodes.ref_x[n], sums[1] += nodes.y[n] - nodes.ref_y[n], sums[2] += 1.0;
+      }
+    if (pieces_) MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm_);
+    ux = sums[0] / std::max(1.0, sums[2]), uy = sums[1] / std::max(1.0, sums[2]);
+  }
+  MPI_Comm comm_;
   const ContinuumMesh& mesh_;
   std::vector<ProbePoint> points_;
   const FlowSolver* flow_;
   const FdemSolver* mechanics_;
   const FdemTopology* topology_;
-  std::vector<int> rock_vertex_, fluid_vertex_;
+  const DecomposedFdem* pieces_;
+  std::vector<int> rock_vertex_, fluid_vertex_, piece_vertex_;
 };
 
 PetscErrorCode read_block(MPI_Comm comm, char* points, size_t length) {
@@ -101,13 +118,10 @@ class ProbeBuilder : public PhysicsBuilder {
     if (points_.empty()) return nullptr;
     const auto* flow = scene.find<FlowPhysics>();
     const auto* mechanics = scene.find<MechanicsPhysics>();
-    int size = 1;
-    MPI_Comm_size(scene.comm, &size);
-    if (mechanics && size > 1)
-      throw InputError("option -probe_points: the probes read the FDEM mechanics on one rank in this version (the "
-                       "decomposed run's displacements are in fields.h5); run on one rank, or leave out the probes");
-    return std::make_unique<ProbePhysics>(*scene.mesh, points_, flow ? &flow->solver() : nullptr,
-                                          mechanics ? &mechanics->solver() : nullptr, scene.topology);
+    const DecomposedFdem* pieces = mechanics ? mechanics->decomposed() : nullptr;
+    return std::make_unique<ProbePhysics>(scene.comm, *scene.mesh, points_, flow ? &flow->solver() : nullptr,
+                                          mechanics ? &mechanics->solver() : nullptr,
+                                          pieces ? &pieces->topology() : scene.topology, pieces);
   }
 
  private:

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The FDEM mechanics of the hydrofrac command on two MPI ranks (issue 19, items 1, 4 and 5): the
 Brazilian disc, squeezed until it splits, gives on two ranks' pieces the fields and series of one
-rank. Each rank books its own triangles' nodes and each crack element once; the Lanczos step sums
+rank (two probes' displacements among the columns: a vertex's nodes may lie on both ranks). Each rank books its own triangles' nodes and each crack element once; the Lanczos step sums
 in twice the double precision, so the two runs do the same arithmetic: every field of every frame,
 the crack states (which elements broke by then) included, within 1e-10 of its largest value (the
 issue's requirement for elastic runs; here it holds through the breakage), the series' energies,
@@ -31,7 +31,7 @@ work = tempfile.mkdtemp(prefix="hydrofrac_fdem_mpi_")
 TOLERANCE = 1e-10
 # A coarser disc (2106 triangles) through its first breakages (from 5.7e-4 s) to 42 broken elements.
 extra = ["-mesh_size", "0.0015", "-time_end", "1e-3", "-output_fields_interval", "5e-5",
-         "-output_progress_interval", "0", "-output_plots", "0"]
+         "-output_progress_interval", "0", "-output_plots", "0", "-probe_points", "centre 0 0; off 0.011 0.004"]
 
 
 STOP = 45000  # of 67 611 steps: after the first breakages (from step 38 500)

@@ -55,7 +55,7 @@ class Driver {
     std::string what = "injection";
   };
   void build_physics();
-  void setup_output(StateArchive* restart);
+  void setup_output(StateArchive* restart, const std::vector<std::string>& columns);
   bool finished() const;
   void write_frame();
   void write_row();
