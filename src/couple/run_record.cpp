@@ -48,7 +48,8 @@ void Driver::archive_identity(StateArchive& a) {
   for (const auto& physics : physics_) tied = tied || physics->state_tied_to_ranks();
   long stored_ranks = ranks;
   if (tied)
-    same_as_stored(a, "identity.ranks", stored_ranks, file, "number of MPI ranks: restart with the ranks it was written with");
+    same_as_stored(a, "identity.ranks", stored_ranks, file,
+                   "number of MPI ranks: restart with the ranks it was written with");
   else
     a.item("identity.ranks", stored_ranks);
   const std::string mesh = "mesh (this run: " + mesh_.source + ", " + std::to_string(mesh_.vertex_count()) + " vertices)";

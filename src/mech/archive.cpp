@@ -130,9 +130,10 @@ void FdemSolver::archive_totals(StateArchive& a) {
 namespace {
 // An array of the whole mesh's layout (per node or per crack element, `per` values each) in a decomposed
 // run's checkpoint: gathered from the ranks' own entries onto rank 0 to store; on loading, each rank
-// takes its piece's entries (ghosts included) by their global numbers.
+// takes its piece's entries (ghosts included) by their global numbers. Returns the whole array (on
+// rank 0 when storing, on every rank when loading; empty elsewhere).
 template <class T>
-void whole_mesh_item(StateArchive& a, const char* name, std::vector<T>& values, int per, MPI_Comm comm,
+std::vector<T> whole_mesh_item(StateArchive& a, const char* name, std::vector<T>& values, int per, MPI_Comm comm,
                      const std::vector<int>& mine_local, const std::vector<int>& mine_global,
                      const std::vector<int>& global_of_local, int global_count) {
   std::vector<T> whole;
@@ -144,12 +145,13 @@ void whole_mesh_item(StateArchive& a, const char* name, std::vector<T>& values, 
     for (double v : gathered) whole.push_back(static_cast<T>(v));
   }
   a.item(name, whole);
-  if (!a.loading()) return;
+  if (!a.loading()) return whole;
   if (whole.size() != static_cast<size_t>(per) * global_count)
     throw InputError(std::string("option -restart: the checkpoint's ") + name + " holds " +
                      std::to_string(whole.size()) + " values, the mesh needs " + std::to_string(per * global_count));
   for (size_t e = 0; e < global_of_local.size(); ++e)
     for (int k = 0; k < per; ++k) values[per * e + k] = whole[static_cast<size_t>(per) * global_of_local[e] + k];
+  return whole;
 }
 }  // namespace
 
@@ -162,7 +164,7 @@ void FdemSolver::archive_pieces(StateArchive& a) {
   std::vector<int> owned_local, owned_global, node_global(topology_.node_count());
   for (int i = 0; i < topology_.node_count(); ++i) {
     node_global[i] = static_cast<int>(global_node(i));
-    if (share_->owned[i / 3]) owned_local.push_back(i), owned_global.push_back(node_global[i]);
+    if (share_->owns_node(i)) owned_local.push_back(i), owned_global.push_back(node_global[i]);
   }
   const int nodes = 3 * share_->global_triangle_count;
   for (auto [name, values] : {std::pair{"mech.x", &nodes_.x}, std::pair{"mech.y", &nodes_.y},
@@ -179,19 +181,16 @@ void FdemSolver::archive_pieces(StateArchive& a) {
     whole_mesh_item(a, name, *values, 2, share_->comm, booked_local, booked_global, share_->global_crack, cracks);
   whole_mesh_item(a, "mech.broken", f.broken, 2, share_->comm, booked_local, booked_global, share_->global_crack,
                   cracks);
-  std::vector<std::uint8_t> pristine_before = f.pristine;
-  whole_mesh_item(a, "mech.pristine", f.pristine, 1, share_->comm, booked_local, booked_global, share_->global_crack,
-                  cracks);
+  const std::vector<std::uint8_t> pristine =
+      whole_mesh_item(a, "mech.pristine", f.pristine, 1, share_->comm, booked_local, booked_global, share_->global_crack,
+                      cracks);
   // The one-rank layout's list (its capacity every element): rank 0 makes it from the gathered flags.
   std::vector<int> active;
   int active_count = 0;
   if (!a.loading()) {
-    std::vector<double> flags(booked_local.size());
-    for (size_t k = 0; k < booked_local.size(); ++k) flags[k] = pristine_before[booked_local[k]];
-    const std::vector<double> whole = gather_on_root(share_->comm, booked_global, flags, 1, cracks);
-    active.assign(whole.empty() ? 0 : cracks, 0);
-    for (int c = 0; c < static_cast<int>(whole.size()); ++c)
-      if (whole[c] == 0.0) active[active_count++] = c;
+    active.assign(pristine.empty() ? 0 : cracks, 0);
+    for (int c = 0; c < static_cast<int>(pristine.size()); ++c)
+      if (!pristine[c]) active[active_count++] = c;
   }
   std::vector<int> newly_broken;  // emptied by every step
   a.item("mech.active", active);

@@ -115,28 +115,27 @@ double FdemSolver::thermal_power() const {
   const std::vector<double>& force = pressure_.thermal_force;
   double power = 0.0;
   for (size_t i = 0; i < force.size() / 2; ++i)
-    if (!share_ || share_->owned[i / 3]) power += force[2 * i] * nodes_.vx[i] + force[2 * i + 1] * nodes_.vy[i];
+    if (node_owned(static_cast<int>(i))) power += force[2 * i] * nodes_.vx[i] + force[2 * i + 1] * nodes_.vy[i];
   return power;
 }
 
 // Decomposed, each node's power is booked by the rank that owns it: a crack element between ranks is
 // loaded on both, and a ghost's velocity is its owner's only until the step moves the owned nodes.
 double FdemSolver::crack_pressure_power() const {
-  const auto booked = [&](int node) { return !share_ || share_->owned[node / 3]; };
   double power = 0.0;
   for (size_t k = 0; k < pressure_.crack.size(); ++k) {
     const int c = pressure_.crack[k];
     const int node[4] = {topology_.crack_a0[c], topology_.crack_b0[c], topology_.crack_a1[c], topology_.crack_b1[c]};
     const double* f = &pressure_.force[8 * k];
     for (int j = 0; j < 4; ++j)
-      if (booked(node[j])) power += f[2 * j] * nodes_.vx[node[j]] + f[2 * j + 1] * nodes_.vy[node[j]];
+      if (node_owned(node[j])) power += f[2 * j] * nodes_.vx[node[j]] + f[2 * j + 1] * nodes_.vy[node[j]];
   }
   for (size_t i = 0; i < pressure_.pore_force.size() / 2; ++i)
-    if (booked(static_cast<int>(i)))
+    if (node_owned(static_cast<int>(i)))
       power += pressure_.pore_force[2 * i] * nodes_.vx[i] + pressure_.pore_force[2 * i + 1] * nodes_.vy[i];
   for (size_t k = 0; k < pressure_.boundary.size(); ++k) {
     const int b = pressure_.boundary[k], n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
-    if (!booked(n0)) continue;  // both nodes are one triangle's
+    if (!node_owned(n0)) continue;  // both nodes are one triangle's
     const double* f = &pressure_.force[8 * pressure_.crack.size() + 4 * k];
     power += f[0] * nodes_.vx[n0] + f[1] * nodes_.vy[n0] + f[2] * nodes_.vx[n1] + f[3] * nodes_.vy[n1];
   }

@@ -325,7 +325,7 @@ void FdemSolver::setup_loads() {
     bool insitu = options_.insitu_on && !(condition >= 0 && kind == BcKind::Free);
     if (!loaded && !insitu) continue;
     int n0 = topology_.boundary_node0[b], n1 = topology_.boundary_node1[b];
-    if (share_ && !share_->owned[n0 / 3]) continue;  // a ghost's edge: its owner loads it
+    if (!node_owned(n0)) continue;  // a ghost's edge: its owner loads it
     double dx = nodes_.ref_x[n1] - nodes_.ref_x[n0], dy = nodes_.ref_y[n1] - nodes_.ref_y[n0];
     double length = std::hypot(dx, dy);
     loads_.node0.push_back(n0);
@@ -359,7 +359,7 @@ void FdemSolver::setup_constraints() {
   for (int e = 0; e < topology_.boundary_edge_count(); ++e) {
     const int group = topology_.boundary_group[e];
     const int k = group >= 0 ? group_condition[group] : -1;
-    if (k < 0 || (share_ && !share_->owned[topology_.boundary_node0[e] / 3])) continue;  // a ghost's: its owner's
+    if (k < 0 || !node_owned(topology_.boundary_node0[e])) continue;  // a ghost's edge: its owner's
     for (int node : {topology_.boundary_node0[e], topology_.boundary_node1[e]}) {
       auto& owners = owners_of.try_emplace(node, std::array<int, 2>{-1, -1}).first->second;
       if (bcs[k].constrains_x()) claim(owners[0], k);

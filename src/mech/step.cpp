@@ -215,13 +215,12 @@ void FdemSolver::record_energies(double kinetic, double elastic, double vmax, do
   double gravity = gravity_work(), fracture = fracture_.dissipated, friction = fracture_.friction + contact_friction_;
   double work_so_far = external_work_;  // through the end of this step, before gravity's
   if (share_) {  // this rank's parts, summed over the ranks
-    double sums[10] = {kinetic, elastic, work_at_n, dissipated_before, cross, gravity, fracture, friction,
-                       kinetic_plus_, external_work_};
-    reduce(sums, 10, MPI_SUM);
+    double sums[11] = {kinetic, elastic, work_at_n, dissipated_before, cross, gravity, fracture, friction,
+                       kinetic_plus_, external_work_, last_.fluid_work};
+    reduce(sums, 11, MPI_SUM);
     reduce(&vmax, 1, MPI_MAX);
     kinetic = sums[0], elastic = sums[1], work_at_n = sums[2], dissipated_before = sums[3], cross = sums[4];
-    gravity = sums[5], fracture = sums[6], friction = sums[7], kinetic_plus_ = sums[8];
-    reduce(&last_.fluid_work, 1, MPI_SUM);
+    gravity = sums[5], fracture = sums[6], friction = sums[7], kinetic_plus_ = sums[8], last_.fluid_work = sums[10];
     reduce_booked_totals();
     work_so_far = sums[9];
   }

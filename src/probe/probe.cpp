@@ -84,7 +84,7 @@ class ProbePhysics : public Physics {
     if (vertex >= 0)
       for (int j = topology_->vertex_node_offset[vertex]; j < topology_->vertex_node_offset[vertex + 1]; ++j) {
         const int n = topology_->vertex_nodes[j];
-        if (pieces_ && !pieces_->share().owned[n / 3]) continue;
+        if (pieces_ && !pieces_->share().owns_node(n)) continue;
         sums[0] += nodes.x[n] - nodes.ref_x[n], sums[1] += nodes.y[n] - nodes.ref_y[n], sums[2] += 1.0;
       }
     if (pieces_) MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm_);

@@ -55,7 +55,7 @@ class CavityModel {
   int vertex(int local) const { return piece_.share ? (*piece_.global_vertex)[local] : local; }
   bool booked(int crack) const { return !piece_.share || piece_.share->crack_booked[crack]; }
   bool owned_edge(int boundary_edge) const {
-    return !piece_.share || piece_.share->owned[topology_.boundary_node0[boundary_edge] / 3];
+    return !piece_.share || piece_.share->owns_node(topology_.boundary_node0[boundary_edge]);
   }
   double reduced(double value) const;
 

@@ -59,6 +59,7 @@ struct NodeState {
 struct PieceShare {
   MPI_Comm comm = MPI_COMM_NULL;
   std::vector<char> owned;                  // per piece triangle
+  bool owns_node(int node) const { return owned[node / 3]; }  // FDEM node 3 t + k is triangle t's
   std::vector<std::uint8_t> crack_booked;   // per crack element: this rank books it
   std::vector<int> global_triangle;         // per piece triangle
   std::vector<int> global_crack;            // per crack element
@@ -271,6 +272,7 @@ class FdemSolver {
   void archive_totals(StateArchive& a);
   void archive_pieces(StateArchive& a);
   double booked_weight(int c) const { return share_ ? share_->crack_booked[c] : 1.0; }
+  bool node_owned(int i) const { return !share_ || share_->owns_node(i); }  // all of them on one piece
   std::uint64_t global_node(int i) const {
     return share_ ? 3ull * static_cast<std::uint64_t>(share_->global_triangle[i / 3]) + i % 3 : i;
   }
