@@ -47,6 +47,9 @@ set_tests_properties(verification.fdem_halo_2ranks PROPERTIES LABELS "verificati
 # The hydrofrac command's FDEM on two ranks against one (the Brazilian disc through its breakage).
 hydrofrac_script_test(verification fdem_mpi 600 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_SCENE})
 set_tests_properties(verification.fdem_mpi PROPERTIES LABELS "verification;parallel")
+# The coupled scenes (kgd, shale_multistage) on two ranks against one, and a restart on two.
+hydrofrac_script_test(verification coupled_mpi 900 ${HF_MPIEXEC} $<TARGET_FILE:hydrofrac> ${HF_INPUT})
+set_tests_properties(verification.coupled_mpi PROPERTIES LABELS "verification;parallel")
 hydrofrac_script_test(verification coupled_scene 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/pressurised_crack.yaml)
 hydrofrac_script_test(verification kgd_toughness 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT}/kgd.yaml)
 hydrofrac_script_test(verification kgd_free_split 600 $<TARGET_FILE:hydrofrac> ${HF_INPUT})

@@ -20,7 +20,7 @@ void CoupledLoop::archive(StateArchive& a) {
     a.item(name, *values);
   a.item("couple.wet", wet_);
   a.item("couple.wet_vertex", wet_vertex_);
-  a.item("couple.loaded_cracks", loaded_cracks_);
+  a.item("couple.loaded_edges", loaded_edges_);
   // The split archives its own state with the flow's; the second scalar is its largest compliance.
   double scalars[8] = {time_, split_.max_compliance(), dt_, wet_length_, initial_volume_, volume_start_, volume_expected_,
                         substep_compliance_};
@@ -31,10 +31,19 @@ void CoupledLoop::archive(StateArchive& a) {
   double wall[3] = {timings_.flow, timings_.mechanics, timings_.exchange};
   a.item("couple.wall_time", wall, 3);
   timings_ = {wall[0], wall[1], wall[2]};
-  a.item("couple.broken_seen", broken_seen_);
+  solid_.archive(a);
   a.item("couple.steps", steps_);
   a.item("couple.volume_mismatch", last_mismatch_);
   a.item("couple.last_iterations", last_iterations_);
+  if (!a.loading()) return;
+  solid_.refresh();
+  if (!solid_.decomposed()) return;
+  // A piece's fluid loads are not in the mechanics' checkpoint (its lists are the piece's): the ones it held.
+  load_faces();
+  const bool followed = options_.mode == CouplingMode::Dynamic && options_.substep_pressure && substep_compliance_ > 0.0;
+  if (followed && !loaded_edges_.empty() && substep_ends_.size() == loaded_ends_.size()) solid_.update_load(substep_ends_);
+  load_borehole_walls();
+  load_pore_pressure();
 }
 
 // Decomposed, in the layout of one rank (the wet vertices are kept in it; the wet elements are gathered

@@ -6,9 +6,9 @@ namespace hydrofrac {
 
 CoupledPhysics::CoupledPhysics(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
                                const FdemTopology& topology, CouplingOptions options, int injection_vertex,
-                               double time_end)
+                               double time_end, const DecomposedFdem* pieces)
     : mechanics_(mechanics), options_(options),
-      loop_(std::make_unique<CoupledLoop>(mechanics, flow, mesh, topology, options)),
+      loop_(std::make_unique<CoupledLoop>(mechanics, flow, mesh, topology, options, pieces)),
       injection_vertex_(injection_vertex), time_end_(time_end) {
   loop_->set_end_time(time_end);
 }

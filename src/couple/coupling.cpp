@@ -97,56 +97,43 @@ CouplingOptions read_coupling_options(MPI_Comm comm) {
 }
 
 void CoupledLoop::MechanicsApertures::apertures(double, const FractureEdges& edges, double* w) const {
-  for (int e = 0; e < edges.count(); ++e) w[e] = mechanics_.crack_aperture(crack_[e]);
+  for (int e = 0; e < edges.count(); ++e) w[e] = solid_.aperture(e);
 }
 
 double CoupledLoop::MechanicsApertures::hole_volume(int well) const {
-  for (const BoreholeWall& wall : walls_)
-    if (wall.well == well) return hydrofrac::hole_volume(mechanics_.nodes(), topology_, wall.edges);
-  return -1.0;
+  return well == wall_well_ ? solid_.wall_volume() : -1.0;
 }
 
 // A borehole well's wall is a boundary of the solid: its fluid loads it, and its volume feeds the flow.
 void CoupledLoop::find_borehole_walls() {
   for (int well : flow_.borehole_wells()) {
     const std::string& name = flow_.options().wells[well].name;
-    if (!borehole_walls_.empty())
+    if (wall_well_ >= 0)
       throw InputError("option -flow_well_" + name + ": one borehole well per coupled run (the mechanics holds one "
-                       "wall pressure); -flow_well_" + flow_.options().wells[borehole_walls_[0].well].name +
-                       " is one already");
-    BoreholeWall wall{well, wall_edges(topology_, mesh_.curve_group_index(name, ("flow_well_" + name).c_str()))};
-    if (wall.edges.empty())
+                       "wall pressure); -flow_well_" + flow_.options().wells[wall_well_].name + " is one already");
+    if (solid_.set_wall(mesh_, topology_, mesh_.curve_group_index(name, ("flow_well_" + name).c_str())) == 0)
       throw InputError("option -flow_well_" + name + ": 'borehole' needs the curve '" + name + "' to be the wall "
                        "of a hole in the mesh (a boundary); it has no boundary edge");
-    borehole_walls_.push_back(wall);
+    wall_well_ = well;
   }
 }
 
 void CoupledLoop::load_borehole_walls() {
-  for (const BoreholeWall& wall : borehole_walls_) {
-    const int vertex = mesh_.triangle_vertices[topology_.boundary_node0[wall.edges.front()]];
-    mechanics_.set_boundary_pressure(wall.edges, flow_.vertex_pressure(vertex));
-  }
+  if (wall_well_ >= 0) solid_.load_wall(flow_.vertex_pressure(solid_.wall_vertex()));
 }
 
 CoupledLoop::CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh,
-                         const FdemTopology& topology, CouplingOptions options)
+                         const FdemTopology& topology, CouplingOptions options, const DecomposedFdem* pieces)
     : mechanics_(mechanics),
       flow_(flow),
       mesh_(mesh),
       topology_(topology),
       options_(options),
-      apertures_(mechanics, topology, crack_of_edge_, borehole_walls_),
+      solid_(mechanics, flow.fractures(), mesh, topology, pieces),
+      apertures_(solid_, wall_well_),
       split_(flow) {
-  const FractureEdges& edges = flow.fractures();
-  for (int e = 0; e < edges.count(); ++e) {
-    const int c = topology.edge_crack[edges.mesh_edge[e]];
-    if (c < 0)
-      throw InputError("a flow fracture edge lies on the boundary, not on a crack element: couple only embedded curves");
-    crack_of_edge_.push_back(c);
-    a0_is_vertex0_.push_back(mesh.triangle_vertices[topology.crack_a0[c]] == edges.vertex0[e]);
-  }
   find_borehole_walls();
+  solid_.refresh();
   flow_.set_aperture_source(&apertures_);
   load_borehole_walls();
   dt_ = options_.dt;
@@ -210,19 +197,6 @@ void CoupledLoop::derive_damping() {
       std::max(density * h * h / options_.dt, kElementDampingFloor * 2.0 * h * mechanics_.stiffest_impedance()));
 }
 
-// The plane-strain modulus E' = E / (1 - nu^2) the faces of a crack element open against: of its
-// material, or between two materials (grains) the harmonic mean, as each face opens by its own 1/E'.
-double CoupledLoop::face_modulus(int crack) const {
-  const auto modulus = [&](int node) {
-    const Material& m = mechanics_.options().materials[mechanics_.triangle_material(node / 3)];
-    return m.youngs_modulus / (1.0 - m.poisson_ratio * m.poisson_ratio);
-  };
-  const int side_a = mechanics_.triangle_material(topology_.crack_a0[crack] / 3);
-  const int side_b = mechanics_.triangle_material(topology_.crack_b0[crack] / 3);
-  const double a = modulus(topology_.crack_a0[crack]);
-  return side_a == side_b ? a : 2.0 / (1.0 / a + 1.0 / modulus(topology_.crack_b0[crack]));
-}
-
 // dw/dp of each open edge from its faces' E' (per material): broken crack elements, and the ones the
 // next flow step will find wet (open in the mechanics now and joined to the fluid), process-zone
 // elements with -mech_aperture_on_yield among them. Without a dw/dp the sub-step pressure following
@@ -234,13 +208,13 @@ double CoupledLoop::face_modulus(int crack) const {
 // with any value above about half the true one.
 void CoupledLoop::update_compliance() {
   if (!options_.stabilise || !options_.face_pressure) return;  // unloaded faces: dw/dp = 0
-  std::vector<char> open(crack_of_edge_.size()), wet_next;
-  for (size_t e = 0; e < crack_of_edge_.size(); ++e) open[e] = mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0;
+  const int count = flow_.fractures().count();
+  std::vector<char> open(count), wet_next;
+  for (int e = 0; e < count; ++e) open[e] = solid_.aperture(e) > 0.0;
   flow_.wet_edges(open, wet_next);
-  std::vector<double> modulus(crack_of_edge_.size(), 0.0);
-  for (size_t e = 0; e < crack_of_edge_.size(); ++e)
-    if (mechanics_.crack_state(crack_of_edge_[e]) == CrackState::Broken || wet_next[e])
-      modulus[e] = face_modulus(crack_of_edge_[e]);
+  std::vector<double> modulus(count, 0.0);
+  for (int e = 0; e < count; ++e)
+    if (solid_.broken(e) || wet_next[e]) modulus[e] = solid_.face_modulus(e);
   split_.update_compliance(modulus, wet_next, options_.stabilisation_factor);
 }
 
@@ -249,13 +223,13 @@ void CoupledLoop::update_compliance() {
 void CoupledLoop::apply_pressure() {
   const FractureEdges& edges = flow_.fractures();
   flow_.wet_edges(wet_);
-  loaded_cracks_.clear(), loaded_ends_.clear();
+  loaded_edges_.clear(), loaded_ends_.clear();
   wet_vertex_.assign(mesh_.vertex_count(), 0);
   front_pressure_.resize(mesh_.vertex_count());
   if (applied_pressure_.empty()) applied_pressure_.assign(edges.count(), 0.0);
   wet_length_ = volume_start_ = substep_compliance_ = 0.0;
   open_at_load_.resize(edges.count());
-  for (int e = 0; e < edges.count(); ++e) open_at_load_[e] = mechanics_.crack_aperture(crack_of_edge_[e]) > 0.0;
+  for (int e = 0; e < edges.count(); ++e) open_at_load_[e] = solid_.aperture(e) > 0.0;
   double anticipated = 0.0;  // what the flow expects the mechanics to open: b (p - p_m) on the wet edges
   for (int e = 0; e < edges.count(); ++e) {
     if (!wet_[e]) {
@@ -264,13 +238,12 @@ void CoupledLoop::apply_pressure() {
     }
     const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
     const double p0 = flow_.vertex_pressure(v0), p1 = flow_.vertex_pressure(v1), p = 0.5 * (p0 + p1);
-    loaded_cracks_.push_back(crack_of_edge_[e]);
-    loaded_ends_.push_back(a0_is_vertex0_[e] ? p0 : p1);
-    loaded_ends_.push_back(a0_is_vertex0_[e] ? p1 : p0);
+    loaded_edges_.push_back(e);
+    loaded_ends_.push_back(p0), loaded_ends_.push_back(p1);
     wet_vertex_[v0] = wet_vertex_[v1] = 1;
     front_pressure_[v0] = p0, front_pressure_[v1] = p1;
     wet_length_ += edges.length[e];
-    volume_start_ += mechanics_.crack_aperture(crack_of_edge_[e]) * mechanics_.crack_length(crack_of_edge_[e]);
+    volume_start_ += solid_.aperture(e) * solid_.length(e);
     if (!split_.compliance().empty()) {
       anticipated += split_.compliance()[e] * edges.length[e] * (p - applied_pressure_[e]);
       substep_compliance_ += split_.compliance()[e] * edges.length[e];
@@ -280,13 +253,17 @@ void CoupledLoop::apply_pressure() {
   volume_expected_ = volume_start_ + anticipated;
   load_faces();
   load_borehole_walls();
-  if (options_.poroelastic) {  // the change from the in-situ pore pressure loads the rock
-    std::vector<double> change(mesh_.vertex_count());
-    for (int v = 0; v < mesh_.vertex_count(); ++v) change[v] = flow_.vertex_pressure(v) - initial_pore_pressure_[v];
-    mechanics_.set_pore_pressure(change, options_.biot);
-  }
-  broken_seen_ = mechanics_.broken_count();
+  load_pore_pressure();
+  solid_.mark_breaks_seen();
   split_.mechanics_followed();
+}
+
+// Poroelastic: the change from the in-situ pore pressure loads the rock.
+void CoupledLoop::load_pore_pressure() {
+  if (!options_.poroelastic) return;
+  std::vector<double> change(mesh_.vertex_count());
+  for (int v = 0; v < mesh_.vertex_count(); ++v) change[v] = flow_.vertex_pressure(v) - initial_pore_pressure_[v];
+  solid_.set_pore_pressure(change, options_.biot);
 }
 
 // The wet crack elements carry the fracture pressure, unless -couple_face_pressure is off.
@@ -294,30 +271,25 @@ void CoupledLoop::load_faces() {
   if (options_.face_pressure) {
     std::vector<double> ends = loaded_ends_;
     felt_pressure(ends);
-    mechanics_.set_crack_pressure(loaded_cracks_, ends);
+    solid_.load(loaded_edges_, ends);
   } else
-    mechanics_.set_crack_pressure({}, {});
+    solid_.load({}, {});
 }
 
-double CoupledLoop::wet_volume() const {
-  double volume = 0.0;
-  for (size_t k = 0; k < loaded_cracks_.size(); ++k)
-    volume += mechanics_.crack_aperture(loaded_cracks_[k]) * mechanics_.crack_length(loaded_cracks_[k]);
-  return volume;
-}
+double CoupledLoop::wet_volume() const { return solid_.volume_now(loaded_edges_); }
 
 // The explicit sub-steps hold the fluid volume: a crack that opens (or grows) more than the flow expected
 // loses pressure at once, one that lags gains it, with the stiffness 1/B the flow assumed. Without it, a
 // pressure held for a whole coupling step drives an unstable crack as far as it can run.
 void CoupledLoop::correct_substep_pressure(double t0, double t1) {
-  if (substep_compliance_ <= 0.0 || loaded_cracks_.empty()) return;
+  if (substep_compliance_ <= 0.0 || loaded_edges_.empty()) return;
   const double fraction = std::min(1.0, (mechanics_.time() - t0) / (t1 - t0));
   const double expected = volume_start_ + fraction * (volume_expected_ - volume_start_);
   const double correction = (expected - wet_volume()) / substep_compliance_;
   substep_ends_.resize(loaded_ends_.size());
   for (size_t k = 0; k < loaded_ends_.size(); ++k) substep_ends_[k] = loaded_ends_[k] + correction;
   felt_pressure(substep_ends_);
-  mechanics_.update_crack_pressure(substep_ends_);
+  solid_.update_load(substep_ends_);
 }
 
 void CoupledLoop::felt_pressure(std::vector<double>& ends) const {
@@ -330,8 +302,8 @@ void CoupledLoop::felt_pressure(std::vector<double>& ends) const {
 // faster than the tip), at the pressure of the vertex they share; the flow books its volume at the next
 // step. Without this, the tip stays dry for up to one coupling step.
 void CoupledLoop::wet_new_breaks() {
-  if (mechanics_.broken_count() == broken_seen_) return;
-  broken_seen_ = mechanics_.broken_count();
+  if (!solid_.broke()) return;
+  solid_.refresh();
   const FractureEdges& edges = flow_.fractures();
   bool grew = true, changed = false;
   while (grew) {
@@ -339,15 +311,14 @@ void CoupledLoop::wet_new_breaks() {
     for (int e = 0; e < edges.count(); ++e) {
       const int v0 = edges.vertex0[e], v1 = edges.vertex1[e];
       if (wet_[e] || open_at_load_[e] || !(wet_vertex_[v0] || wet_vertex_[v1]) ||
-          mechanics_.crack_aperture(crack_of_edge_[e]) <= 0.0)
+          solid_.aperture(e) <= 0.0)
         continue;
       const double p = wet_vertex_[v0] ? front_pressure_[v0] : front_pressure_[v1];
       wet_[e] = 1, grew = changed = true;
       for (int v : {v0, v1})
         if (!wet_vertex_[v]) wet_vertex_[v] = 1, front_pressure_[v] = p;
-      loaded_cracks_.push_back(crack_of_edge_[e]);
-      loaded_ends_.insert(loaded_ends_.end(), {front_pressure_[a0_is_vertex0_[e] ? v0 : v1],
-                                               front_pressure_[a0_is_vertex0_[e] ? v1 : v0]});
+      loaded_edges_.push_back(e);
+      loaded_ends_.insert(loaded_ends_.end(), {front_pressure_[v0], front_pressure_[v1]});
       wet_length_ += edges.length[e];
       applied_pressure_[e] = p;
     }
@@ -358,6 +329,7 @@ void CoupledLoop::wet_new_breaks() {
 void CoupledLoop::advance_mechanics(double t_end) {
   if (options_.mode == CouplingMode::Quasistatic) {
     mechanics_.solve_quasistatic();
+    solid_.refresh();
     pass_strain();
     return;
   }
@@ -367,13 +339,14 @@ void CoupledLoop::advance_mechanics(double t_end) {
     if (options_.wet_on_break) wet_new_breaks();
     if (options_.substep_pressure) correct_substep_pressure(t0, t_end);
   }
+  solid_.refresh();
   pass_strain();
 }
 
 void CoupledLoop::pass_strain() {
   if (!options_.poroelastic) return;
   std::vector<double> strain;
-  mechanics_.volumetric_strain(strain);
+  solid_.volumetric_strain(strain);
   flow_.set_volumetric_strain(strain);
 }
 

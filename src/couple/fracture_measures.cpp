@@ -34,8 +34,8 @@ std::vector<CoupledLoop::WetTip> CoupledLoop::wet_tips() const {
     double ahead = 0.0, w1, w2, slip;
     if (dry_at.count(tip))
       for (int e : dry_at.at(tip)) ahead = std::max(ahead, edges.length[e]);
-    mechanics_.crack_opening_slip(crack_of_edge_[last], w1, slip);
-    mechanics_.crack_opening_slip(crack_of_edge_[previous], w2, slip);
+    solid_.opening_slip(last, w1, slip);
+    solid_.opening_slip(previous, w2, slip);
     const double s1 = 0.5 * edges.length[last], s2 = edges.length[last] + 0.5 * edges.length[previous];
     if (w1 <= 0.0 || w2 <= w1) continue;  // not a closing tip profile
     const double slope = (w2 * w2 - w1 * w1) / (s2 - s1);
@@ -64,8 +64,8 @@ CoupledLoop::FractureSize CoupledLoop::fracture_size() const {
 double CoupledLoop::crack_volume() const {
   const FractureEdges& edges = flow_.fractures();
   double volume = 0.0;
-  for (int e = 0; e < edges.count(); ++e) volume += edges.length[e] * mechanics_.crack_aperture(crack_of_edge_[e]);
-  for (const BoreholeWall& wall : borehole_walls_) volume += apertures_.hole_volume(wall.well);
+  for (int e = 0; e < edges.count(); ++e) volume += edges.length[e] * solid_.aperture(e);
+  if (wall_well_ >= 0) volume += solid_.wall_volume();
   return volume;
 }
 
@@ -78,7 +78,7 @@ double CoupledLoop::vertex_opening(int vertex) const {
   for (int e = 0; e < edges.count(); ++e)
     if (edges.vertex0[e] == vertex || edges.vertex1[e] == vertex) {
       double opening, slip;
-      mechanics_.crack_opening_slip(crack_of_edge_[e], opening, slip);
+      solid_.opening_slip(e, opening, slip);
       sum += std::max(opening, 0.0), ++count;
       if (static_cast<size_t>(e) < wet_.size() && wet_[e]) wet_sum += std::max(opening, 0.0), ++wet_count;
     }

@@ -47,16 +47,10 @@ class MechanicsBuilder : public PhysicsBuilder {
   // On several ranks this version runs the FDEM mechanics alone; what it does not yet do there is named.
   void refuse_on_several_ranks(const Effects& e) const {
     std::string what;
-    if (e.fluid == Fluid::Lubrication) what = "-effects_fluid lubrication (the coupled flow)";
-    else if (e.contact == ContactModel::Full) what = "-effects_contact full";
-    else if (e.thermal) what = "-effects_thermal on";
-    else if (options_.grains.count > 0) what = "-mech_grains " + std::to_string(options_.grains.count);
-    else if (!options_.grains.minerals.empty()) what = "grains (-mech_grain_minerals)";
-    else if (options_.mass_scaling != 1.0 || options_.mass_scaling_dt > 0.0) what = "mass scaling (-mech_mass_scaling*)";
+    if (e.contact == ContactModel::Full) what = "-effects_contact full";
     if (!what.empty())
-      throw InputError("on several MPI ranks this version runs the FDEM mechanics without fluid or with the cavity "
-                       "(-effects_fluid none | cavity), or the flow without mechanics; " + what +
-                       " is on: run it on one rank");
+      throw InputError("on several MPI ranks this version runs the FDEM mechanics alone, with the cavity or coupled "
+                       "to the flow, and the flow alone; " + what + " is on: run it on one rank");
   }
   MechOptions options_;
 };
@@ -85,8 +79,17 @@ class FlowBuilder : public PhysicsBuilder {
       if (well.borehole || well.perforation_friction > 0.0)
         scene.effects.note(well.borehole ? "borehole well" : "perforation friction", "", "-flow_well_" + well.name);
   }
+  // With a decomposed mechanics, a vertex's unknown goes to the rank of its lowest-numbered triangle, so
+  // that each rank's pressures are on its piece.
   std::unique_ptr<Physics> build(SceneSetup& scene) override {
-    return std::make_unique<FlowPhysics>(scene.comm, *scene.mesh, options_, scene.time_end);
+    std::vector<int> vertex_part;
+    const MechanicsPhysics* mechanics = scene.find<MechanicsPhysics>();
+    if (const DecomposedFdem* pieces = mechanics ? mechanics->decomposed() : nullptr) {
+      vertex_part.assign(scene.mesh->vertex_count(), -1);
+      for (int t = scene.mesh->triangle_count() - 1; t >= 0; --t)
+        for (int k = 0; k < 3; ++k) vertex_part[scene.mesh->triangle_vertices[3 * t + k]] = pieces->partition().part[t];
+    }
+    return std::make_unique<FlowPhysics>(scene.comm, *scene.mesh, options_, scene.time_end, std::move(vertex_part));
   }
 
  private:
@@ -106,7 +109,8 @@ class CouplingBuilder : public PhysicsBuilder {
     auto* mechanics = scene.find<MechanicsPhysics>();
     auto* flow = scene.find<FlowPhysics>();
     return std::make_unique<CoupledPhysics>(mechanics->solver(), flow->solver(), *scene.mesh, *scene.topology,
-                                            options_, flow->injection_vertex(), scene.time_end);
+                                            options_, flow->injection_vertex(), scene.time_end,
+                                            mechanics->decomposed());
   }
 
  private:
@@ -175,8 +179,10 @@ class ThermalStressBuilder : public PhysicsBuilder {
   void help(MPI_Comm /*comm*/) override {}
   void read_options(SceneSetup& /*scene*/) override {}
   std::unique_ptr<Physics> build(SceneSetup& scene) override {
-    return std::make_unique<ThermalStressPhysics>(scene.find<MechanicsPhysics>()->solver(),
-                                                  scene.find<HeatPhysics>()->solver(), *scene.mesh);
+    MechanicsPhysics* mechanics = scene.find<MechanicsPhysics>();
+    const DecomposedFdem* pieces = mechanics->decomposed();
+    return std::make_unique<ThermalStressPhysics>(mechanics->solver(), scene.find<HeatPhysics>()->solver(),
+                                                  *scene.mesh, pieces ? &pieces->piece() : nullptr);
   }
 };
 }  // namespace

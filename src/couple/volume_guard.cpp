@@ -45,11 +45,11 @@ void CoupledLoop::check_volumes() {
 
 double CoupledLoop::shut_share() const {
   double shut = 0.0, wet = 0.0;
-  for (int c : loaded_cracks_) {
+  for (int e : loaded_edges_) {
     double opening, slip;
-    mechanics_.crack_opening_slip(c, opening, slip);
-    wet += mechanics_.crack_length(c);
-    if (opening <= 0.0) shut += mechanics_.crack_length(c);
+    solid_.opening_slip(e, opening, slip);
+    wet += solid_.length(e);
+    if (opening <= 0.0) shut += solid_.length(e);
   }
   return wet > 0.0 ? shut / wet : 0.0;
 }

@@ -17,8 +17,10 @@ int injection_vertex(const FlowOptions& options, const ContinuumMesh& mesh) {
   return -1;
 }
 
-FlowPhysics::FlowPhysics(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double time_end)
-    : comm_(comm), mesh_(mesh), solver_(std::make_unique<FlowSolver>(comm, mesh, std::move(options), time_end)) {
+FlowPhysics::FlowPhysics(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double time_end,
+                         std::vector<int> vertex_part)
+    : comm_(comm), mesh_(mesh),
+      solver_(std::make_unique<FlowSolver>(comm, mesh, std::move(options), time_end, std::move(vertex_part))) {
   injection_vertex_ = hydrofrac::injection_vertex(solver_->options(), mesh_);
 }
 
@@ -124,9 +126,10 @@ bool FlowPhysics::watched_pressure(double& pressure, std::string& what) const {
 void FlowPhysics::start_lines(const Stepper& /*clock*/, Lines& lines) const {
   int size = 1;
   MPI_Comm_size(comm_, &size);
-  lines.push_back(formatted("flow: %d pressure unknowns on %d rank(s), %d fracture edges, leak-off %s",
-                            solver_->unknowns(), size, solver_->fractures().count(),
-                            leakoff_name(solver_->options().leakoff)));
+  lines.push_back(formatted("flow: %d pressure unknowns on %d rank(s)%s, %d fracture edges, leak-off %s",
+                            solver_->unknowns(), size,
+                            solver_->split_as_given() ? " (each on its vertex's mechanics piece)" : "",
+                            solver_->fractures().count(), leakoff_name(solver_->options().leakoff)));
   well_lines(lines);
 }
 

@@ -21,7 +21,8 @@ void ExpressionAperture::apertures(double t, const FractureEdges& edges, double*
   for (int e = 0; e < edges.count(); ++e) w[e] = w_(edges.mid_x[e], edges.mid_y[e], t);
 }
 
-FlowSolver::FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end)
+FlowSolver::FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end,
+                       std::vector<int> vertex_part)
     : comm_(comm),
       mesh_(mesh),
       options_(std::move(options)),
@@ -34,6 +35,7 @@ FlowSolver::FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions opt
             fracture_fluid_start_, volumes_} {
   LogEventScope scope(log_events().flow_setup);
   MPI_Comm_rank(comm_, &rank_);
+  vertex_part_ = std::move(vertex_part);
   scene_aperture_ = std::make_unique<ExpressionAperture>(options_.aperture);
   aperture_source_ = scene_aperture_.get();
   build_fractures();
@@ -198,7 +200,14 @@ void FlowSolver::partition_dofs() {
   std::iota(new_of_old.begin(), new_of_old.end(), 0);
   first_ = 0;
   last_ = dof_count_;
-  if (size > 1) {
+  if (size > 1 && !vertex_part_.empty()) {  // each rank's unknowns in one range, in their order
+    std::vector<int> next(size + 1, 0);
+    for (int d = 0; d < dof_count_; ++d) ++next[vertex_part_[vertex_of_dof_[d]] + 1];
+    first_ = std::accumulate(next.begin(), next.begin() + rank_ + 1, 0);
+    last_ = first_ + next[rank_ + 1];
+    for (int r = 1; r <= size; ++r) next[r] += next[r - 1];
+    for (int d = 0; d < dof_count_; ++d) new_of_old[d] = next[vertex_part_[vertex_of_dof_[d]]]++;
+  } else if (size > 1) {
     std::vector<std::vector<int>> neighbours(dof_count_);
     for (int e = 0; e < mesh_.edge_count(); ++e) {
       int a = dof_of_vertex_[mesh_.edge_vertices[2 * e]], b = dof_of_vertex_[mesh_.edge_vertices[2 * e + 1]];

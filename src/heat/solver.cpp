@@ -15,11 +15,6 @@ PetscErrorCode heat_ijacobian(TS, PetscReal, Vec, Vec, PetscReal, Mat, Mat, void
 HeatSolver::HeatSolver(MPI_Comm comm, const ContinuumMesh& mesh, HeatOptions options)
     : comm_(comm), mesh_(mesh), options_(std::move(options)) {
   LogEventScope event(log_events().heat_setup);
-  int size = 1;
-  MPI_Comm_size(comm_, &size);
-  if (size > 1)
-    throw InputError("the thermal effect runs on one MPI rank in this version; run without mpiexec or with "
-                     "-effects_thermal off");
   const int n = mesh_.vertex_count();
   initial_.resize(n);
   for (int v = 0; v < n; ++v) initial_[v] = options_.initial_temperature(mesh_.vertex_x[v], mesh_.vertex_y[v], 0.0);

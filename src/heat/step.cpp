@@ -53,7 +53,7 @@ PetscErrorCode heat_ijacobian(TS, PetscReal, Vec, Vec, PetscReal shift, Mat, Mat
 }
 
 void HeatSolver::create_time_stepper() {
-  HF_PETSC(TSCreate(comm_, &ts_));
+  HF_PETSC(TSCreate(PETSC_COMM_SELF, &ts_));  // each rank the whole field (see HeatSolver)
   HF_PETSC(TSSetOptionsPrefix(ts_, "heat_"));
   HF_PETSC(TSSetProblemType(ts_, TS_LINEAR));
   HF_PETSC(TSSetType(ts_, TSBEULER));

@@ -56,7 +56,7 @@ void FdemSolver::archive(StateArchive& a) {
   a.item("mech.pressure_force", fluid.force);
   a.item("mech.pore_force", fluid.pore_force);
   std::vector<char> closed = quasistatic_ ? quasistatic_->closed : std::vector<char>();
-  a.item("mech.quasistatic_closed", closed);
+  archive_closed_joints(a, closed);
   if (a.loading() && !closed.empty()) {  // the active set to start from; the factorisation is redone
     if (!quasistatic_) quasistatic_ = std::make_unique<QuasiStatic>();
     quasistatic_->closed = closed;
@@ -72,6 +72,28 @@ void FdemSolver::archive(StateArchive& a) {
   a.item("mech.energies", energies, 10);
   last_ = {energies[0], energies[1], energies[2], energies[3], energies[4], energies[5],
            energies[6], energies[7], energies[8], energies[9]};
+}
+
+// The quasi-static solve's closed joints (its active set to start from; empty where none ran): decomposed,
+// in the one-rank layout, each element's flag from the rank that books it.
+void FdemSolver::archive_closed_joints(StateArchive& a, std::vector<char>& closed) const {
+  if (!share_) return a.item("mech.quasistatic_closed", closed);
+  std::vector<char> whole;
+  if (!a.loading() && !closed.empty()) {  // empty on every rank or on none
+    std::vector<int> booked;
+    std::vector<double> flags;
+    for (int c = 0; c < topology_.crack_count(); ++c)
+      if (share_->crack_booked[c]) booked.push_back(share_->global_crack[c]), flags.push_back(closed[c]);
+    for (double flag : gather_on_root(share_->comm, booked, flags, 1, share_->global_crack_count))
+      whole.push_back(static_cast<char>(flag));
+  }
+  a.item("mech.quasistatic_closed", whole);
+  if (!a.loading()) return;
+  if (!whole.empty() && whole.size() != static_cast<size_t>(share_->global_crack_count))
+    throw InputError("option -restart: the checkpoint's mech.quasistatic_closed holds " + std::to_string(whole.size()) +
+                     " values, the mesh needs " + std::to_string(share_->global_crack_count));
+  closed.clear();
+  for (int c = 0; c < topology_.crack_count() && !whole.empty(); ++c) closed.push_back(whole[share_->global_crack[c]]);
 }
 
 // Sums that each rank of a decomposed run books for its own part (work, dissipation, breakage, reactions):

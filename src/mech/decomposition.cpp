@@ -67,6 +67,7 @@ FdemPiece fdem_piece(const ContinuumMesh& mesh, const TrianglePartition& partiti
       local.triangle_vertices.push_back(v);
     }
   }
+  local.grain_count = mesh.grain_count;
   restrict_groups(mesh, in_piece, local_vertex, local);
   finish_mesh(local, false);  // the global order, already along a Hilbert curve
   return piece;
@@ -157,6 +158,7 @@ PieceShare piece_share(MPI_Comm comm, const ContinuumMesh& mesh, const FdemTopol
   share.global_triangle = piece.global_triangle;
   share.global_triangle_count = topology.triangle_count;
   share.global_crack_count = topology.crack_count();
+  share.whole_mesh = &mesh;
   share.mean_edge_length = mesh.mean_edge_length();
   share.min_edge_length = mesh.min_edge_length();
   // A crack element by the node that starts its edge in either triangle: a0 in A (v0 -> v1 runs

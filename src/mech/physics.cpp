@@ -33,6 +33,12 @@ void MechanicsPhysics::gather_materials() {
       index.push_back(piece.global_triangle[t]), material.push_back(solver_->triangle_material(static_cast<int>(t)));
   for (double m : gather_on_root(comm_, index, material, 1, mesh_.triangle_count()))
     triangle_material_.push_back(static_cast<int>(m));
+  if (solver_->triangle_grain().empty()) return;
+  std::vector<double> grain;
+  for (size_t t = 0; t < piece.global_triangle.size(); ++t)
+    if (piece.owned[t]) grain.push_back(solver_->triangle_grain()[t]);
+  for (double g : gather_on_root(comm_, index, grain, 1, mesh_.triangle_count()))
+    triangle_grain_.push_back(static_cast<int>(g));
 }
 
 void MechanicsPhysics::step() {
@@ -64,7 +70,7 @@ bool MechanicsPhysics::output_mesh(OutputMesh& out, OutputLayout& layout) const 
     out.triangle_material = triangle_material_;
   else
     for (int t = 0; t < topology_.triangle_count; ++t) out.triangle_material.push_back(solver_->triangle_material(t));
-  out.triangle_grain = solver_->triangle_grain();
+  out.triangle_grain = decomposed_ ? triangle_grain_ : solver_->triangle_grain();
   out.crack_preexisting.assign(topology_.crack_preexisting.begin(), topology_.crack_preexisting.end());
   layout.fdem = true;
   layout.node_vertex = topology_.node_vertex;

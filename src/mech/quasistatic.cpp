@@ -36,8 +36,8 @@ void triangle_stiffness(double d00, double d01, double d10, double d11, double a
 }
 }  // namespace
 
-// One end pair (a, b) of a crack element: stiffness kn n n^T + kt t t^T on u_b - u_a.
-void FdemSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const {
+// One end pair of a crack element, the nodes' dofs a and b (/ 2): stiffness kn n n^T + kt t t^T on u_b - u_a.
+void FdemSolver::add_spring(Mat matrix, PetscInt a, PetscInt b, double kn, double kt, double nx, double ny) const {
   const double tx = -ny, ty = nx;
   const double k[2][2] = {{kn * nx * nx + kt * tx * tx, kn * nx * ny + kt * tx * ty},
                           {kn * nx * ny + kt * tx * ty, kn * ny * ny + kt * ty * ty}};
@@ -48,18 +48,23 @@ void FdemSolver::add_spring(Mat matrix, int a, int b, double kn, double kt, doub
   HF_PETSC(MatSetValues(matrix, 4, rows, 4, rows, values, ADD_VALUES));
 }
 
+// Decomposed: each rank adds its owned triangles and its booked crack elements (a spring across the cut
+// reaches the other rank's rows, which PETSc sends there at the assembly).
 void FdemSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const {
+  const std::vector<PetscInt>& dof = quasistatic_->node_dof;
   HF_PETSC(MatZeroEntries(matrix));
   for (int t = 0; t < topology_.triangle_count; ++t) {
+    if (!node_owned(3 * t)) continue;
     const int m = tri_.material[t];
     double k[6][6];
     triangle_stiffness(tri_.dinv00[t], tri_.dinv01[t], tri_.dinv10[t], tri_.dinv11[t], tri_.area[t],
                        constants_.lambda[m], constants_.shear[m], k);
     PetscInt dofs[6];
-    for (int a = 0; a < 3; ++a) dofs[2 * a] = 2 * (3 * t + a), dofs[2 * a + 1] = 2 * (3 * t + a) + 1;
+    for (int a = 0; a < 3; ++a) dofs[2 * a] = 2 * dof[3 * t + a], dofs[2 * a + 1] = 2 * dof[3 * t + a] + 1;
     HF_PETSC(MatSetValues(matrix, 6, dofs, 6, dofs, &k[0][0], ADD_VALUES));
   }
   for (int c = 0; c < topology_.crack_count(); ++c) {
+    if (booked_weight(c) == 0.0) continue;
     const bool joint = crack_state(c) == CrackState::Broken, open = joint && !closed[c];  // an open joint carries nothing
     const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, b[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
     const double tx = nodes_.ref_x[a[1]] - nodes_.ref_x[a[0]], ty = nodes_.ref_y[a[1]] - nodes_.ref_y[a[0]];
@@ -67,7 +72,7 @@ void FdemSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& close
     // Force per end = (pn/2) opening: the kernels' traction pn opening / L over half the length.
     // (Zeros are still added, so that the pattern stays the same when joints open and close.)
     const double kn = open ? 0.0 : 0.5 * penalty_normal_, kt = joint ? 0.0 : 0.5 * penalty_tangential_;
-    for (int end = 0; end < 2; ++end) add_spring(matrix, a[end], b[end], kn, kt, ty / length, -tx / length);
+    for (int end = 0; end < 2; ++end) add_spring(matrix, dof[a[end]], dof[b[end]], kn, kt, ty / length, -tx / length);
   }
   HF_PETSC(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
   HF_PETSC(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
@@ -76,18 +81,22 @@ void FdemSolver::assemble_quasistatic(Mat matrix, const std::vector<char>& close
 // A closed joint that started open by a gap g presses with (pn/2)(opening + g) per end: the matrix
 // holds the part in the opening, the right-hand side the constant (pn/2) g (the reference state,
 // open, gave it no force).
+// Decomposed, b is the rank's part: each copy of a crack element loads the nodes its rank owns.
 void FdemSolver::add_joint_gap_load(const std::vector<char>& closed, PetscScalar* b) const {
   if (fracture_.joint_gap.empty()) return;
+  const std::vector<PetscInt>& dof = quasistatic_->node_dof;
+  const PetscInt first = quasistatic_->first_node;
+  const auto add = [&](int node, double fx, double fy) {
+    if (!node_owned(node)) return;
+    b[2 * (dof[node] - first)] += fx, b[2 * (dof[node] - first) + 1] += fy;
+  };
   for (int c = 0; c < topology_.crack_count(); ++c) {
     if (!closed[c] || fracture_.joint_gap[c] <= 0.0) continue;
     const int a[2] = {topology_.crack_a0[c], topology_.crack_a1[c]}, bn[2] = {topology_.crack_b0[c], topology_.crack_b1[c]};
     const double tx = nodes_.ref_x[a[1]] - nodes_.ref_x[a[0]], ty = nodes_.ref_y[a[1]] - nodes_.ref_y[a[0]];
     const double length = std::hypot(tx, ty), nx = ty / length, ny = -tx / length;
     const double force = 0.5 * penalty_normal_ * fracture_.joint_gap[c];
-    for (int end = 0; end < 2; ++end) {
-      b[2 * a[end]] += force * nx, b[2 * a[end] + 1] += force * ny;
-      b[2 * bn[end]] -= force * nx, b[2 * bn[end] + 1] -= force * ny;
-    }
+    for (int end = 0; end < 2; ++end) add(a[end], force * nx, force * ny), add(bn[end], -force * nx, -force * ny);
   }
 }
 
@@ -112,45 +121,85 @@ void FdemSolver::quasistatic_load(std::vector<double>& load) {
   nodes_.x = std::move(save_x), nodes_.y = std::move(save_y);
 }
 
+// Decomposed: the owned nodes of each rank numbered in one range, the ghosts taking their owners' numbers
+// through the halo (sent as positions, exact in a double), the positions then exchanged back.
+void FdemSolver::number_quasistatic_dofs() {
+  QuasiStatic& q = *quasistatic_;
+  const int n = topology_.node_count();
+  q.node_dof.resize(n);
+  if (!share_) {
+    for (int i = 0; i < n; ++i) q.node_dof[i] = i;
+    return;
+  }
+  int owned = 0, first = 0, rank = 0;
+  for (int i = 0; i < n; ++i) owned += node_owned(i);
+  MPI_Exscan(&owned, &first, 1, MPI_INT, MPI_SUM, share_->comm);
+  MPI_Comm_rank(share_->comm, &rank);
+  q.first_node = rank == 0 ? 0 : first;
+  std::vector<double> positions = nodes_.x;
+  PetscInt next = q.first_node;
+  for (int i = 0; i < n; ++i)
+    if (node_owned(i)) nodes_.x[i] = static_cast<double>(next++);
+  exchange_now();
+  for (int i = 0; i < n; ++i) q.node_dof[i] = static_cast<PetscInt>(nodes_.x[i]);
+  nodes_.x = std::move(positions);
+  exchange_now();
+}
+
+int FdemSolver::quasistatic_sum(int value, MPI_Op op) const {
+  if (share_) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, op, share_->comm);
+  return value;
+}
+
+// The matrix over the ranks' owned dofs (on one piece, all), factored by MUMPS where PETSc has it.
+void FdemSolver::create_quasistatic() {
+  QuasiStatic& q = *quasistatic_;
+  number_quasistatic_dofs();
+  int owned = 0;
+  for (int i = 0; i < topology_.node_count(); ++i) owned += node_owned(i);
+  const MPI_Comm comm = share_ ? share_->comm : PETSC_COMM_SELF;
+  HF_PETSC(MatCreateAIJ(comm, 2 * owned, 2 * owned, PETSC_DETERMINE, PETSC_DETERMINE, 14, nullptr, share_ ? 14 : 0,
+                        nullptr, &q.matrix));
+  HF_PETSC(MatSetOption(q.matrix, MAT_SYMMETRIC, PETSC_TRUE));
+  HF_PETSC(KSPCreate(comm, &q.ksp));
+  HF_PETSC(KSPSetOptionsPrefix(q.ksp, "mech_"));
+  HF_PETSC(KSPSetType(q.ksp, KSPPREONLY));
+  PC pc;
+  HF_PETSC(KSPGetPC(q.ksp, &pc));
+  HF_PETSC(PCSetType(pc, PCLU));
+#if defined(PETSC_HAVE_MUMPS)
+  HF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+#endif
+  HF_PETSC(KSPSetFromOptions(q.ksp));
+  HF_PETSC(MatCreateVecs(q.matrix, &q.solution, &q.rhs));
+}
+
 int FdemSolver::solve_quasistatic() {
   settled();
-  const int n = topology_.node_count(), dofs = 2 * n;
+  const int n = topology_.node_count();
   LogEventScope scope(events_.mech_quasistatic);
   if (!quasistatic_) quasistatic_ = std::make_unique<QuasiStatic>();  // a restart may have made it, without objects
-  if (!quasistatic_->ksp) {
-    HF_PETSC(MatCreateSeqAIJ(PETSC_COMM_SELF, dofs, dofs, 14, nullptr, &quasistatic_->matrix));
-    HF_PETSC(MatSetOption(quasistatic_->matrix, MAT_SYMMETRIC, PETSC_TRUE));
-    HF_PETSC(KSPCreate(PETSC_COMM_SELF, &quasistatic_->ksp));
-    HF_PETSC(KSPSetOptionsPrefix(quasistatic_->ksp, "mech_"));
-    HF_PETSC(KSPSetType(quasistatic_->ksp, KSPPREONLY));
-    PC pc;
-    HF_PETSC(KSPGetPC(quasistatic_->ksp, &pc));
-    HF_PETSC(PCSetType(pc, PCLU));
-#if defined(PETSC_HAVE_MUMPS)
-    HF_PETSC(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-#endif
-    HF_PETSC(KSPSetFromOptions(quasistatic_->ksp));
-    HF_PETSC(MatCreateVecs(quasistatic_->matrix, &quasistatic_->solution, &quasistatic_->rhs));
-  }
+  if (!quasistatic_->ksp) create_quasistatic();
   QuasiStatic& q = *quasistatic_;
   std::vector<double> load;
   quasistatic_load(load);
-  // Prescribed components: every constrained node keeps its current displacement.
+  // Prescribed components: every constrained node keeps its current displacement (rows of the rank's part).
+  const auto row = [&](int node) { return 2 * (q.node_dof[node] - q.first_node); };
   std::vector<PetscInt> held;
-  std::vector<double> held_value(dofs, 0.0);
+  std::vector<std::pair<PetscInt, double>> held_value;  // local row, value
   for (size_t k = 0; k < constraints_.node.size(); ++k) {
     const int i = constraints_.node[k];
-    if (constraints_.condition_x[k] >= 0) held.push_back(2 * i), held_value[2 * i] = nodes_.x[i] - nodes_.ref_x[i];
-    if (constraints_.condition_y[k] >= 0)
-      held.push_back(2 * i + 1), held_value[2 * i + 1] = nodes_.y[i] - nodes_.ref_y[i];
+    if (constraints_.condition_x[k] >= 0) held_value.push_back({row(i), nodes_.x[i] - nodes_.ref_x[i]});
+    if (constraints_.condition_y[k] >= 0) held_value.push_back({row(i) + 1, nodes_.y[i] - nodes_.ref_y[i]});
   }
-  if (held.empty())
+  for (const auto& [local, value] : held_value) held.push_back(local + 2 * q.first_node);
+  if (quasistatic_sum(static_cast<int>(held.size()), MPI_SUM) == 0)
     throw InputError("the quasi-static solve needs a displacement condition (fixed, fixed_x, fixed_y or velocity) "
                      "on some boundary; a free body has no unique equilibrium");
   // Start from the joint set of the last solve: in a coupled run it rarely changes, and then the
   // factorisation is reused (when every held value is zero, the right-hand side needs no lift).
   bool zero_held = true;
-  for (PetscInt d : held) zero_held = zero_held && held_value[d] == 0.0;
+  for (const auto& [local, value] : held_value) zero_held = zero_held && value == 0.0;
   std::vector<char> closed = q.closed.size() == static_cast<size_t>(topology_.crack_count())
                                  ? q.closed
                                  : std::vector<char>(topology_.crack_count(), 0);
@@ -158,18 +207,20 @@ int FdemSolver::solve_quasistatic() {
   for (int c = 0; c < topology_.crack_count(); ++c) joints[c] = crack_state(c) == CrackState::Broken;
   int passes = 0;
   for (bool changed = true; changed && passes < 20; ++passes) {
-    const bool reuse = q.ready && zero_held && closed == q.closed && joints == q.joints;
+    const bool reuse = quasistatic_sum(q.ready && zero_held && closed == q.closed && joints == q.joints, MPI_MIN);
     PetscScalar* b = nullptr;
     HF_PETSC(VecGetArray(q.rhs, &b));
-    std::copy(load.begin(), load.end(), b);
+    for (int i = 0; i < n; ++i)
+      if (node_owned(i)) b[row(i)] = load[2 * i], b[row(i) + 1] = load[2 * i + 1];
     add_joint_gap_load(closed, b);
     if (reuse)
-      for (PetscInt d : held) b[d] = 0.0;
+      for (const auto& [local, value] : held_value) b[local] = 0.0;
     HF_PETSC(VecRestoreArray(q.rhs, &b));
     if (!reuse) {
       assemble_quasistatic(q.matrix, closed);
+      HF_PETSC(VecSet(q.solution, 0.0));
       HF_PETSC(VecGetArray(q.solution, &b));
-      std::copy(held_value.begin(), held_value.end(), b);
+      for (const auto& [local, value] : held_value) b[local] = value;
       HF_PETSC(VecRestoreArray(q.solution, &b));
       HF_PETSC(MatZeroRowsColumns(q.matrix, static_cast<PetscInt>(held.size()), held.data(), penalty_normal_,
                                   q.solution, q.rhs));
@@ -185,16 +236,7 @@ int FdemSolver::solve_quasistatic() {
     if (reason < 0)
       throw InstabilityError("the quasi-static solve failed (" + std::string(KSPConvergedReasons[reason]) +
                              "): a fragment may be held by nothing; try the dynamic mode or more boundary conditions");
-    const PetscScalar* u = nullptr;
-    HF_PETSC(VecGetArrayRead(q.solution, &u));
-    for (int i = 0; i < n; ++i) {
-      nodes_.x[i] = nodes_.ref_x[i] + u[2 * i], nodes_.y[i] = nodes_.ref_y[i] + u[2 * i + 1];
-      nodes_.vx[i] = nodes_.vy[i] = 0.0;
-      if (!std::isfinite(u[2 * i]) || !std::isfinite(u[2 * i + 1]))
-        throw InstabilityError("the quasi-static solve gave a non-finite displacement at FDEM node " + std::to_string(i) +
-                               "; a fragment may be held by nothing");
-    }
-    HF_PETSC(VecRestoreArrayRead(q.solution, &u));
+    take_quasistatic_solution();
     changed = false;  // joints that interpenetrate close (penalty on), open ones in tension release
     for (int c = 0; c < topology_.crack_count(); ++c) {
       if (crack_state(c) != CrackState::Broken) continue;
@@ -203,8 +245,27 @@ int FdemSolver::solve_quasistatic() {
       const char now = opening < 0.0 ? 1 : 0;
       if (now != closed[c]) closed[c] = now, changed = true;
     }
+    changed = quasistatic_sum(changed, MPI_MAX);
   }
   return passes;
+}
+
+// The owned nodes from the rank's part of the solution, the ghosts from their owners.
+void FdemSolver::take_quasistatic_solution() {
+  const QuasiStatic& q = *quasistatic_;
+  const PetscScalar* u = nullptr;
+  HF_PETSC(VecGetArrayRead(q.solution, &u));
+  for (int i = 0; i < topology_.node_count(); ++i) {
+    if (!node_owned(i)) continue;
+    const PetscInt r = 2 * (q.node_dof[i] - q.first_node);
+    nodes_.x[i] = nodes_.ref_x[i] + u[r], nodes_.y[i] = nodes_.ref_y[i] + u[r + 1];
+    nodes_.vx[i] = nodes_.vy[i] = 0.0;
+    if (!std::isfinite(u[r]) || !std::isfinite(u[r + 1]))
+      throw InstabilityError("the quasi-static solve gave a non-finite displacement at FDEM node " +
+                             std::to_string(global_node(i)) + "; a fragment may be held by nothing");
+  }
+  HF_PETSC(VecRestoreArrayRead(q.solution, &u));
+  if (share_) exchange_now();
 }
 
 FdemSolver::QuasiStatic::~QuasiStatic() {

@@ -96,14 +96,17 @@ void FdemSolver::setup_triangles() {
     for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / node_mass;
   }
   if (options_.grains.count > 0 || mesh_.grain_count > 0) {
-    GrainSample grains = make_grains(mesh_, options_);
+    // Decomposed: drawn on the whole mesh (the seeds fill its box, minerals go by its grains' areas).
+    const GrainSample grains = make_grains(share_ ? *share_->whole_mesh : mesh_, options_);
+    triangle_grain_.resize(n_tri);
     for (int t = 0; t < n_tri; ++t) {
-      if (grains.triangle_material[t] < 0) continue;  // outside the grains' surface: its region's material
-      tri_.material[t] = grains.triangle_material[t];
+      const int whole = share_ ? share_->global_triangle[t] : t;
+      triangle_grain_[t] = grains.triangle_grain[whole];
+      if (grains.triangle_material[whole] < 0) continue;  // outside the grains' surface: its region's material
+      tri_.material[t] = grains.triangle_material[whole];
       const double node_mass = options_.materials[tri_.material[t]].density * tri_.area[t] / 3.0;
       for (int k = 0; k < 3; ++k) nodes_.inv_mass[3 * t + k] = 1.0 / node_mass;
     }
-    triangle_grain_ = std::move(grains.triangle_grain);
   }
   if (options_.insitu_on) {
     tri_.s0xx.assign(n_tri, options_.insitu_stress[0]);
@@ -388,7 +391,7 @@ void FdemSolver::scale_masses(double target) {
   const int n_node = topology_.node_count();
   true_mass_.resize(n_node);
   double true_total = 0.0, scaled_total = 0.0;
-  for (int i = 0; i < n_node; ++i) true_mass_[i] = 1.0 / nodes_.inv_mass[i], true_total += true_mass_[i];
+  for (int i = 0; i < n_node; ++i) true_mass_[i] = 1.0 / nodes_.inv_mass[i];
   mass_factor_.assign(topology_.triangle_count, 1.0);
   for (int t = 0; t < topology_.triangle_count; ++t) {
     const int i = 3 * t;
@@ -408,9 +411,13 @@ void FdemSolver::scale_masses(double target) {
     }
     for (int k = 0; k < 3; ++k) nodes_.inv_mass[i + k] = 1.0 / (factor * true_mass_[i + k]);
     mass_factor_[t] = factor;
+    if (!node_owned(i)) continue;  // a decomposed run's ghosts are another rank's
+    true_total += 3.0 * true_mass_[i];
     scaled_total += 3.0 * factor * true_mass_[i];
   }
-  added_mass_fraction_ = scaled_total / true_total - 1.0;
+  double totals[2] = {true_total, scaled_total};
+  reduce(totals, 2, MPI_SUM);
+  added_mass_fraction_ = totals[1] / totals[0] - 1.0;
   if (!options_.gravity_on) true_mass_.clear(), true_mass_.shrink_to_fit();
 }
 

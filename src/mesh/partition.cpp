@@ -7,6 +7,8 @@
 
 #include "hydrofrac/core/error.hpp"
 
+#include <cstdlib>
+
 namespace hydrofrac {
 
 namespace {
@@ -46,8 +48,8 @@ std::vector<int> gathered(IS set) {
 }
 }  // namespace
 
-GraphPartition partition_graph(MPI_Comm comm, const std::vector<std::vector<int>>& neighbours, const char* prefix,
-                               int parts) {
+namespace {
+GraphPartition split(MPI_Comm comm, const std::vector<std::vector<int>>& neighbours, const char* prefix, int parts) {
   Mat adjacency = adjacency_of(comm, neighbours);
   MatPartitioning partitioning;
   HF_PETSC(MatPartitioningCreate(comm, &partitioning));
@@ -70,6 +72,29 @@ GraphPartition partition_graph(MPI_Comm comm, const std::vector<std::vector<int>
   HF_PETSC(ISDestroy(&owner));
   HF_PETSC(MatPartitioningDestroy(&partitioning));
   HF_PETSC(MatDestroy(&adjacency));
+  return result;
+}
+}  // namespace
+
+// The same split every run: on rank 0 (every rank holds the whole graph anyway), sent to the others, by
+// PT-Scotch with one thread of its own. Scotch 7 splits with as many threads as cores unless the
+// environment's SCOTCH_PTHREAD_NUMBER says otherwise, and its threads split the same graph differently
+// from run to run (the kgd mesh on 2 ranks: imbalance 1.006, 1.003, 1.009, 1.000 in four runs; with one
+// thread 1.007 in six), which would give a rerun another flow numbering (its unknowns follow the
+// mechanics' split), so other round-off, and a checkpoint of the flow a numbering its restart lacks.
+// A user's SCOTCH_PTHREAD_NUMBER is kept.
+GraphPartition partition_graph(MPI_Comm comm, const std::vector<std::vector<int>>& neighbours, const char* prefix,
+                               int parts) {
+  setenv("SCOTCH_PTHREAD_NUMBER", "1", 0);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  GraphPartition result;
+  if (rank == 0) result = split(PETSC_COMM_SELF, neighbours, prefix, parts);
+  const int nodes = static_cast<int>(neighbours.size());
+  result.part.resize(nodes), result.new_of_old.resize(nodes), result.counts.resize(parts);
+  MPI_Bcast(result.part.data(), nodes, MPI_INT, 0, comm);
+  MPI_Bcast(result.new_of_old.data(), nodes, MPI_INT, 0, comm);
+  MPI_Bcast(result.counts.data(), parts, MPIU_INT, 0, comm);
   return result;
 }
 

@@ -13,7 +13,8 @@ Weibull scatter (drawn by the whole mesh's element numbers), in-situ stress (its
 and prestressed crack elements) and gravity (its work), to 7e-4 s; and the borehole_breakdown scene's
 cavity (its wet region grows across ranks, its volume is a carried sum), weakened and pumped fast so
 that it breaks down by 1.07 ms, through its breakdown on 2 ranks against 1, and stopped at step 20 500
-on 2 ranks and continued on 1. Bad input on two ranks gives one message, exit 2."""
+on 2 ranks and continued on 1; and the granite disc's grains (drawn on the whole mesh) with its cavity.
+Bad input on two ranks gives one message, exit 2."""
 import csv
 import os
 import subprocess
@@ -24,7 +25,6 @@ import h5py
 import numpy as np
 
 mpiexec, hydrofrac, scene = sys.argv[1], sys.argv[2], sys.argv[3]
-kgd_scene = os.path.join(os.path.dirname(scene), "kgd.yaml")
 borehole_scene = os.path.join(os.path.dirname(scene), "borehole_breakdown.yaml")
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 work = tempfile.mkdtemp(prefix="hydrofrac_fdem_mpi_")
@@ -160,9 +160,27 @@ if len(pumped) == 3:
                    pumped[(1, None)], pumped[(2, 20500)]):
         failures.append("cavity restart 2 -> 1")
 
+# Grains: the granite disc's 2000 Voronoi grains of three minerals, drawn on the whole mesh whatever the
+# ranks (their seeds fill its box, the minerals go by the grains' areas), with its cavity, to 2e-4 s
+# (its peak, 6.6 MPa at 1.8e-4 s).
+granite = [os.path.join(os.path.dirname(scene), "granite_disc.yaml"), "-time_end", "2e-4",
+           "-output_progress_interval", "0", "-output_plots", "0"]
+grained = {}
+for ranks in (1, 2):
+    out = os.path.join(work, f"granite_{ranks}")
+    done = run(ranks, out, granite)
+    if done.returncode != 0:
+        print(done.stdout[-800:], done.stderr[-800:])
+        failures.append(f"granite disc on {ranks} rank(s): exit {done.returncode}")
+        break
+    grained[ranks] = (frames(out), list(csv.DictReader(open(os.path.join(out, "series.csv")))))
+    with h5py.File(os.path.join(out, "fields.h5"), "r") as f:
+        grained[ranks][0]["mesh/grain"] = f["mesh"]["grain"][:]
+if len(grained) == 2 and not compare("granite disc (grains, cavity), 2 ranks against 1", grained[1], grained[2]):
+    failures.append("granite disc on 2 ranks")
+
 # Bad input on two ranks: one message (rank 0's), exit 2.
-for what, options in (("a coupled scene", [kgd_scene]),
-                      ("contact", [scene, "-effects_contact", "full"])):
+for what, options in (("contact", [scene, "-effects_contact", "full"]),):
     done = run(2, os.path.join(work, "refused"), options)
     messages = [line for line in done.stderr.splitlines() if line.startswith("hydrofrac: error:")]
     print(f"{what} on 2 ranks: exit {done.returncode}, {len(messages)} message(s): {messages[:1]}")

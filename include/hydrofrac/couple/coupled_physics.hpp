@@ -12,7 +12,8 @@ namespace hydrofrac {
 class CoupledPhysics : public Physics, public Stepper {
  public:
   CoupledPhysics(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
-                 CouplingOptions options, int injection_vertex, double time_end);
+                 CouplingOptions options, int injection_vertex, double time_end,
+                 const DecomposedFdem* pieces = nullptr);  // pieces: the mechanics' when decomposed
   Stepper* stepper() override { return this; }
   void series(const Stepper& clock, SeriesRow& row) const override;
   void start_lines(const Stepper& clock, Lines& lines) const override;

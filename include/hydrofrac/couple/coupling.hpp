@@ -8,6 +8,7 @@
 
 #include "hydrofrac/core/archive.hpp"
 #include "hydrofrac/couple/fixed_stress.hpp"
+#include "hydrofrac/couple/coupled_mechanics.hpp"
 #include "hydrofrac/flow/solver.hpp"
 #include "hydrofrac/mech/solver.hpp"
 #include "hydrofrac/mesh/mesh.hpp"
@@ -41,9 +42,10 @@ CouplingOptions read_coupling_options(MPI_Comm comm);
 
 class CoupledLoop {
  public:
-  // The flow's fracture edges must be crack elements of the mechanics' topology (embedded curves).
+  // The flow's fracture edges must be crack elements of the mechanics' topology (embedded curves). mesh
+  // and topology are the whole mesh's; decomposed (pieces), the mechanics is the rank's piece.
   CoupledLoop(FdemSolver& mechanics, FlowSolver& flow, const ContinuumMesh& mesh, const FdemTopology& topology,
-              CouplingOptions options);
+              CouplingOptions options, const DecomposedFdem* pieces = nullptr);
   void step();  // flow over [t, t + dt] with the current apertures, then the mechanics under that pressure
   double time() const { return time_; }
   long step_count() const { return steps_; }
@@ -76,23 +78,15 @@ class CoupledLoop {
   void archive(StateArchive& a);
 
  private:
-  struct BoreholeWall {
-    int well = -1;           // the flow's borehole well
-    std::vector<int> edges;  // the mechanics' boundary edges of its wall
-  };
   class MechanicsApertures : public ApertureSource {
    public:
-    MechanicsApertures(const FdemSolver& mechanics, const FdemTopology& topology, const std::vector<int>& crack,
-                       const std::vector<BoreholeWall>& walls)
-        : mechanics_(mechanics), topology_(topology), crack_(crack), walls_(walls) {}
+    MechanicsApertures(const CoupledMechanics& cracks, const int& wall_well) : solid_(cracks), wall_well_(wall_well) {}
     void apertures(double t, const FractureEdges& edges, double* w) const override;
     double hole_volume(int well) const override;
 
    private:
-    const FdemSolver& mechanics_;
-    const FdemTopology& topology_;
-    const std::vector<int>& crack_;  // crack element of each fracture edge
-    const std::vector<BoreholeWall>& walls_;
+    const CoupledMechanics& solid_;
+    const int& wall_well_;  // the flow's borehole well, or -1
   };
   void find_borehole_walls();
   void load_borehole_walls();
@@ -103,7 +97,6 @@ class CoupledLoop {
   std::vector<WetTip> wet_tips() const;
   void apply_pressure();
   void update_compliance();
-  double face_modulus(int crack) const;
   void derive_damping();
   void advance_mechanics(double t_end);
   void wet_new_breaks();
@@ -112,6 +105,7 @@ class CoupledLoop {
   std::string split_hint(bool fluid_ahead = false) const;  // what helps a failed split (fluid_ahead: held > opened)
   void correct_substep_pressure(double t0, double t1);
   void load_faces();
+  void load_pore_pressure();
   // Clipped at the flow's cavitation pressure (its hold is a penalty, a little below): the faces never
   // feel a suction the fluid cannot pull; one held on opening faces pumps energy into the rock.
   void felt_pressure(std::vector<double>& ends) const;
@@ -123,9 +117,8 @@ class CoupledLoop {
   const ContinuumMesh& mesh_;
   const FdemTopology& topology_;
   CouplingOptions options_;
-  std::vector<int> crack_of_edge_;
-  std::vector<char> a0_is_vertex0_;  // per fracture edge: the crack's a0 end sits on the edge's vertex0
-  std::vector<BoreholeWall> borehole_walls_;  // at most one: the mechanics holds one wall pressure
+  CoupledMechanics solid_;  // the mechanics as the loop sees it (by fracture edge, whole-mesh vertex and triangle)
+  int wall_well_ = -1;     // the flow's borehole well (at most one: the mechanics holds one wall pressure)
   MechanicsApertures apertures_;
   FixedStressSplit split_;  // b = dw/dp per open edge, alpha^2/K_dr, and what the flow already stored
   double time_ = 0.0, dt_ = 0.0, end_time_ = 1e300;
@@ -133,15 +126,15 @@ class CoupledLoop {
   void adapt_step(const std::vector<double>& before, long broken_before);
   std::vector<char> wet_;
   double wet_length_ = 0.0;
-  // The load passed to the mechanics, and the pressure at the vertices of the wet edges (per mesh vertex).
-  std::vector<int> loaded_cracks_;
+  // The load passed to the mechanics (wet fracture edges, their pressures at vertex0 and vertex1), and the
+  // pressure at the vertices of the wet edges (per mesh vertex).
+  std::vector<int> loaded_edges_;
   std::vector<double> loaded_ends_, front_pressure_;
   std::vector<char> wet_vertex_;
   // Per fracture edge: open when the step's pressure was applied. Only an element that opens later (a
   // new break) fills within the sub-steps; one already open and dry (a closed joint at its residual
   // aperture, a lagging tip) waits for the flow, which knows how much fluid reaches it.
   std::vector<char> open_at_load_;
-  long broken_seen_ = 0;
   double initial_volume_ = 0.0;  // crack volume at the start, m2
   std::vector<double> initial_pore_pressure_;  // per mesh vertex (poroelastic): the in-situ state carries it
   // Within the explicit sub-steps the pressure follows the volume: p = p_flow + (V_expected - V) / B,

@@ -4,13 +4,16 @@
 #pragma once
 #include "hydrofrac/core/physics.hpp"
 #include "hydrofrac/heat/solver.hpp"
+#include "hydrofrac/mech/decomposition.hpp"
 #include "hydrofrac/mech/solver.hpp"
 
 namespace hydrofrac {
 
 class ThermalStressPhysics : public Physics {
  public:
-  ThermalStressPhysics(FdemSolver& mechanics, const HeatSolver& heat, const ContinuumMesh& mesh);
+  // mesh: the whole mesh (the heat's); piece: the rank's piece of a decomposed mechanics, or null.
+  ThermalStressPhysics(FdemSolver& mechanics, const HeatSolver& heat, const ContinuumMesh& mesh,
+                       const FdemPiece* piece = nullptr);
   void before_step(double dt) override;
   void start_lines(const Stepper& clock, Lines& lines) const override;
 
@@ -18,7 +21,8 @@ class ThermalStressPhysics : public Physics {
   FdemSolver& mechanics_;
   const HeatSolver& heat_;
   const ContinuumMesh& mesh_;
-  std::vector<double> modulus_;  // per triangle: K alpha_s (Pa/K), K = E / (3 (1 - 2 nu)) the bulk modulus
+  const FdemPiece* piece_;
+  std::vector<double> modulus_;  // per mechanics triangle: K alpha_s (Pa/K), K = E / (3 (1 - 2 nu)) the bulk modulus
   std::vector<double> reference_;  // per vertex: T0 (K), free of thermal strain
   long heat_steps_seen_ = -1;
 };

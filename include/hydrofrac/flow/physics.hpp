@@ -12,7 +12,8 @@ int injection_vertex(const FlowOptions& options, const ContinuumMesh& mesh);
 
 class FlowPhysics : public Physics, public Stepper {
  public:
-  FlowPhysics(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double time_end);
+  FlowPhysics(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double time_end,
+              std::vector<int> vertex_part = {});  // see FlowSolver
   FlowSolver& solver() { return *solver_; }
   const FlowSolver& solver() const { return *solver_; }
   int injection_vertex() const { return injection_vertex_; }

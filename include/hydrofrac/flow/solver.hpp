@@ -23,7 +23,10 @@ class PerforatedWells;
 
 class FlowSolver : private StepRedo {
  public:
-  FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end);
+  // vertex_part: per mesh vertex the rank whose unknowns hold it (a decomposed mechanics' split, so that
+  // a rank's pressures are its pieces' vertices); empty: the flow splits its unknowns itself (PT-Scotch).
+  FlowSolver(MPI_Comm comm, const ContinuumMesh& mesh, FlowOptions options, double t_end,
+             std::vector<int> vertex_part = {});
   ~FlowSolver();
   FlowSolver(const FlowSolver&) = delete;
   FlowSolver& operator=(const FlowSolver&) = delete;
@@ -66,6 +69,7 @@ class FlowSolver : private StepRedo {
 
   // Results gathered on every rank.
   int unknowns() const { return dof_count_; }
+  bool split_as_given() const { return !vertex_part_.empty(); }  // the unknowns follow the given vertex_part
   bool has_matrix_flow() const { return options_.leakoff == Leakoff::Darcy; }
   bool one_step_scheme() const;  // the TS keeps no earlier steps (not bdf): a step can be restarted
   double vertex_pressure(int vertex) const;  // Pa; only for vertices in the solve
@@ -201,6 +205,7 @@ class FlowSolver : private StepRedo {
   // Unknowns: one per vertex in the solve, numbered after partitioning; owned range [first_, last_).
   int dof_count_ = 0, first_ = 0, last_ = 0;
   std::vector<int> dof_of_vertex_, vertex_of_dof_;
+  std::vector<int> vertex_part_;  // the rank of each vertex's unknown, given; empty: the flow's own split
   std::vector<int> dirichlet_source_;       // per dof: boundary (>= 0), well (-2 - w) or -1
   std::vector<int> local_triangles_, local_edges_;  // elements with at least one owned dof
   std::vector<std::vector<int>> well_dofs_;

@@ -24,6 +24,9 @@ struct HeatBalance {
   double balance_error = 0.0;   // |stored - in| / scale
 };
 
+// On several MPI ranks every rank solves the whole field (its objects on PETSC_COMM_SELF, its inputs,
+// the flow's results, the same on every rank), so each has the temperature of every vertex and the
+// fields are the one-rank run's; its cost does not shrink with the ranks.
 class HeatSolver {
  public:
   HeatSolver(MPI_Comm comm, const ContinuumMesh& mesh, HeatOptions options);

@@ -51,7 +51,7 @@ class MechanicsPhysics : public Physics, public Stepper {
   std::unique_ptr<DecomposedFdem> decomposed_;  // several ranks: this rank's piece
   std::unique_ptr<FdemSolver> solver_;
   double time_end_;
-  std::vector<int> triangle_material_;  // decomposed: the whole mesh's (rank 0)
+  std::vector<int> triangle_material_, triangle_grain_;  // decomposed: the whole mesh's (rank 0)
   double state_bytes_ = 0.0;            // over all ranks
 };
 

@@ -65,6 +65,7 @@ struct PieceShare {
   std::vector<int> global_crack;            // per crack element
   int global_triangle_count = 0, global_crack_count = 0;
   double mean_edge_length = 0.0, min_edge_length = 0.0;  // of the whole mesh, m
+  const ContinuumMesh* whole_mesh = nullptr;  // grains are drawn on it (their seeds, areas and minerals)
   // x, y, vx, vy of the ghosts from their owners, in two halves: the step begins the exchange once its
   // nodes have moved and ends it after the next step's triangle forces (which read no ghost), so the
   // messages travel while the triangles are evaluated.
@@ -123,6 +124,11 @@ class FdemSolver {
   // Elements this solver has seen break, its ghost layer's included (on one piece: broken_count()): a
   // decomposed run's per-step sign that something broke here.
   long piece_breaks() const { return fracture_.piece_breaks; }
+  // Decomposed: the broken counts and lengths and the reactions summed over the ranks now, not at the
+  // next energy evaluation (collective; nothing on one piece).
+  void reduce_totals() {
+    if (share_) reduce_booked_totals();
+  }
   double broken_length(int mode) const { return share_ ? booked_.broken_length[mode] : fracture_.broken_length[mode]; }
   double crack_length(int c) const { return crack_.length[c]; }  // reference length, m
   bool fracturing() const { return options_.fracturing; }
@@ -255,8 +261,13 @@ class FdemSolver {
   // Nodal forces s_t A grad N of an isotropic stress s_t per triangle on the reference geometry.
   void isotropic_stress_forces(const std::vector<double>& triangle_stress, std::vector<double>& force) const;
   void add_thermal_forces(const double* x, const double* y, double* fx, double* fy) const;
-  void add_spring(Mat matrix, int a, int b, double kn, double kt, double nx, double ny) const;
+  void add_spring(Mat matrix, PetscInt a, PetscInt b, double kn, double kt, double nx, double ny) const;
   void assemble_quasistatic(Mat matrix, const std::vector<char>& closed) const;
+  void create_quasistatic();
+  void take_quasistatic_solution();
+  void archive_closed_joints(StateArchive& a, std::vector<char>& closed) const;
+  void number_quasistatic_dofs();
+  int quasistatic_sum(int value, MPI_Op op) const;  // over the ranks (decomposed)
   void quasistatic_load(std::vector<double>& load);
   void record_energies(double kinetic, double elastic, double vmax, double work_at_n, double dissipated_before,
                        double cross);
@@ -321,6 +332,9 @@ class FdemSolver {
     KSP ksp = nullptr;
     Vec solution = nullptr, rhs = nullptr;
     std::vector<char> closed, joints;  // the closed and the broken elements the factored matrix was built with
+    // Per node: its first dof's row / 2 (decomposed: owned nodes in one range per rank, ghosts their owners').
+    std::vector<PetscInt> node_dof;
+    PetscInt first_node = 0;
     bool ready = false;        // the matrix (with its held rows) is factored and still valid
     long factorisations = 0;
     ~QuasiStatic();
