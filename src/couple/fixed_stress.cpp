@@ -102,11 +102,12 @@ void FixedStressSplit::archive(StateArchive& a) {
                               Named{"flow.start_mechanics_pressure", &start_mechanics_pressure_}})
     a.item(name, *values, true);
   for (auto [name, values] : {Named{"couple.compliance_by_edge", &compliance_},
-                              Named{"flow.fetched_compliance", &fetched_compliance_},
-                              Named{"flow.poro_mechanics_pressure", &matrix_mechanics_pressure_},
-                              Named{"flow.poro_fetched_pressure", &matrix_fetched_pressure_},
-                              Named{"flow.poro_start_pressure", &matrix_start_pressure_}})
+                              Named{"flow.fetched_compliance", &fetched_compliance_}})
     a.item(name, *values);
+  for (auto [name, values] : {Named{"flow.poro_mechanics_pressure", &matrix_mechanics_pressure_},
+                              Named{"flow.poro_fetched_pressure", &matrix_fetched_pressure_},
+                              Named{"flow.poro_start_pressure", &matrix_start_pressure_}})  // per unknown, or empty
+    archive_per_unknown(a, name, *values, view_);
   a.item("couple.open_edges", open_edges_);
   if (a.loading()) max_compliance_ = compliance_.empty() ? 0.0 : *std::max_element(compliance_.begin(), compliance_.end());
 }

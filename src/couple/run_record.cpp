@@ -44,14 +44,10 @@ void Driver::archive_identity(StateArchive& a) {
   same_as_stored(a, "identity.scene", std::filesystem::path(scene_).filename().string(), file,
                  "scene (this run: " + (scene_.empty() ? std::string("options only") : scene_) + ")");
   same_as_stored(a, "identity.effects", effects, file, "set of effects (this run: " + shown + ")");
-  bool tied = false;  // the FDEM's checkpoint is in the whole mesh's layout: it restarts on any ranks
-  for (const auto& physics : physics_) tied = tied || physics->state_tied_to_ranks();
+  // Stored for the record: every physics' checkpoint is in a layout of its own that no split of the ranks
+  // changes (the FDEM's the whole mesh's, the flow's per unknown by vertex), so it restarts on any ranks.
   long stored_ranks = ranks;
-  if (tied)
-    same_as_stored(a, "identity.ranks", stored_ranks, file,
-                   "number of MPI ranks: restart with the ranks it was written with");
-  else
-    a.item("identity.ranks", stored_ranks);
+  a.item("identity.ranks", stored_ranks);
   const std::string mesh = "mesh (this run: " + mesh_.source + ", " + std::to_string(mesh_.vertex_count()) + " vertices)";
   same_as_stored(a, "identity.vertex_x", mesh_.vertex_x, file, mesh);
   same_as_stored(a, "identity.vertex_y", mesh_.vertex_y, file, mesh);

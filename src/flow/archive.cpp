@@ -11,19 +11,19 @@ namespace hydrofrac {
 void FlowSolver::archive(StateArchive& a) {
   using Named = std::pair<const char*, std::vector<double>*>;
   for (auto [name, values] : {Named{"flow.pressure", &pressure_}, Named{"flow.pressure_old", &pressure_old_},
-                              Named{"flow.aperture", &aperture_}, Named{"flow.aperture_old", &aperture_old_},
-                              Named{"flow.aperture_rate", &aperture_rate_},
-                              Named{"flow.assembled_aperture", &assembled_aperture_},
-                              Named{"flow.anticipated", &anticipated_},
                               Named{"flow.leakoff_vertex", &leakoff_vertex_},
                               Named{"flow.dirichlet_inflow", &dirichlet_inflow_}})
+    archive_per_unknown(a, name, *values, view_, true);
+  for (auto [name, values] : {Named{"flow.aperture", &aperture_}, Named{"flow.aperture_old", &aperture_old_},
+                              Named{"flow.aperture_rate", &aperture_rate_},
+                              Named{"flow.assembled_aperture", &assembled_aperture_},
+                              Named{"flow.anticipated", &anticipated_}})  // per fracture edge
     a.item(name, *values, true);
-  // Sized by the coupling, or empty without it.
-  for (auto [name, values] : {Named{"flow.compliance", &split_fracture_storage_},
-                              Named{"flow.strain_given", &strain_given_}, Named{"flow.strain_fetched", &strain_fetched_},
+  a.item("flow.compliance", split_fracture_storage_);  // sized by the coupling, or empty without it
+  for (auto [name, values] : {Named{"flow.strain_given", &strain_given_}, Named{"flow.strain_fetched", &strain_fetched_},
                               Named{"flow.strain_old", &strain_old_}, Named{"flow.strain_rate", &strain_rate_},
-                              Named{"flow.poro_anticipated", &matrix_anticipated_}})
-    a.item(name, *values);
+                              Named{"flow.poro_anticipated", &matrix_anticipated_}})  // poroelastic, or empty
+    archive_per_unknown(a, name, *values, view_);
   if (split_) split_->archive(a);
   for (FlowFeature* feature : features_) feature->archive(a, volumes_);
   a.item("flow.edge_open", edge_open_, true);

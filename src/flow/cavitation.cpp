@@ -152,10 +152,10 @@ void Cavitation::vapour(std::vector<double>& per_vertex) const {
 }
 
 void Cavitation::archive(StateArchive& a, FlowVolumes& volumes) {
-  a.item("flow.vapour", vapour_, true);
-  a.item("flow.vapour_rate", vapour_rate_, true);
-  a.item("flow.cavitating", state_, true);
-  a.item("flow.penalty_boost", penalty_boost_, true);
+  archive_per_unknown(a, "flow.vapour", vapour_, view_, true);
+  archive_per_unknown(a, "flow.vapour_rate", vapour_rate_, view_, true);
+  archive_per_unknown(a, "flow.cavitating", state_, view_, true);
+  archive_per_unknown(a, "flow.penalty_boost", penalty_boost_, view_, true);
   a.item("flow.vapour_volume", volumes.vapour);
 }
 

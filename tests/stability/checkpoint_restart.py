@@ -22,8 +22,9 @@ kind of loop and state:
 - a heated strip with matrix flow and a porosity: the matrix pore fluid's thermal expansion.
 
 A stopped run must leave valid output (summary status, readable fields.h5 and series.csv), exit
-130 + 13 for SIGTERM. Checkpoints from another mesh, scene or rank count, truncated or incomplete
-ones, and a missing file are refused with exit 2 and one line."""
+130 + 13 for SIGTERM. Checkpoints from another mesh or scene, truncated or incomplete ones, and a
+missing file are refused with exit 2 and one line (one from other ranks restarts:
+verification.coupled_mpi)."""
 import csv
 import os
 import shutil
@@ -193,7 +194,6 @@ refusals = [
     ("truncated", KGD + ["-restart", truncated], 1, "truncated or corrupt"),
     ("incomplete", KGD + ["-restart", incomplete], 1, "incomplete"),
     ("missing", KGD + ["-restart", os.path.join(work, "none.h5")], 1, "not found"),
-    ("other rank count", FLOW + ["-restart", os.path.join(flow_stopped, "checkpoint.h5")], 1, "number of MPI ranks"),
 ]
 for name, args, ranks, expected in refusals:
     code, lines = run(args, os.path.join(work, "refused_" + name.replace(" ", "_")), ranks)

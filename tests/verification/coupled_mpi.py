@@ -16,8 +16,12 @@ worst field and series difference too.
   3.8 s, 6 elements broken by the end).
 - egs_stimulation: cold water into hot rock, the heat (solved whole on every rank) with its thermal
   stress on each piece, to 2 ms (8 elements broken).
-- A checkpoint on two ranks (the flow's state is tied to its ranks) restarts on two: the fluid loads of
-  each piece are loaded again, and the run ends with the uninterrupted run's fields within 1e-10.
+- Checkpoints: kgd stopped at coupling step 20 on two ranks continues on two (each piece's fluid loads
+  are loaded again from the coupling's state) and ends with the uninterrupted run's fields within
+  1e-10; continued on one rank instead (the flow stores its per-unknown state in its vertices' order,
+  the mechanics in the one-rank layout), it meets the requirement for fracturing runs against the
+  one-rank run; so does the flow alone (ghassemi_leakoff with darcy leak-off, as flow_mpi runs it),
+  stopped on two ranks and continued on one, within flow_mpi's 1e-8 of the largest pressure.
 - The quasi-static coupling (one implicit solve of the mechanics a coupling step, its matrix spread over
   the ranks and factored by MUMPS): pressurised_crack (elastic) and ghassemi_poroelastic (Biot coupling
   with darcy leak-off). The issue asks elastic runs to agree within 1e-10; the penalty springs of the
@@ -42,6 +46,7 @@ env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIR
 work = tempfile.mkdtemp(prefix="hydrofrac_coupled_mpi_")
 AGREEMENT = 0.01      # the issue's: peak pressure, fracture length, broken count
 RESTART = 1e-10       # a restart on the same ranks repeats the run's arithmetic
+FLOW_AGREEMENT = 1e-8  # the flow on 2 ranks against 1 (verification.flow_mpi; solver rtol 1e-12)
 quiet = ["-output_progress_interval", "0", "-output_plots", "0"]
 scenes = {
     "kgd": ["kgd.yaml", "-time_end", "0.01", "-output_fields_interval", "0.0025"],
@@ -69,7 +74,7 @@ def worst(reference, other):
                  for k, v in reference[0].items()), default=(0.0, ""))
     series = (0.0, "")
     for column in reference[1][0]:
-        if column in ("mass_balance_error", "linear_iterations"):  # round-off and solver counts
+        if column in ("mass_balance_error", "heat_balance_error", "linear_iterations"):  # round-off, solver counts
             continue
         a = np.array([float(r[column]) for r in reference[1]])
         b = np.array([float(r[column]) for r in other[1]])
@@ -137,6 +142,38 @@ elif ("kgd", 2) in runs:
           f"series {series:.2e} ({column}) (tolerance {RESTART:g})")
     if not (field <= RESTART and series <= RESTART):
         failures.append("kgd restart on 2 ranks")
+
+# Stopped on two ranks, continued on one.
+stop = os.path.join(work, "kgd_restart_2_1")
+done = run(2, stop, scenes["kgd"] + ["-time_max_steps", "20"])
+if done.returncode == 0:
+    done = run(1, stop, scenes["kgd"] + ["-restart", os.path.join(stop, "checkpoint.h5")])
+print(done.stdout[-300:], done.stderr[-700:])
+if done.returncode != 0:
+    failures.append(f"kgd restart 2 -> 1: exit {done.returncode}")
+elif ("kgd", 1) in runs:
+    agree("kgd stopped at coupling step 20 on 2 ranks, continued on 1, against 1 rank", runs[("kgd", 1)],
+          results(stop))
+flow = ["ghassemi_leakoff.yaml", "-output_fields_interval", "3.1556e6", "-effects_leakoff", "darcy",  # as flow_mpi
+        "-flow_leakoff_rate", "0", "-flow_permeability", "2.5e-16", "-flow_storage", "1.136e-5", "-flow_ksp_rtol",
+        "1e-12"]
+reference, stop = os.path.join(work, "flow_1"), os.path.join(work, "flow_restart_2_1")
+done = run(1, reference, flow)
+if done.returncode == 0:
+    done = run(2, stop, flow + ["-time_max_steps", "4"])
+if done.returncode == 0:
+    done = run(1, stop, flow + ["-restart", os.path.join(stop, "checkpoint.h5")])
+if done.returncode != 0:
+    print(done.stdout[-300:], done.stderr[-700:])
+    failures.append(f"ghassemi_leakoff restart 2 -> 1: exit {done.returncode}")
+else:
+    one, restarted = results(reference), results(stop)
+    pressure = max(np.abs(one[0][k]).max() for k in one[0] if k.endswith("/pressure"))
+    error = max(np.abs(v - restarted[0][k]).max() for k, v in one[0].items() if k.endswith("/pressure")) / pressure
+    print(f"ghassemi_leakoff stopped at step 4 on 2 ranks, continued on 1: pressure {error:.2e} of its largest "
+          f"(tolerance {FLOW_AGREEMENT:g}, as verification.flow_mpi)")
+    if not error <= FLOW_AGREEMENT:
+        failures.append("ghassemi_leakoff restart 2 -> 1")
 
 # The quasi-static coupling: two ranks against one, within the round-off of the solve.
 for name, options in (("pressurised_crack", ["pressurised_crack.yaml"]),

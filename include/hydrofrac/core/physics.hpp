@@ -30,8 +30,6 @@ class Physics {
   // Entries of summary.json: at its top level and in its "mesh" object.
   virtual void summary(JsonObject& /*top*/, JsonObject& /*mesh*/) const {}
   virtual void archive(StateArchive& /*a*/) {}
-  // Its checkpointed state holds the split among the MPI ranks: a restart needs the same ranks.
-  virtual bool state_tied_to_ranks() const { return false; }
   // The pressure the run's peak follows (injection or cavity) and what it is called; false: none here.
   virtual bool watched_pressure(double& /*pressure*/, std::string& /*what*/) const { return false; }
   virtual bool rock_broken() const { return false; }  // a peak after a break is the breakdown

@@ -4,6 +4,7 @@
 // a new one joins by overriding what it needs, and nothing else lists its state.
 #pragma once
 #include <functional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -66,6 +67,27 @@ struct FlowView {
   }
   bool owned(int dof) const { return dof >= first && dof < last; }
 };
+
+// A per-unknown array in a checkpoint, stored in the order of the unknowns' vertices (each unknown's
+// own vertex, vertex_of_dof), which is the same however the ranks split the unknowns: so the flow's
+// checkpoint restarts on any number of ranks. An empty array (a state that is off) stays empty.
+template <class T>
+void archive_per_unknown(StateArchive& a, const std::string& name, std::vector<T>& values, const FlowView& view,
+                         bool sized = false) {
+  std::vector<int> order;  // the unknowns by their vertices
+  for (int v = 0; v < view.mesh.vertex_count(); ++v) {
+    const int d = view.dof_of_vertex[v];
+    if (d >= 0 && view.vertex_of_dof[d] == v) order.push_back(d);
+  }
+  std::vector<T> stored;
+  if (!a.loading() || sized) stored.resize(values.size());
+  if (!a.loading())
+    for (size_t k = 0; k < order.size() && !values.empty(); ++k) stored[k] = values[order[k]];
+  a.item(name, stored, sized);
+  if (!a.loading()) return;
+  values.resize(stored.size());
+  for (size_t k = 0; k < order.size() && !stored.empty(); ++k) values[order[k]] = stored[k];
+}
 
 struct MatrixEntry {
   int row, column;

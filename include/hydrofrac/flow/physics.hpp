@@ -27,7 +27,6 @@ class FlowPhysics : public Physics, public Stepper {
   void end_lines(const Stepper& clock, Lines& lines) const override;
   void summary(JsonObject& top, JsonObject& mesh) const override;
   void archive(StateArchive& a) override { solver_->archive(a); }
-  bool state_tied_to_ranks() const override { return true; }
   bool watched_pressure(double& pressure, std::string& what) const override;
 
   void step() override;
