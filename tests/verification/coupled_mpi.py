@@ -128,46 +128,41 @@ for name, options in scenes.items():
     if (name, 2) in runs:
         agree(f"{name}, 2 ranks against 1", runs[(name, 1)], runs[(name, 2)])
 
-# Stopped after the breakdown on two ranks, continued on two.
-stop = os.path.join(work, "kgd_restart")
-done = run(2, stop, scenes["kgd"] + ["-time_max_steps", "20"])
-if done.returncode == 0:
-    done = run(2, stop, scenes["kgd"] + ["-restart", os.path.join(stop, "checkpoint.h5")])
-print(done.stdout[-400:], done.stderr[-700:])
-if done.returncode != 0:
-    failures.append(f"kgd restart on 2 ranks: exit {done.returncode}")
-elif ("kgd", 2) in runs:
-    (field, field_name), (series, column) = worst(runs[("kgd", 2)], results(stop))
+
+def stop_and_continue(label, options, steps, first, then):
+    """The run stopped after `steps` steps on `first` ranks and continued on `then`: its results, or None."""
+    out = os.path.join(work, label)
+    done = run(first, out, options + ["-time_max_steps", str(steps)])
+    if done.returncode == 0:
+        done = run(then, out, options + ["-restart", os.path.join(out, "checkpoint.h5")])
+    print(done.stdout[-300:], done.stderr[-700:])
+    if done.returncode != 0:
+        failures.append(f"{label}: exit {done.returncode}")
+        return None
+    return results(out)
+
+
+# Stopped after the breakdown on two ranks, continued on two, and on one.
+restarted = stop_and_continue("kgd_restart_2_2", scenes["kgd"], 20, 2, 2)
+if restarted and ("kgd", 2) in runs:
+    (field, field_name), (series, column) = worst(runs[("kgd", 2)], restarted)
     print(f"kgd stopped at coupling step 20 on 2 ranks, continued on 2: worst field {field:.2e} ({field_name}), "
           f"series {series:.2e} ({column}) (tolerance {RESTART:g})")
     if not (field <= RESTART and series <= RESTART):
         failures.append("kgd restart on 2 ranks")
-
-# Stopped on two ranks, continued on one.
-stop = os.path.join(work, "kgd_restart_2_1")
-done = run(2, stop, scenes["kgd"] + ["-time_max_steps", "20"])
-if done.returncode == 0:
-    done = run(1, stop, scenes["kgd"] + ["-restart", os.path.join(stop, "checkpoint.h5")])
-print(done.stdout[-300:], done.stderr[-700:])
-if done.returncode != 0:
-    failures.append(f"kgd restart 2 -> 1: exit {done.returncode}")
-elif ("kgd", 1) in runs:
-    agree("kgd stopped at coupling step 20 on 2 ranks, continued on 1, against 1 rank", runs[("kgd", 1)],
-          results(stop))
+restarted = stop_and_continue("kgd_restart_2_1", scenes["kgd"], 20, 2, 1)
+if restarted and ("kgd", 1) in runs:
+    agree("kgd stopped at coupling step 20 on 2 ranks, continued on 1, against 1 rank", runs[("kgd", 1)], restarted)
 flow = ["ghassemi_leakoff.yaml", "-output_fields_interval", "3.1556e6", "-effects_leakoff", "darcy",  # as flow_mpi
         "-flow_leakoff_rate", "0", "-flow_permeability", "2.5e-16", "-flow_storage", "1.136e-5", "-flow_ksp_rtol",
         "1e-12"]
-reference, stop = os.path.join(work, "flow_1"), os.path.join(work, "flow_restart_2_1")
+reference = os.path.join(work, "flow_1")
 done = run(1, reference, flow)
-if done.returncode == 0:
-    done = run(2, stop, flow + ["-time_max_steps", "4"])
-if done.returncode == 0:
-    done = run(1, stop, flow + ["-restart", os.path.join(stop, "checkpoint.h5")])
 if done.returncode != 0:
-    print(done.stdout[-300:], done.stderr[-700:])
-    failures.append(f"ghassemi_leakoff restart 2 -> 1: exit {done.returncode}")
-else:
-    one, restarted = results(reference), results(stop)
+    failures.append(f"ghassemi_leakoff on 1 rank: exit {done.returncode}")
+restarted = stop_and_continue("flow_restart_2_1", flow, 4, 2, 1) if done.returncode == 0 else None
+if restarted:
+    one = results(reference)
     pressure = max(np.abs(one[0][k]).max() for k in one[0] if k.endswith("/pressure"))
     error = max(np.abs(v - restarted[0][k]).max() for k, v in one[0].items() if k.endswith("/pressure")) / pressure
     print(f"ghassemi_leakoff stopped at step 4 on 2 ranks, continued on 1: pressure {error:.2e} of its largest "
