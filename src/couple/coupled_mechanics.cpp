@@ -98,10 +98,7 @@ bool CoupledMechanics::broken(int e) const {
 }
 
 double CoupledMechanics::wall_volume() const {
-  if (pieces_) return wall_volume_;
-  CarriedSum volume;
-  for (int b : wall_) volume.add(wall_edge_area(mechanics_.nodes(), mechanics_.topology(), b));
-  return volume.value();
+  return pieces_ ? wall_volume_ : hole_volume(mechanics_.nodes(), mechanics_.topology(), wall_);
 }
 
 double CoupledMechanics::volume_now(const std::vector<int>& edges) const {
@@ -113,14 +110,14 @@ double CoupledMechanics::volume_now(const std::vector<int>& edges) const {
 
 // On a piece, the break of a crack element on the cut is seen by both pieces that hold it.
 bool CoupledMechanics::broke() {
-  const long now = pieces_ ? mechanics_.piece_breaks() : mechanics_.broken_count();
+  const long now = breaks_now();
   int any = now != breaks_seen_;
   breaks_seen_ = now;
   if (pieces_) MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, pieces_->share().comm);
   return any;
 }
 
-void CoupledMechanics::mark_breaks_seen() { breaks_seen_ = pieces_ ? mechanics_.piece_breaks() : mechanics_.broken_count(); }
+void CoupledMechanics::mark_breaks_seen() { breaks_seen_ = breaks_now(); }
 
 void CoupledMechanics::ends_of_crack(const std::vector<double>& ends, std::vector<double>& crack_ends) const {
   crack_ends.resize(2 * loaded_.size());
@@ -173,7 +170,7 @@ void CoupledMechanics::volumetric_strain(std::vector<double>& strain) const {
 void CoupledMechanics::archive(StateArchive& a) {
   long seen = pieces_ ? mechanics_.broken_count() : breaks_seen_;
   a.item("couple.broken_seen", seen);
-  if (a.loading()) breaks_seen_ = pieces_ ? mechanics_.piece_breaks() : seen;
+  if (a.loading()) breaks_seen_ = pieces_ ? breaks_now() : seen;
 }
 
 }  // namespace hydrofrac

@@ -74,28 +74,6 @@ void FdemSolver::archive(StateArchive& a) {
            energies[6], energies[7], energies[8], energies[9]};
 }
 
-// The quasi-static solve's closed joints (its active set to start from; empty where none ran): decomposed,
-// in the one-rank layout, each element's flag from the rank that books it.
-void FdemSolver::archive_closed_joints(StateArchive& a, std::vector<char>& closed) const {
-  if (!share_) return a.item("mech.quasistatic_closed", closed);
-  std::vector<char> whole;
-  if (!a.loading() && !closed.empty()) {  // empty on every rank or on none
-    std::vector<int> booked;
-    std::vector<double> flags;
-    for (int c = 0; c < topology_.crack_count(); ++c)
-      if (share_->crack_booked[c]) booked.push_back(share_->global_crack[c]), flags.push_back(closed[c]);
-    for (double flag : gather_on_root(share_->comm, booked, flags, 1, share_->global_crack_count))
-      whole.push_back(static_cast<char>(flag));
-  }
-  a.item("mech.quasistatic_closed", whole);
-  if (!a.loading()) return;
-  if (!whole.empty() && whole.size() != static_cast<size_t>(share_->global_crack_count))
-    throw InputError("option -restart: the checkpoint's mech.quasistatic_closed holds " + std::to_string(whole.size()) +
-                     " values, the mesh needs " + std::to_string(share_->global_crack_count));
-  closed.clear();
-  for (int c = 0; c < topology_.crack_count() && !whole.empty(); ++c) closed.push_back(whole[share_->global_crack[c]]);
-}
-
 // Sums that each rank of a decomposed run books for its own part (work, dissipation, breakage, reactions):
 // stored summed over the ranks; restored on rank 0, the others starting from 0 (only their sums are read).
 void FdemSolver::archive_totals(StateArchive& a) {
@@ -153,13 +131,14 @@ namespace {
 // An array of the whole mesh's layout (per node or per crack element, `per` values each) in a decomposed
 // run's checkpoint: gathered from the ranks' own entries onto rank 0 to store; on loading, each rank
 // takes its piece's entries (ghosts included) by their global numbers. Returns the whole array (on
-// rank 0 when storing, on every rank when loading; empty elsewhere).
+// rank 0 when storing, on every rank when loading; empty elsewhere). optional: an empty array (a state
+// that is off, on every rank) is stored and loaded empty.
 template <class T>
 std::vector<T> whole_mesh_item(StateArchive& a, const char* name, std::vector<T>& values, int per, MPI_Comm comm,
                      const std::vector<int>& mine_local, const std::vector<int>& mine_global,
-                     const std::vector<int>& global_of_local, int global_count) {
+                     const std::vector<int>& global_of_local, int global_count, bool optional = false) {
   std::vector<T> whole;
-  if (!a.loading()) {
+  if (!a.loading() && !(optional && values.empty())) {
     std::vector<double> mine;
     for (int e : mine_local)
       for (int k = 0; k < per; ++k) mine.push_back(static_cast<double>(values[per * e + k]));
@@ -168,6 +147,11 @@ std::vector<T> whole_mesh_item(StateArchive& a, const char* name, std::vector<T>
   }
   a.item(name, whole);
   if (!a.loading()) return whole;
+  if (optional && whole.empty()) {
+    values.clear();
+    return whole;
+  }
+  values.resize(static_cast<size_t>(per) * global_of_local.size());
   if (whole.size() != static_cast<size_t>(per) * global_count)
     throw InputError(std::string("option -restart: the checkpoint's ") + name + " holds " +
                      std::to_string(whole.size()) + " values, the mesh needs " + std::to_string(per * global_count));
@@ -176,6 +160,17 @@ std::vector<T> whole_mesh_item(StateArchive& a, const char* name, std::vector<T>
   return whole;
 }
 }  // namespace
+
+// The quasi-static solve's closed joints (its active set to start from; empty where none ran): decomposed,
+// in the one-rank layout, each element's flag from the rank that books it.
+void FdemSolver::archive_closed_joints(StateArchive& a, std::vector<char>& closed) const {
+  if (!share_) return a.item("mech.quasistatic_closed", closed);
+  std::vector<int> booked_local, booked_global;
+  for (int c = 0; c < topology_.crack_count(); ++c)
+    if (share_->crack_booked[c]) booked_local.push_back(c), booked_global.push_back(share_->global_crack[c]);
+  whole_mesh_item(a, "mech.quasistatic_closed", closed, 1, share_->comm, booked_local, booked_global,
+                  share_->global_crack, share_->global_crack_count, true);
+}
 
 // A decomposed run's checkpoint in the layout a run on one rank writes, so that it restarts on any
 // number of ranks: the owned nodes and the booked crack elements of every piece, in the whole mesh's

@@ -123,13 +123,13 @@ void FdemSolver::quasistatic_load(std::vector<double>& load) {
 
 // Decomposed: the owned nodes of each rank numbered in one range, the ghosts taking their owners' numbers
 // through the halo (sent as positions, exact in a double), the positions then exchanged back.
-void FdemSolver::number_quasistatic_dofs() {
+int FdemSolver::number_quasistatic_dofs() {
   QuasiStatic& q = *quasistatic_;
   const int n = topology_.node_count();
   q.node_dof.resize(n);
   if (!share_) {
     for (int i = 0; i < n; ++i) q.node_dof[i] = i;
-    return;
+    return n;
   }
   int owned = 0, first = 0, rank = 0;
   for (int i = 0; i < n; ++i) owned += node_owned(i);
@@ -144,6 +144,7 @@ void FdemSolver::number_quasistatic_dofs() {
   for (int i = 0; i < n; ++i) q.node_dof[i] = static_cast<PetscInt>(nodes_.x[i]);
   nodes_.x = std::move(positions);
   exchange_now();
+  return owned;
 }
 
 int FdemSolver::quasistatic_sum(int value, MPI_Op op) const {
@@ -154,9 +155,7 @@ int FdemSolver::quasistatic_sum(int value, MPI_Op op) const {
 // The matrix over the ranks' owned dofs (on one piece, all), factored by MUMPS where PETSc has it.
 void FdemSolver::create_quasistatic() {
   QuasiStatic& q = *quasistatic_;
-  number_quasistatic_dofs();
-  int owned = 0;
-  for (int i = 0; i < topology_.node_count(); ++i) owned += node_owned(i);
+  const int owned = number_quasistatic_dofs();
   const MPI_Comm comm = share_ ? share_->comm : PETSC_COMM_SELF;
   HF_PETSC(MatCreateAIJ(comm, 2 * owned, 2 * owned, PETSC_DETERMINE, PETSC_DETERMINE, 14, nullptr, share_ ? 14 : 0,
                         nullptr, &q.matrix));

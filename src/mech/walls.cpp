@@ -1,6 +1,8 @@
 // Holes in the rock: a wall's edges and the area it encloses (see walls.hpp).
 #include "hydrofrac/mech/walls.hpp"
 
+#include "hydrofrac/core/carried_sum.hpp"
+
 namespace hydrofrac {
 
 std::vector<int> wall_edges(const FdemTopology& topology, int group) {
@@ -10,13 +12,11 @@ std::vector<int> wall_edges(const FdemTopology& topology, int group) {
   return wall;
 }
 
+// Carried (core/carried_sum.hpp), as a decomposed run's sum of the ranks' parts is.
 double hole_volume(const NodeState& nodes, const FdemTopology& topology, const std::vector<int>& wall) {
-  double twice = 0.0;
-  for (int b : wall) {
-    const int p = topology.boundary_node0[b], q = topology.boundary_node1[b];
-    twice -= nodes.x[p] * nodes.y[q] - nodes.x[q] * nodes.y[p];
-  }
-  return 0.5 * twice;
+  CarriedSum volume;
+  for (int b : wall) volume.add(wall_edge_area(nodes, topology, b));
+  return volume.value();
 }
 
 }  // namespace hydrofrac

@@ -64,6 +64,8 @@ class CoupledMechanics {
  private:
   static constexpr int kFields = 4;  // aperture, opening, slip, broken
   void ends_of_crack(const std::vector<double>& ends, std::vector<double>& crack_ends) const;
+  // The breaks this solver has seen (decomposed: its piece's, ghosts included).
+  long breaks_now() const { return pieces_ ? mechanics_.piece_breaks() : mechanics_.broken_count(); }
 
   FdemSolver& mechanics_;
   const DecomposedFdem* pieces_;

@@ -266,7 +266,7 @@ class FdemSolver {
   void create_quasistatic();
   void take_quasistatic_solution();
   void archive_closed_joints(StateArchive& a, std::vector<char>& closed) const;
-  void number_quasistatic_dofs();
+  int number_quasistatic_dofs();  // returns the rank's owned nodes
   int quasistatic_sum(int value, MPI_Op op) const;  // over the ranks (decomposed)
   void quasistatic_load(std::vector<double>& load);
   void record_energies(double kinetic, double elastic, double vmax, double work_at_n, double dissipated_before,
